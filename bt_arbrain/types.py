@@ -193,7 +193,8 @@ class ActionResult:
     target: str
     status: str  # "SUCCESS" | "FAILURE" | "INVALID"
     checks: dict[str, bool] = field(default_factory=dict)
-    sim_time_s: float = 0.0
+    sim_time_s: float = 0.0  # simulated (robot clock) seconds the action took
+    terms: dict[str, float] = field(default_factory=dict)  # its predicted d, theta, g
     message: str = ""
 
 

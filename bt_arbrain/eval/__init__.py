@@ -1,0 +1,1 @@
+"""Evaluation protocol, benchmarks and reports (may import everything, including sim)."""
