@@ -1,0 +1,121 @@
+"""Forward kinematics, Jacobian and a fast bounded IK for the Panda arm (pinocchio).
+
+Frames: every pose is the grasp frame in the robot base frame (4x4, metres). Jacobians and
+pose errors are LOCAL_WORLD_ALIGNED: the twist of the grasp frame's origin with linear and
+angular parts expressed in base-frame axes, which pairs with the error
+[p* - p; log3(R* R^T)] (MEASURED.md).
+"""
+from __future__ import annotations
+
+from typing import Sequence
+
+import numpy as np
+import pinocchio as pin
+
+from .limits import FER_READY, JointLimits
+
+ARM_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
+_LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
+
+
+def pose_error(T_target: np.ndarray, T: np.ndarray) -> np.ndarray:
+    """6-vector [p* - p; log3(R* R^T)] (m, rad), base-frame axes."""
+    e = np.empty(6)
+    e[:3] = T_target[:3, 3] - T[:3, 3]
+    e[3:] = pin.log3(T_target[:3, :3] @ T[:3, :3].T)
+    return e
+
+
+class PandaKinematics:
+    """Pinocchio model of the 7 arm joints (fingers locked) with FK, Jacobian and IK.
+
+    q vectors are (7,) in the order `arm_joints`, which must follow the URDF's joint order.
+    `limits` defaults to the real FER limits with a 0.02 rad margin (`JointLimits.fer()`).
+    """
+
+    def __init__(
+        self,
+        urdf_path: str,
+        ee_frame: str = "panda_grasptarget_hand",
+        arm_joints: Sequence[str] = ARM_JOINTS,
+        limits: JointLimits | None = None,
+    ) -> None:
+        full = pin.buildModelFromUrdf(urdf_path)
+        keep = set(arm_joints)
+        locked = [j for j in range(1, full.njoints) if full.names[j] not in keep]
+        # Locked joints (the fingers) sit at their neutral value; they do not move the grasp frame.
+        self.model = pin.buildReducedModel(full, locked, pin.neutral(full))
+        names = tuple(self.model.names[1:])
+        if names != tuple(arm_joints) or self.model.nq != len(arm_joints):
+            raise ValueError(f"arm joints {tuple(arm_joints)} do not match the URDF's order {names}")
+        if not self.model.existFrame(ee_frame):
+            raise ValueError(f"no frame {ee_frame!r} in {urdf_path}")
+        self.data = self.model.createData()
+        self.frame_id = self.model.getFrameId(ee_frame)
+        self.ee_frame = ee_frame
+        self.joint_names = names
+        self.limits = limits if limits is not None else JointLimits.fer()
+        self.nominal = np.clip(FER_READY, self.limits.lower, self.limits.upper)
+
+    @property
+    def nq(self) -> int:
+        return self.model.nq
+
+    def fk(self, q: np.ndarray) -> np.ndarray:
+        """Grasp-frame pose (4x4, base frame) at joint positions q (rad)."""
+        pin.framesForwardKinematics(self.model, self.data, q)
+        return self.data.oMf[self.frame_id].homogeneous
+
+    def jacobian(self, q: np.ndarray) -> np.ndarray:
+        """6x7 LOCAL_WORLD_ALIGNED Jacobian of the grasp frame (rows: v (m/s), w (rad/s))."""
+        return self.fk_jacobian(q)[1]
+
+    def fk_jacobian(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pose and Jacobian from one kinematics pass (what a control step needs)."""
+        # computeJointJacobians runs the forward kinematics; the frame placement must be
+        # refreshed before the frame Jacobian is read, or it is built from a stale pose.
+        pin.computeJointJacobians(self.model, self.data, q)
+        pin.updateFramePlacement(self.model, self.data, self.frame_id)
+        J = pin.getFrameJacobian(self.model, self.data, self.frame_id, _LWA)
+        return self.data.oMf[self.frame_id].homogeneous, J
+
+    def ik(
+        self,
+        T_target: np.ndarray,
+        q0: np.ndarray | None = None,
+        tol_pos: float = 1e-3,
+        tol_rot: float = 1e-2,
+        max_iter: int = 60,
+    ) -> np.ndarray | None:
+        """Joint positions within the controller's limits that reach T_target, or None.
+
+        Damped least squares, clamped to the limits every iteration, from q0 (default the
+        nominal posture) and, if that fails, once more from the nominal posture turned towards
+        the target. Tolerances: position (m) and rotation angle (rad). A few ms at most.
+        """
+        starts = [self.nominal if q0 is None else np.asarray(q0, dtype=float)]
+        turned = self.nominal.copy()
+        turned[0] = np.arctan2(T_target[1, 3], T_target[0, 3])
+        starts.append(turned)
+        for q_start in starts:
+            q = self._dls(T_target, q_start, tol_pos, tol_rot, max_iter)
+            if q is not None:
+                return q
+        return None
+
+    def _dls(
+        self, T_target: np.ndarray, q0: np.ndarray, tol_pos: float, tol_rot: float, max_iter: int
+    ) -> np.ndarray | None:
+        lo, hi = self.limits.lower, self.limits.upper
+        q = np.clip(q0, lo, hi)
+        damping2 = 1e-4  # (0.01)^2: keeps steps finite near singularities, barely slows convergence
+        for _ in range(max_iter):
+            T, J = self.fk_jacobian(q)
+            e = pose_error(T_target, T)
+            if np.linalg.norm(e[:3]) <= tol_pos and np.linalg.norm(e[3:]) <= tol_rot:
+                return q
+            dq = J.T @ np.linalg.solve(J @ J.T + damping2 * np.eye(6), e)
+            # Long steps far from the target overshoot the linearisation; cap at 0.5 rad.
+            scale = min(1.0, 0.5 / max(np.max(np.abs(dq)), 1e-12))
+            q = np.clip(q + scale * dq, lo, hi)
+        return None
