@@ -1,0 +1,1 @@
+"""Behaviour-tree layer: plan compiler, tree YAML, guards, replanning, live view, runner."""

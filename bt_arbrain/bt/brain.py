@@ -1,0 +1,139 @@
+"""The Brain: the run-time state the tree's nodes share (robot, camera, S_t, G_t, M_t).
+
+It is the only place that wires perception, reasoning, control and skills together, so
+every node stays a thin adapter. It sees the world only through `Robot` and `Camera`.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from bt_arbrain.geometry import pose_from_xyzyaw
+from bt_arbrain.robot import Camera, Robot
+from bt_arbrain.types import ExecutionRecord, GroundedTask, RobotState, SceneState
+
+
+@dataclass
+class BrainConfig:
+    """Run settings. observe_pose: [x, y, z, yaw] (m, rad, base frame) where the arm is out
+    of the camera's view; steps_per_tick: control periods a running skill advances per tick."""
+
+    planner: str = "rules"
+    variant: str = "full"
+    max_replans: int = 8
+    observe_pose: tuple[float, float, float, float] = (0.25, 0.0, 0.45, 0.0)
+    clear_height: float = 0.22  # m: rise to this height before crossing the workspace
+    steps_per_tick: int = 8
+    time_limit_s: float = 900.0
+
+
+class PlanningFailed(RuntimeError):
+    """Grounding, composition or selection found no plan; the message says why."""
+
+
+class Brain:
+    """Shared state of one run: the latest scene S_t, the task G_t and the record M_t."""
+
+    def __init__(self, robot: Robot, camera: Camera, command: str, config: BrainConfig, grounder: Any) -> None:
+        from bt_arbrain.control import PandaKinematics
+        from skills.context import SkillContext
+
+        self.robot = robot
+        self.camera = camera
+        self.command = command
+        self.config = config
+        self.grounder = grounder
+        self.kinematics = PandaKinematics(robot.urdf_path(), ee_frame=robot.ee_frame)
+        self.skill_ctx = SkillContext.create(robot, self.kinematics, steps_per_tick=config.steps_per_tick,
+                                             perceive=self.perceive_scene)
+        self.scene: SceneState | None = None
+        self.task: GroundedTask | None = None
+        self.record = ExecutionRecord()
+        self.plan_cost_s = 0.0
+        self.last_plan: Any = None
+        self.blackboard: dict[str, Any] = {}  # port values ("{key}" in tree files)
+        self._last_failure = ""
+
+    # ---- sensing -----------------------------------------------------------------
+    def robot_state(self) -> RobotState:
+        q = self.robot.joint_positions()
+        return RobotState(q=q, gripper_width=self.robot.gripper_width(), ee_pose=self.kinematics.fk(q),
+                          force=self.robot.contact_force(), stamp=self.robot.time())
+
+    def perceive_scene(self) -> SceneState:
+        """Capture a frame and refresh S_t, keeping object identities from the last one."""
+        from bt_arbrain.perception import perceive
+
+        rgbd = self.camera.capture()
+        self.scene = perceive(rgbd, self.robot_state(), previous=self.scene,
+                              assume_flat=self.config.variant == "no-state-inference")
+        return self.scene
+
+    def observe_pose(self) -> np.ndarray:
+        return pose_from_xyzyaw(self.config.observe_pose)
+
+    # ---- reasoning ---------------------------------------------------------------
+    def make_plan(self) -> Any:
+        """Ground, compose and select from the current scene and record (no motion)."""
+        from bt_arbrain.selection.planner import plan
+
+        if self.scene is None:
+            raise PlanningFailed("no scene perceived yet")
+        result = plan(self.command, self.scene, self.record, self.grounder, variant=self.config.variant,
+                      hand=self.skill_ctx.hand, reachable=self.reachable)
+        self.task = result.task
+        self.last_plan = result
+        self.plan_cost_s += result.sequence.cost
+        return result
+
+    def reachable(self, pose_xyzyaw: Any) -> bool:
+        """IK feasibility of a top-down hand pose from the current joints."""
+        return self.kinematics.ik(pose_from_xyzyaw(pose_xyzyaw), self.robot.joint_positions()) is not None
+
+    # ---- verification --------------------------------------------------------------
+    def condition_context(self) -> Any:
+        from skills.conditions import ConditionContext
+
+        return ConditionContext(robot=self.robot_state(), scene=self.scene, hand=self.skill_ctx.hand,
+                                task=self.task, outcome=self.skill_ctx.outcome)
+
+    def check(self, name: str, args: dict[str, Any]) -> tuple[bool, str]:
+        """Evaluate a verification predicate now (run-level guards first, then skills')."""
+        from skills import conditions
+
+        from .conditions import BRAIN_CONDITIONS
+
+        if name in BRAIN_CONDITIONS:
+            ok, reason = BRAIN_CONDITIONS[name](self, **args)
+        else:
+            ok, reason = conditions.get(name)(self.condition_context(), **args)
+        if not ok:
+            self.note_failure(f"{name}: {reason}")
+        return ok, reason
+
+    def verify_goal(self, goal_id: str) -> tuple[bool, str]:
+        """Decide a grounded goal from the refreshed scene; record it when verified."""
+        from skills import conditions
+
+        goal = next((g for g in (self.task.goals if self.task else []) if g.id == goal_id), None)
+        if goal is None or goal.verify is None:
+            return False, f"goal {goal_id!r} has no verification condition"
+        ok, reason = conditions.evaluate(goal.verify, self.condition_context())
+        if ok:
+            self.record.mark_verified(goal_id)
+        else:
+            self.note_failure(f"goal {goal_id} not verified: {reason}")
+        return ok, reason
+
+    def note_failure(self, message: str) -> None:
+        self._last_failure = message
+
+    def last_failure(self) -> str:
+        return self._last_failure
+
+    def task_complete(self) -> bool:
+        return self.task is not None and bool(self.task.goals) and all(
+            self.record.is_verified(g.id) for g in self.task.goals
+        )

@@ -1,0 +1,135 @@
+"""Plan compiler: a selected ActionSequence a* -> a NodeSpec subtree.
+
+Each atomic action becomes a Skill node followed by its verification conditions as Guard
+nodes (an Observe first when a condition needs a refreshed scene). The actions serving
+one grounded goal are wrapped by the family's goal template from `trees/` (preconditions
+such as verified supports, then the actions, then Observe + VerifyGoal).
+"""
+from __future__ import annotations
+
+import itertools
+import os
+from pathlib import Path
+from typing import Any
+
+from bt_arbrain.geometry import wrap_angle
+from bt_arbrain.types import ActionSequence, AtomicAction, GroundedTask
+
+from .spec import NodeSpec
+from .yaml_io import load_tree
+
+FAMILY_TEMPLATES = {"pick-place": "pick-place.yaml", "pyramid": "pyramid.yaml", "clean-board": "clean-board.yaml"}
+
+
+def trees_dir() -> Path:
+    """The folder of shipped tree files (ARBRAIN_TREES overrides)."""
+    override = os.environ.get("ARBRAIN_TREES")
+    return Path(override) if override else Path(__file__).resolve().parents[2] / "trees"
+
+
+def action_spec(action: AtomicAction, index: int) -> NodeSpec:
+    """The Skill node of one atomic action."""
+    params: dict[str, Any] = {"kind": action.kind}
+    if action.target:
+        params["target"] = action.target
+    if action.xi:
+        params["xi"] = _plain(action.xi)
+    if action.kappa:
+        params["kappa"] = _plain(action.kappa)
+    if action.goal:
+        params["goal"] = action.goal
+    return NodeSpec("Skill", f"{index:02d} {_label(action)}", params)
+
+
+def guarded_action(action: AtomicAction, index: int) -> list[NodeSpec]:
+    """Skill node, then one Guard per verification condition (Observe before the first
+    condition that needs a refreshed scene)."""
+    import skills
+    from skills import conditions
+
+    out = [action_spec(action, index)]
+    observed = False
+    for cond in skills.get(action.kind).verification(action):
+        if conditions.get(cond.name).needs_scene and not observed:
+            out.append(NodeSpec("Observe", f"observe after {index:02d}"))
+            observed = True
+        params: dict[str, Any] = {"condition": cond.name}
+        if cond.args:
+            params["args"] = _plain(cond.args)
+        out.append(NodeSpec("Guard", f"{cond.name}?", params))
+    return out
+
+
+def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path | None = None) -> NodeSpec:
+    """The plan subtree: a memory sequence of goal blocks in plan order."""
+    folder = templates or trees_dir()
+    template = load_tree(folder / FAMILY_TEMPLATES[task.family])
+    goals = {g.id: g for g in task.goals}
+    blocks: list[NodeSpec] = []
+    counter = itertools.count(1)
+    for goal_id, group in itertools.groupby(sequence.actions, key=lambda a: a.goal):
+        nodes = [n for a in group for n in guarded_action(a, next(counter))]
+        if goal_id in goals:
+            blocks.append(_instantiate(template, nodes, _template_vars(goals[goal_id])))
+        else:
+            blocks.append(NodeSpec("Sequence", "prepare", {"memory": True}, nodes))
+    if not blocks:
+        blocks.append(NodeSpec("TaskComplete", "nothing left to do"))
+    return NodeSpec("Sequence", "Plan", {"memory": True}, blocks)
+
+
+def _template_vars(goal: Any) -> dict[str, str]:
+    values = {"goal": goal.id, "target": goal.target, "relation": goal.relation}
+    values.update({k: v for k, v in goal.params.items() if isinstance(v, str)})
+    return values
+
+
+def _instantiate(template: NodeSpec, actions: list[NodeSpec], values: dict[str, str]) -> NodeSpec:
+    """Copy a goal template, putting `actions` where GoalActions stands and ${var} values."""
+    children: list[NodeSpec] = []
+    for child in template.children:
+        if child.type == "GoalActions":
+            children.extend(actions)
+        else:
+            children.append(_instantiate(child, actions, values))
+    return NodeSpec(template.type, _substitute(template.name, values),
+                    {k: _substitute(v, values) for k, v in template.params.items()}, children)
+
+
+def _substitute(value: Any, values: dict[str, str]) -> Any:
+    if isinstance(value, str):
+        for key, val in values.items():
+            value = value.replace("${" + key + "}", val)
+        return value
+    if isinstance(value, dict):
+        return {k: _substitute(v, values) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_substitute(v, values) for v in value]
+    return value
+
+
+def _label(action: AtomicAction) -> str:
+    """A short human name, e.g. "move above red_block" or "descend z=0.020"."""
+    xi = action.xi
+    if action.kind == "move" and "pose" in xi:
+        x, y, z, yaw = xi["pose"]
+        where = f" {action.target}" if action.target else ""
+        mode = " (contact)" if action.kappa.get("mode") == "contact" else ""
+        return f"move{where} to ({x:.3f}, {y:.3f}, {z:.3f}, {wrap_angle(yaw):+.2f}){mode}"
+    if "path" in xi:
+        return f"{action.kind} {action.target} along {len(xi['path'])} waypoints".replace("  ", " ")
+    details = " ".join(f"{k}={v:.3f}" if isinstance(v, float) else f"{k}={v}" for k, v in {**xi, **action.kappa}.items())
+    return " ".join(p for p in (action.kind, action.target, details) if p)
+
+
+def _plain(value: Any) -> Any:
+    """Plain YAML-safe data (numpy scalars and arrays become floats and lists)."""
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    if hasattr(value, "tolist"):
+        return _plain(value.tolist())
+    if isinstance(value, float):
+        return round(value, 6)
+    return value

@@ -1,0 +1,44 @@
+"""Guards about the run itself rather than one action's outcome: they read the verified
+record M_t and the hand belief, which skill predicates do not see."""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Callable
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .brain import Brain
+
+#: Below this opening (m) the fingers have closed on nothing.
+EMPTY_GRIPPER_WIDTH = 0.004
+
+Result = tuple[bool, str]
+
+
+def holding_consistent(brain: "Brain") -> Result:
+    """While the plan believes an object is held, the fingers must still be apart (a slip
+    closes them fully) - checked every tick, so a drop is caught mid-transport."""
+    held = brain.skill_ctx.hand.holding
+    if not held:
+        return True, "hand empty"
+    width = brain.robot.gripper_width()
+    if width < EMPTY_GRIPPER_WIDTH:
+        return False, f"{held} slipped: gripper closed to {width * 1000:.1f} mm"
+    return True, f"holding {held} ({width * 1000:.1f} mm)"
+
+
+def supports_verified(brain: "Brain", goal: str) -> Result:
+    """A pyramid slot is built only on supports whose goals are verified from observation."""
+    task = brain.task
+    goals = {g.id: g for g in (task.goals if task else [])}
+    if goal not in goals:
+        return False, f"unknown goal {goal!r}"
+    slot_goal = {g.params.get("slot"): g.id for g in goals.values()}
+    missing = [s for s in goals[goal].params.get("supports", []) if not brain.record.is_verified(slot_goal.get(s, ""))]
+    if missing:
+        return False, f"supports not verified: {', '.join(missing)}"
+    return True, "supports verified"
+
+
+BRAIN_CONDITIONS: dict[str, Callable[..., Result]] = {
+    "holding_consistent": holding_consistent,
+    "supports_verified": supports_verified,
+}

@@ -1,0 +1,214 @@
+"""The `arbrain` command (contract: ARCHITECTURE.md, "The command line").
+
+Exit status: 0 success (by the simulator's referee); 1 ran but the task failed; 2 bad
+input (ungroundable command, unknown scene or option, invalid tree file, unreachable
+target) with a one-line reason on stderr and no robot motion.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from typing import Any, Sequence
+
+EXAMPLES = """\
+examples:
+  arbrain run "put all blocks in the bowl" --scene pick-place --seed 3 --json
+  arbrain run "put the red and blue blocks in the bowl" --scene pick-place --scene-opt blocks=5
+  arbrain run "build a pyramid" --scene pyramid-irregular --show-tree --log run.jsonl
+  arbrain run "clean the whiteboard" --scene clean-board --record clean.mp4
+  arbrain run "build a pyramid" --scene pyramid-flat --save-tree plan.yaml
+  arbrain exec plan.yaml --scene pyramid-flat
+  arbrain tree show trees/root.yaml
+  arbrain skills
+  arbrain eval --scene pick-place --trials 10 --workers 2 --out runs/pp
+  arbrain bench controller --json
+"""
+
+
+class CliError(Exception):
+    """Bad input at the command line: one line on stderr, exit 2."""
+
+
+def _scene_opts(pairs: Sequence[str]) -> tuple[tuple[str, str], ...]:
+    out = []
+    for pair in pairs:
+        if "=" not in pair:
+            raise CliError(f"--scene-opt expects KEY=VALUE, got {pair!r}")
+        key, value = pair.split("=", 1)
+        out.append((key.strip(), value.strip()))
+    return tuple(out)
+
+
+def _trial_args(p: argparse.ArgumentParser) -> None:
+    from bt_arbrain.eval.trial import FAULTS, PLANNERS, SCENES, VARIANTS
+
+    p.add_argument("--scene", default="pick-place", help=f"one of {', '.join(SCENES)} (default pick-place)")
+    p.add_argument("--seed", type=int, default=0, help="scene seed: same seed, same scene (default 0)")
+    p.add_argument("--scene-opt", action="append", default=[], metavar="KEY=VALUE",
+                   help="scene option, e.g. blocks=5, colors=red,blue, irregular=3 (docs/sim.md)")
+    p.add_argument("--planner", default="rules", help=f"grounding backend: {', '.join(PLANNERS)} (default rules, offline)")
+    p.add_argument("--variant", default="full", help=f"ablation: {', '.join(VARIANTS)}")
+    p.add_argument("--fault", default="none", help=f"injected disturbance: {', '.join(FAULTS)}")
+    p.add_argument("--show-tree", action="store_true", help="draw the behaviour tree live as statuses change")
+    p.add_argument("--gui", action="store_true", help="open the pybullet GUI (needs a display)")
+    p.add_argument("--record", metavar="FILE.mp4", help="write a video of the run from the scene camera")
+    p.add_argument("--log", metavar="FILE.jsonl", help="record every node status transition")
+    p.add_argument("--json", action="store_true", help="print the result as one JSON object (last line)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="arbrain",
+        description="Language commands to verified robot actions: perceive, ground, compose, select by cost, "
+                    "execute as a behaviour tree with verification guards and replanning (ActionReasoning 2.0).",
+        epilog=EXAMPLES, formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="cmd", required=True, metavar="COMMAND")
+
+    run = sub.add_parser("run", help="carry out a language command in a simulated scene",
+                         description="Perceive the scene, ground COMMAND, plan, and execute with verification.")
+    run.add_argument("command", help='e.g. "put all blocks in the bowl"')
+    _trial_args(run)
+    run.add_argument("--save-tree", metavar="FILE.yaml", help="save the first compiled plan as a tree file")
+
+    ex = sub.add_parser("exec", help="run a saved tree file", description="Execute TREE.yaml (e.g. from run --save-tree).")
+    ex.add_argument("tree", help="tree YAML file")
+    ex.add_argument("--command", dest="command_text", default="", help="command to ground (default: the file's)")
+    _trial_args(ex)
+
+    tree = sub.add_parser("tree", help="show or validate a tree file")
+    tree.add_argument("action", choices=("show", "validate"))
+    tree.add_argument("file")
+
+    sub.add_parser("skills", help="list the atomic action library")
+
+    ev = sub.add_parser("eval", help="run the paper's evaluation protocol (SR, TP, time)")
+    ev.add_argument("--scene", action="append", default=[], help="scene (repeatable; default all four)")
+    ev.add_argument("--variant", action="append", default=[], help="variant (repeatable; default full)")
+    ev.add_argument("--fault", action="append", default=[], help="fault (repeatable; default none)")
+    ev.add_argument("--planner", default="rules")
+    ev.add_argument("--trials", type=int, default=None, help="trials per condition (default: the paper's 10 / 5)")
+    ev.add_argument("--workers", type=int, default=1, help="parallel worker processes")
+    ev.add_argument("--out", required=True, help="output folder (trials.jsonl, summary.md/csv/json, plots)")
+
+    bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
+    bench.add_argument("which", choices=("controller", "perception", "planning", "trial"))
+    bench.add_argument("--json", action="store_true", help="print one JSON object")
+
+    cal = sub.add_parser("calibrate", help="fit the cost coefficients from logged executions")
+    cal.add_argument("files", nargs="+", help="trials.jsonl files from arbrain eval")
+    cal.add_argument("--json", action="store_true")
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return COMMANDS[args.cmd](args)
+    except CliError as exc:
+        print(f"arbrain: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("arbrain: interrupted", file=sys.stderr)
+        return 130
+
+
+def _print_result(result: dict[str, Any], as_json: bool) -> int:
+    if as_json:
+        print(json.dumps(result))
+    else:
+        verdict = "SUCCESS" if result["success"] else "FAILED"
+        print(f"{verdict}: task progress {result['task_progress']:.1f}% (referee), {result['sim_time_s']:.1f} s "
+              f"simulated, {result['wall_time_s']:.1f} s wall, {result['actions_executed']} actions, "
+              f"{result['replans']} replans, predicted plan cost {result['plan_cost_s']:.1f} s")
+        if result["failure_reason"]:
+            print(f"reason: {result['failure_reason']}")
+    return 0 if result["success"] else 1
+
+
+def _run_trial(args: argparse.Namespace, command: str, tree_file: str | None = None) -> int:
+    from bt_arbrain.eval.trial import BadInput, RunOptions, TrialSpec, run_trial
+
+    spec = TrialSpec(scene=args.scene, seed=args.seed, variant=args.variant, planner=args.planner,
+                     fault=args.fault, command=command, scene_opts=_scene_opts(args.scene_opt))
+    options = RunOptions(show_tree=args.show_tree, log_path=args.log, record_path=args.record, gui=args.gui,
+                         save_tree=getattr(args, "save_tree", None), tree_file=tree_file,
+                         tree_stream=sys.stderr if args.json else sys.stdout)
+    try:
+        result = run_trial(spec, options)
+    except BadInput as exc:
+        raise CliError(str(exc)) from None
+    return _print_result(result, args.json)
+
+
+def cmd_run(args: argparse.Namespace) -> int:
+    return _run_trial(args, args.command)
+
+
+def cmd_exec(args: argparse.Namespace) -> int:
+    from bt_arbrain.bt.yaml_io import TreeError, load_tree, read_command
+
+    try:
+        load_tree(args.tree)
+        command = args.command_text or read_command(args.tree)
+    except TreeError as exc:
+        raise CliError(str(exc)) from None
+    if not command:
+        raise CliError(f"{args.tree}: command: the file names no command; pass --command")
+    return _run_trial(args, command, tree_file=args.tree)
+
+
+def cmd_tree(args: argparse.Namespace) -> int:
+    from bt_arbrain.bt.yaml_io import TreeError, load_tree, outline
+
+    try:
+        spec = load_tree(args.file)
+    except TreeError as exc:
+        raise CliError(str(exc)) from None
+    if args.action == "show":
+        print(outline(spec))
+    else:
+        print(f"{args.file}: valid ({sum(1 for _ in spec.walk())} nodes)")
+    return 0
+
+
+def cmd_skills(_args: argparse.Namespace) -> int:
+    import skills
+
+    print(skills.describe())
+    return 0
+
+
+def cmd_eval(args: argparse.Namespace) -> int:
+    from bt_arbrain.eval.campaign import run_campaign
+    from bt_arbrain.eval.trial import SCENES
+
+    result = run_campaign(scenes=args.scene or list(SCENES), variants=args.variant or ["full"],
+                          faults=args.fault or ["none"], planner=args.planner, trials=args.trials,
+                          out_dir=args.out, workers=args.workers)
+    print(result.summary_text())
+    return 0
+
+
+def cmd_bench(args: argparse.Namespace) -> int:
+    import importlib
+
+    module = importlib.import_module(f"bt_arbrain.eval.bench_{args.which}")
+    result = module.run()
+    print(json.dumps(result) if args.json else json.dumps(result, indent=2))
+    return 0
+
+
+def cmd_calibrate(args: argparse.Namespace) -> int:
+    from bt_arbrain.eval.calibrate import calibrate_from_files
+
+    result = calibrate_from_files(args.files)
+    print(json.dumps(result) if args.json else json.dumps(result, indent=2))
+    return 0
+
+
+COMMANDS = {"run": cmd_run, "exec": cmd_exec, "tree": cmd_tree, "skills": cmd_skills, "eval": cmd_eval,
+            "bench": cmd_bench, "calibrate": cmd_calibrate}
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

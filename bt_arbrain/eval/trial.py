@@ -1,0 +1,243 @@
+"""One seeded trial: build the scene, plan before any motion, run the tree, ask the referee.
+
+This is what `arbrain run` and every campaign trial execute. Success and task progress
+come from the simulator's referee, never from the brain's belief.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import IO, Any, Callable
+
+DEFAULT_COMMANDS = {
+    "pick-place": "put all blocks in the bowl",
+    "pyramid-flat": "build a pyramid",
+    "pyramid-irregular": "build a pyramid",
+    "clean-board": "clean the board",
+}
+SCENES = tuple(DEFAULT_COMMANDS)
+VARIANTS = ("full", "no-state-inference", "no-cost-selection", "open-loop", "single-call")
+FAULTS = ("none", "human-disturbance", "grasp-slip", "perception-noise", "actuation-noise")
+PLANNERS = ("rules", "anthropic", "openai")
+
+
+class BadInput(ValueError):
+    """The request cannot be run (unknown scene, bad option, ungroundable command, an
+    invalid tree, an unreachable target): exit 2, nothing moved."""
+
+
+@dataclass(frozen=True)
+class TrialSpec:
+    scene: str
+    seed: int = 0
+    variant: str = "full"
+    planner: str = "rules"
+    fault: str = "none"
+    command: str = ""
+    scene_opts: tuple[tuple[str, str], ...] = ()
+
+
+@dataclass
+class RunOptions:
+    """Presentation and I/O of a run (not part of the trial's identity)."""
+
+    show_tree: bool = False
+    tree_stream: IO[str] | None = None
+    log_path: str | None = None
+    record_path: str | None = None
+    gui: bool = False
+    save_tree: str | None = None
+    tree_file: str | None = None  # exec: run this tree instead of compiling a plan
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+def validate_spec(spec: TrialSpec) -> None:
+    for value, allowed, what in ((spec.scene, SCENES, "scene"), (spec.variant, VARIANTS, "variant"),
+                                 (spec.fault, FAULTS, "fault"), (spec.planner, PLANNERS, "planner")):
+        if value not in allowed:
+            raise BadInput(f"unknown {what} {value!r} (choose from: {', '.join(allowed)})")
+    if spec.variant == "single-call" and spec.planner == "rules":
+        raise BadInput("variant single-call needs an LLM planner (--planner anthropic|openai)")
+
+
+def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, Any]:
+    """Run one trial and return the --json record (ARCHITECTURE.md contract)."""
+    from bt_arbrain.bt.brain import Brain, BrainConfig
+    from bt_arbrain.bt.runner import Runner
+    from bt_arbrain.bt.view import TransitionLog, TreeView
+    from bt_arbrain.grounding import make_grounder
+
+    import sim
+
+    options = options or RunOptions()
+    validate_spec(spec)
+    command = spec.command or DEFAULT_COMMANDS[spec.scene]
+    wall0 = time.perf_counter()
+    try:
+        scene = sim.make_scene(spec.scene, seed=spec.seed, options=dict(spec.scene_opts), gui=options.gui)
+    except ValueError as exc:
+        raise BadInput(str(exc)) from None
+    try:
+        faults = FaultSchedule(spec, scene)
+        grounder = _grounder(make_grounder, spec.planner)
+        config = BrainConfig(planner=spec.planner, variant=spec.variant)
+        brain = Brain(scene.robot, scene.camera, command, config, grounder)
+        brain.perceive_scene()
+        first = _plan_or_bad_input(brain)
+        _apply_referee_requirements(scene, first.task)
+        t_start = scene.robot.time()
+        log_file = open(options.log_path, "w") if options.log_path else None
+        recorder = VideoRecorder(scene, options.record_path) if options.record_path else None
+        try:
+            view = TreeView(options.tree_stream) if options.show_tree else None
+            runner = Runner(brain, first, view=view, log=TransitionLog(log_file) if log_file else None,
+                            on_tick=_chain(faults.tick, recorder.tick if recorder else None))
+            if options.save_tree:
+                from bt_arbrain.bt.yaml_io import save_tree
+
+                save_tree(runner.plan_spec, options.save_tree, command=command)
+            outcome = runner.run()
+        finally:
+            if log_file:
+                log_file.close()
+            if recorder:
+                recorder.close()
+        report = scene.referee.report()
+        record = {
+            "command": command,
+            "scene": spec.scene,
+            "seed": spec.seed,
+            "planner": spec.planner,
+            "variant": spec.variant,
+            "fault": spec.fault,
+            "success": bool(report["success"]),
+            "task_progress": round(float(report["progress"]), 2),
+            "sim_time_s": round(scene.robot.time() - t_start, 3),
+            "wall_time_s": round(time.perf_counter() - wall0, 3),
+            "replans": brain.record.replans,
+            "actions_executed": len(brain.record.actions),
+            "plan_cost_s": round(float(first.sequence.cost), 3),
+            "failure_reason": "" if report["success"] else (outcome.reason or "the referee judged the task unfinished"),
+            "brain_success": outcome.success,
+            "sticky_grasp": bool(getattr(scene.robot, "sticky_grasp", False)),
+            "faults_injected": faults.injected,
+            "actions": [{"kind": a.kind, "target": a.target, "status": a.status, "sim_time_s": round(a.sim_time_s, 4),
+                         "terms": a.terms} for a in brain.record.actions],
+            "referee": report,
+        }
+        return record
+    finally:
+        scene.close()
+
+
+def _grounder(make_grounder: Callable[[str], Any], name: str) -> Any:
+    try:
+        return make_grounder(name)
+    except ValueError as exc:
+        raise BadInput(str(exc)) from None
+
+
+def _plan_or_bad_input(brain: Any) -> Any:
+    """Plan once before any motion: a failure here is bad input, and nothing has moved."""
+    from bt_arbrain.bt.brain import PlanningFailed
+
+    try:
+        return brain.make_plan()
+    except (PlanningFailed, ValueError) as exc:
+        raise BadInput(str(exc)) from None
+
+
+def _apply_referee_requirements(scene: Any, task: Any) -> None:
+    """Tell the referee which blocks the command requires (pick-and-place TP denominator)."""
+    if task.family == "pick-place" and hasattr(scene.referee, "required"):
+        scene.referee.required = [g.target for g in task.goals]
+
+
+def _chain(*fns: Callable[[], None] | None) -> Callable[[], None]:
+    live = [f for f in fns if f is not None]
+
+    def run() -> None:
+        for f in live:
+            f()
+
+    return run
+
+
+class FaultSchedule:
+    """Seeded disturbances injected from the simulator side (the brain is not told).
+
+    human-disturbance: once the first object has been placed, move another (not yet
+    handled) object to a new free spot; grasp-slip: open the gripper once, 0.4 s into the
+    first transport; perception-noise: depth sigma 2 mm and colour sigma 4 from the start;
+    actuation-noise: joint command noise sigma 2 mrad.
+    """
+
+    def __init__(self, spec: TrialSpec, scene: Any) -> None:
+        import numpy as np
+
+        self.spec = spec
+        self.scene = scene
+        self.rng = np.random.default_rng(10_000 + spec.seed)
+        self.injected: list[dict[str, Any]] = []
+        self._carry_since: float | None = None
+        self._start_progress = scene.referee.progress()
+        if spec.fault == "perception-noise":
+            scene.faults.set_camera_noise(0.002, 4.0)
+            self.injected.append({"fault": "perception-noise", "depth_sigma_m": 0.002, "color_sigma": 4.0})
+        elif spec.fault == "actuation-noise":
+            scene.faults.set_actuation_noise(0.002)
+            self.injected.append({"fault": "actuation-noise", "sigma_rad": 0.002})
+
+    def tick(self) -> None:
+        if self.injected and self.spec.fault in ("human-disturbance", "grasp-slip"):
+            return
+        if self.spec.fault == "grasp-slip":
+            self._maybe_slip()
+        elif self.spec.fault == "human-disturbance":
+            self._maybe_disturb()
+
+    def _maybe_slip(self) -> None:
+        robot = self.scene.robot
+        carrying = self.scene.faults.held_object() is not None and robot.gripper_width() > 0.01
+        now = robot.time()
+        if not carrying:
+            self._carry_since = None
+            return
+        self._carry_since = self._carry_since if self._carry_since is not None else now
+        if now - self._carry_since > 0.4:
+            obj = self.scene.faults.held_object()
+            self.scene.faults.slip()
+            self.injected.append({"fault": "grasp-slip", "t": round(now, 3), "object": obj})
+
+    def _maybe_disturb(self) -> None:
+        if self.scene.referee.progress() <= self._start_progress or self.scene.faults.held_object() is not None:
+            return
+        moved = self.scene.faults.disturb(self.rng)
+        if moved:
+            self.injected.append({"fault": "human-disturbance", "t": round(self.scene.robot.time(), 3), **moved})
+
+
+class VideoRecorder:
+    """Writes the scene camera's colour frames to an MP4 at 10 frames per simulated second."""
+
+    PERIOD_S = 0.1
+
+    def __init__(self, scene: Any, path: str) -> None:
+        import imageio.v2 as imageio
+
+        self.scene = scene
+        self.writer = imageio.get_writer(path, fps=int(1 / self.PERIOD_S), macro_block_size=8)
+        self._next = 0.0
+
+    def tick(self) -> None:
+        now = self.scene.robot.time()
+        if now >= self._next:
+            self.writer.append_data(self.scene.render_video_frame())
+            self._next = now + self.PERIOD_S
+
+    def close(self) -> None:
+        self.writer.close()
+
+
+__all__ = ["TrialSpec", "RunOptions", "run_trial", "BadInput", "SCENES", "VARIANTS", "FAULTS", "PLANNERS",
+           "DEFAULT_COMMANDS"]

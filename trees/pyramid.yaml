@@ -1,0 +1,16 @@
+# Goal template for pyramid stacking: one brick into its slot, only on verified supports.
+root:
+  type: Sequence
+  name: "${target} at ${slot}"
+  memory: true
+  children:
+    - type: Guard
+      name: supports of ${slot} verified?
+      condition: supports_verified
+      args: {goal: "${goal}"}
+    - type: GoalActions
+    - type: Observe
+      name: observe ${slot}
+    - type: VerifyGoal
+      name: "${target} at ${slot}?"
+      goal: "${goal}"

@@ -1,0 +1,25 @@
+# The root tree of every run (docs/trees.md):
+#   TaskComplete?  - done once every grounded goal is verified from observation;
+#   GuardedPlan    - memoryless guards re-checked every tick around the plan (a memory
+#                    sequence compiled from the selected action sequence into PlanSlot);
+#   Replan         - runs when a guard or an action fails: perceive, re-ground from the
+#                    verified record, compose, select, swap the new plan in.
+root:
+  type: Selector
+  name: Root
+  memory: false
+  children:
+    - type: TaskComplete
+      name: TaskComplete?
+    - type: Sequence
+      name: GuardedPlan
+      memory: false
+      children:
+        - type: Guard
+          name: HoldingConsistent?
+          condition: holding_consistent
+        - type: PlanSlot
+          name: Plan
+    - type: Replan
+      name: Replan
+      max_replans: 8
