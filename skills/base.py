@@ -63,7 +63,8 @@ class CostTerms:
 class Param:
     """One typed parameter of a skill.
 
-    kind: "float" | "pose" (4 floats [x, y, z, yaw]) | "path" (list of poses) | "str" | "bool";
+    kind: "float" | "pose" (4 floats [x, y, z, yaw]) | "point" (3 floats [x, y, z]) |
+          "path" (list of poses) | "str" | "bool";
     group: "xi" (geometric) or "kappa" (gripper / contact); unit: for docs and `arbrain skills`.
     """
 
@@ -76,6 +77,15 @@ class Param:
     doc: str = ""
     low: float | None = None
     high: float | None = None
+    choices: tuple[str, ...] = ()  # allowed values of a "str" parameter (empty: any)
+
+    def describe(self) -> str:
+        """One line for `arbrain skills`: name, type, unit, default and meaning."""
+        unit = f" [{self.unit}]" if self.unit else ""
+        bounds = f" in [{self.low}, {self.high}]" if self.low is not None or self.high is not None else ""
+        choice = f" one of {'/'.join(self.choices)}" if self.choices else ""
+        default = "required" if self.required else "optional" if self.default is None else f"default {self.default!r}"
+        return f"{self.group}.{self.name}: {self.kind}{unit}{bounds}{choice}, {default} - {self.doc}"
 
 
 def _check_param(skill: str, p: Param, value: Any) -> None:
@@ -89,6 +99,10 @@ def _check_param(skill: str, p: Param, value: Any) -> None:
         arr = np.asarray(value, dtype=float) if _is_seq(value) else None
         if arr is None or arr.shape != (4,) or not np.all(np.isfinite(arr)):
             raise SkillParameterError(f"{where} must be [x, y, z, yaw] (m, rad), got {value!r}")
+    elif p.kind == "point":
+        arr = np.asarray(value, dtype=float) if _is_seq(value) else None
+        if arr is None or arr.shape != (3,) or not np.all(np.isfinite(arr)):
+            raise SkillParameterError(f"{where} must be [x, y, z] (m), got {value!r}")
     elif p.kind == "path":
         if not _is_seq(value) or len(value) < 1:
             raise SkillParameterError(f"{where} must be a non-empty list of [x, y, z, yaw] poses")
@@ -97,6 +111,8 @@ def _check_param(skill: str, p: Param, value: Any) -> None:
     elif p.kind == "str":
         if not isinstance(value, str):
             raise SkillParameterError(f"{where} must be a string, got {value!r}")
+        if p.choices and value not in p.choices:
+            raise SkillParameterError(f"{where}={value!r} must be one of {', '.join(p.choices)}")
     elif p.kind == "bool":
         if not isinstance(value, bool):
             raise SkillParameterError(f"{where} must be true or false, got {value!r}")
@@ -108,14 +124,37 @@ def _is_seq(value: Any) -> bool:
     return isinstance(value, (list, tuple, np.ndarray))
 
 
+Pose = tuple[float, float, float, float]
+
+
+def as_pose(value: Any) -> Pose:
+    """[x, y, z, yaw] as a tuple of floats."""
+    x, y, z, yaw = (float(v) for v in value)
+    return (x, y, z, yaw)
+
+
+def segment_costs(start: Pose, waypoints: list[Pose]) -> tuple[float, float]:
+    """Translation (m) and absolute yaw rotation (rad) summed over straight segments
+    start -> waypoints[0] -> ... -> waypoints[-1]."""
+    d = theta = 0.0
+    prev = start
+    for wp in waypoints:
+        d += math.dist(prev[:3], wp[:3])
+        theta += abs(wrap_angle(wp[3] - prev[3]))
+        prev = wp
+    return d, theta
+
+
 class Skill(ABC):
-    """Base class of an atomic action; subclasses are registered in `skills.registry`."""
+    """Base class of an atomic action; subclasses join the library via `skills.register`."""
 
     name: ClassVar[str]
     summary: ClassVar[str]
     params: ClassVar[tuple[Param, ...]] = ()
     #: Names of the verification predicates (in `skills.conditions`) this skill can emit.
     condition_names: ClassVar[tuple[str, ...]] = ()
+    #: How this skill's cost terms arise, for `describe`.
+    cost_doc: ClassVar[str] = "d = EE translation (m), theta = |yaw change| (rad), g = 0"
 
     # ---- specification (pure) -------------------------------------------------------
     @classmethod
@@ -127,7 +166,10 @@ class Skill(ABC):
         for group_name, group in (("xi", action.xi), ("kappa", action.kappa)):
             for key in group:
                 if key not in known or known[key].group != group_name:
-                    raise SkillParameterError(f"{cls.name}: unknown parameter {group_name}.{key}")
+                    allowed = ", ".join(f"{p.group}.{p.name}" for p in cls.params) or "none"
+                    raise SkillParameterError(
+                        f"{cls.name}: unknown parameter {group_name}.{key} (allowed: {allowed})"
+                    )
         for p in cls.params:
             group = action.xi if p.group == "xi" else action.kappa
             if p.name in group:
@@ -150,34 +192,56 @@ class Skill(ABC):
     @classmethod
     @abstractmethod
     def predict(cls, start: HandState, action: AtomicAction) -> HandState:
-        """The hand state this action ends in, from `start` (used for costs and chaining)."""
+        """The hand state this action ends in, from `start` (used for costs and chaining).
+        The action must have passed `validate`."""
 
     @classmethod
-    def gripper_operations(cls, action: AtomicAction) -> int:
+    def waypoints(cls, start: HandState, action: AtomicAction) -> list[Pose]:
+        """The poses the hand passes through in straight segments, ending at the predicted
+        pose (override for paths)."""
+        return [cls.predict(start, action).pose]
+
+    @classmethod
+    def gripper_operations(cls, start: HandState, action: AtomicAction) -> int:
         """g: number of gripper opening/closing operations (0 for arm motions)."""
         return 0
 
     @classmethod
     def path_length(cls, start: HandState, action: AtomicAction) -> float:
-        """d: translational end-effector displacement (m); override for paths."""
-        end = cls.predict(start, action)
-        return float(np.linalg.norm(np.subtract(end.pose[:3], start.pose[:3])))
+        """d: translational end-effector displacement (m), summed along the waypoints."""
+        return segment_costs(start.pose, cls.waypoints(start, action))[0]
 
     @classmethod
     def cost_terms(cls, start: HandState, action: AtomicAction) -> CostTerms:
         """(d, theta, g) from the hand state the action starts in."""
-        end = cls.predict(start, action)
-        theta = abs(wrap_angle(end.pose[3] - start.pose[3]))
-        return CostTerms(cls.path_length(start, action), theta, cls.gripper_operations(action))
+        d, theta = segment_costs(start.pose, cls.waypoints(start, action))
+        return CostTerms(d, theta, cls.gripper_operations(start, action))
+
+    @classmethod
+    def default_conditions(cls, action: AtomicAction) -> list[Condition]:
+        """The skill's own verification conditions nu for this action (override)."""
+        return []
 
     @classmethod
     def verification(cls, action: AtomicAction) -> list[Condition]:
-        """The conditions nu that guard this action's outcome (defaults + action.verify)."""
-        return list(action.verify)
+        """The conditions nu that guard this action's outcome: the skill's defaults, where
+        a condition of the same name in `action.verify` replaces the default, then the
+        action's other conditions."""
+        extra = {c.name: c for c in action.verify}
+        merged = [extra.pop(c.name, c) for c in cls.default_conditions(action)]
+        return merged + [c for c in action.verify if c.name in extra]
 
     # ---- execution ----------------------------------------------------------------
     @classmethod
     @abstractmethod
     def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> "py_trees.behaviour.Behaviour":
-        """A py_trees Behaviour executing `action` (validated first)."""
+        """A py_trees Behaviour executing `action` on `ctx.robot` (validated first)."""
 
+    @classmethod
+    def describe(cls) -> str:
+        """A human-readable card: summary, parameters with units, cost terms, conditions."""
+        lines = [f"{cls.name}: {cls.summary}"]
+        lines += [f"    {p.describe()}" for p in cls.params] or ["    (no parameters)"]
+        lines.append(f"    cost: {cls.cost_doc}")
+        lines.append(f"    verify: {', '.join(cls.condition_names) or '-'}")
+        return "\n".join(lines)

@@ -1,0 +1,47 @@
+"""Lift: raise the end effector (and what it holds) straight up to a clearance height."""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, ClassVar
+
+import py_trees
+
+from bt_arbrain.types import AtomicAction, Condition
+
+from .base import HandState, Param, Skill
+from .registry import register
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .context import SkillContext
+
+
+@register
+class Lift(Skill):
+    name: ClassVar[str] = "lift"
+    summary: ClassVar[str] = "raise the grasp frame vertically to a clearance or transport height"
+    params: ClassVar[tuple[Param, ...]] = (
+        Param("z", "float", "xi", "m", low=0.0, high=1.0, doc="target height of the grasp frame (table top z = 0)"),
+        Param("speed", "float", "xi", "m/s", required=False, default=0.1, low=0.005, high=0.5, doc="lift speed"),
+        Param("width", "float", "kappa", "m", required=False, default=None, low=0.0, high=0.08,
+              doc="expected width of the held object (enables the still-held width check)"),
+    )
+    condition_names: ClassVar[tuple[str, ...]] = ("object_lifted",)
+    cost_doc: ClassVar[str] = "d = |dz| (m), theta = 0, g = 0"
+
+    @classmethod
+    def predict(cls, start: HandState, action: AtomicAction) -> HandState:
+        x, y, _, yaw = start.pose
+        return start.moved_to((x, y, float(action.xi["z"]), yaw))
+
+    @classmethod
+    def default_conditions(cls, action: AtomicAction) -> list[Condition]:
+        args = {"z": float(action.xi["z"]), "object": action.target}
+        if cls.param(action, "width") is not None:
+            args["width"] = float(action.kappa["width"])
+        return [Condition("object_lifted", args)]
+
+    @classmethod
+    def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> py_trees.behaviour.Behaviour:
+        from .execution import ArmMotion, MotionSpec
+
+        cls.validate(action)
+        return ArmMotion(name or "Lift", cls, action, ctx, MotionSpec(speed=float(cls.param(action, "speed"))))

@@ -1,0 +1,33 @@
+"""Pure helpers shared by the skill tests (no simulator)."""
+from __future__ import annotations
+
+import numpy as np
+
+from bt_arbrain.geometry import pose_from_xyzyaw
+from bt_arbrain.types import AtomicAction, ObjectDescriptor, RobotState, SceneState
+from skills.base import HandState
+from skills.conditions import ConditionContext
+
+HOME = HandState((0.45, 0.0, 0.30, 0.0))
+
+
+def act(kind: str, target: str = "", verify=None, **groups) -> AtomicAction:
+    """AtomicAction with xi / kappa given as keyword dicts."""
+    return AtomicAction(kind, target, xi=groups.get("xi", {}), kappa=groups.get("kappa", {}), verify=verify or [])
+
+
+def robot_state(pose=(0.45, 0.0, 0.30, 0.0), width: float = 0.08, fz: float = 0.0) -> RobotState:
+    return RobotState(q=np.zeros(7), gripper_width=width, ee_pose=pose_from_xyzyaw(pose), force=np.array([0, 0, fz]))
+
+
+def ctx_of(scene: SceneState | None = None, outcome=None, **robot) -> ConditionContext:
+    return ConditionContext(robot=robot_state(**robot), scene=scene, outcome=outcome or {})
+
+
+def scene_with(obj_id: str, position, state: str = "on_table", R=None, regions=None) -> SceneState:
+    pose = np.eye(4)
+    pose[:3, 3] = position
+    if R is not None:
+        pose[:3, :3] = R
+    obj = ObjectDescriptor(obj_id, "block", pose, np.array([0.04, 0.04, 0.04]), state=state)
+    return SceneState(objects={obj_id: obj}, regions=regions or {})
