@@ -1,0 +1,185 @@
+"""Evaluation campaigns: scenes × variants × faults × N seeded trials, resumable.
+
+Each finished trial is appended to `out_dir/trials.jsonl` at once (see `store`), and a rerun
+with the same out_dir skips every trial already stored, so an interrupted campaign loses
+nothing. A trial that raises becomes a failed record; it never aborts the campaign.
+
+Trials run one per fresh process (spawn) so no simulator client, py_trees blackboard or other
+module state leaks from one trial into the next; `workers=0` runs them in this process instead
+(debugging, and trial functions that cannot be pickled).
+"""
+from __future__ import annotations
+
+import multiprocessing as mp
+import multiprocessing.connection
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+from bt_arbrain.eval.progress import Progress
+from bt_arbrain.eval.protocol import DEFAULT_TRIALS, FAULTS, PLANNERS, SCENES, VARIANTS, check_names
+from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
+
+#: A trial function: takes a TrialSpec-like object (the attributes of `TrialKey`) and returns
+#: the trial's --json record.
+TrialFn = Callable[[Any], dict[str, Any]]
+
+
+@dataclass
+class CampaignResult:
+    """What a campaign ran: its planned trials' records in plan order (stored ones included)."""
+
+    out_dir: Path
+    records: list[dict[str, Any]]
+    ran: int  # trials run by this call
+    skipped: int  # trials found already stored and not rerun
+    wall_time_s: float  # wall-clock seconds of this call
+
+    @property
+    def trials_file(self) -> Path:
+        return self.out_dir / TRIALS_FILE
+
+
+def trials_for(scene: str, trials: int | None) -> int:
+    """N for a scene: `trials` when given, else the paper's count (10, or 5 per pyramid condition)."""
+    return DEFAULT_TRIALS[scene] if trials is None else trials
+
+
+def plan_trials(scenes: Iterable[str], variants: Iterable[str], trials: int | None,
+                faults: Iterable[str] = ("none",), planner: str = "rules") -> list[TrialKey]:
+    """The campaign's trials. Seeds 0..N-1 per condition: every variant and fault of a scene
+    sees the same N initial scenes, so their differences are paired comparisons."""
+    scenes, variants, faults = list(scenes), list(variants), list(faults)
+    check_names("scene", scenes, SCENES)
+    check_names("variant", variants, VARIANTS)
+    check_names("fault", faults, FAULTS)
+    check_names("planner", [planner], PLANNERS)
+    if trials is not None and trials < 1:
+        raise ValueError(f"trials must be at least 1, got {trials}")
+    return [TrialKey(scene, variant, planner, fault, seed)
+            for scene in scenes for variant in variants for fault in faults
+            for seed in range(trials_for(scene, trials))]
+
+
+def failure_record(key: TrialKey, reason: str, wall_time_s: float) -> dict[str, Any]:
+    """The record of a trial that produced none (it raised, or its process died)."""
+    return {**key.fields(), "command": "", "success": False, "task_progress": 0.0,
+            "sim_time_s": None, "wall_time_s": wall_time_s, "replans": 0, "actions_executed": 0,
+            "plan_cost_s": None, "failure_reason": reason, "sticky_grasp": None, "actions": [],
+            "error": True}
+
+
+def execute_trial(run_trial: TrialFn, key: TrialKey) -> dict[str, Any]:
+    """Run one trial; an exception becomes a failed record. The key's fields overwrite the
+    record's so that the store always keys it as planned."""
+    start = time.monotonic()
+    try:
+        record = dict(run_trial(key))
+    except Exception as exc:  # a crashing trial is a result (a failure), not a campaign error
+        return failure_record(key, f"error: {type(exc).__name__}: {exc}", time.monotonic() - start)
+    record.setdefault("wall_time_s", time.monotonic() - start)
+    record.update(key.fields())
+    return record
+
+
+def run_real_trial(key: TrialKey) -> dict[str, Any]:
+    """The project's trial runner (imported here so that the campaign machinery and its tests
+    do not depend on the simulator stack)."""
+    from bt_arbrain.eval.trial import TrialSpec, run_trial
+
+    return run_trial(TrialSpec(**key.fields()))
+
+
+def validate_real_trials(keys: Iterable[TrialKey]) -> None:
+    """Check the planned trials with the trial runner's own rules (e.g. single-call needs an LLM
+    planner) before anything runs; raises its BadInput (a ValueError)."""
+    from bt_arbrain.eval.trial import TrialSpec, validate_spec
+
+    for key in keys:
+        validate_spec(TrialSpec(**key.fields()))
+
+
+def _child(conn: mp.connection.Connection, run_trial: TrialFn, key: TrialKey) -> None:
+    try:
+        conn.send(execute_trial(run_trial, key))
+    finally:
+        conn.close()
+
+
+def _run_in_processes(keys: list[TrialKey], run_trial: TrialFn, workers: int,
+                      on_record: Callable[[dict[str, Any]], None]) -> None:
+    """Run each trial in its own spawned process, at most `workers` at a time."""
+    ctx = mp.get_context("spawn")
+    pending = list(keys)
+    running: dict[mp.connection.Connection, tuple[mp.process.BaseProcess, TrialKey, float]] = {}
+    try:
+        while pending or running:
+            while pending and len(running) < workers:
+                key = pending.pop(0)
+                receiver, sender = ctx.Pipe(duplex=False)
+                proc = ctx.Process(target=_child, args=(sender, run_trial, key), name=f"trial-{key.seed}")
+                proc.start()
+                sender.close()  # the child holds the only write end: its exit makes recv() see EOF
+                running[receiver] = (proc, key, time.monotonic())
+            for conn in mp.connection.wait(list(running)):
+                proc, key, started = running.pop(conn)
+                try:
+                    record = conn.recv()
+                except EOFError:
+                    record = None
+                conn.close()
+                proc.join()
+                if record is None:
+                    record = failure_record(key, f"error: trial process exited with code {proc.exitcode}",
+                                            time.monotonic() - started)
+                on_record(record)
+    finally:
+        for proc, _, _ in running.values():
+            proc.terminate()
+            proc.join()
+
+
+def run_campaign(scenes: Iterable[str], variants: Iterable[str] = ("full",), trials: int | None = None,
+                 out_dir: str | Path = "eval_out", workers: int = 1, faults: Iterable[str] = ("none",),
+                 planner: str = "rules", run_trial: TrialFn | None = None,
+                 progress: bool = True) -> CampaignResult:
+    """Run (or resume) a campaign into out_dir and return its records.
+
+    scenes/variants/faults: names from `protocol`; trials: N per condition (None: the paper's);
+    workers: trials run at once, each in a fresh process (0: sequentially in this process);
+    run_trial: the trial function (default: `bt_arbrain.eval.trial.run_trial`); with workers > 0
+    it must be picklable (a module-level function); progress: show progress on stderr.
+    Raises ValueError for unknown names or, with the default run_trial, trials it would refuse
+    (before any trial runs); KeyboardInterrupt stops the campaign with every
+    finished trial stored.
+    """
+    if workers < 0:
+        raise ValueError(f"workers must be >= 0, got {workers}")
+    keys = plan_trials(scenes, variants, trials, faults, planner)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / TRIALS_FILE
+    stored = load_records(path)
+    todo = [k for k in keys if k not in stored]
+    if run_trial is None:
+        validate_real_trials(todo)
+    trial_fn = run_trial or run_real_trial
+    bar = Progress(len(keys), skipped=len(keys) - len(todo), enabled=progress)
+    start = time.monotonic()
+
+    def on_record(record: dict[str, Any]) -> None:
+        append_record(path, record)
+        stored[TrialKey.of(record)] = record
+        bar.update(record)
+
+    try:
+        if workers == 0:
+            for key in todo:
+                on_record(execute_trial(trial_fn, key))
+        else:
+            _run_in_processes(todo, trial_fn, workers, on_record)
+    finally:
+        bar.close()
+    return CampaignResult(out, [stored[k] for k in keys], ran=len(todo), skipped=len(keys) - len(todo),
+                          wall_time_s=time.monotonic() - start)

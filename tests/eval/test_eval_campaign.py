@@ -1,0 +1,117 @@
+"""Campaign planning, resumption after interruption, crash isolation and parallel workers."""
+from __future__ import annotations
+
+import io
+import json
+from collections import Counter
+
+import pytest
+from eval_fakes import InterruptAfter, crashing_trial, fake_trial
+
+from bt_arbrain.eval.campaign import plan_trials, run_campaign
+from bt_arbrain.eval.progress import Progress, format_duration
+from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
+
+
+def stored_keys(out_dir) -> list[TrialKey]:
+    lines = (out_dir / TRIALS_FILE).read_text().splitlines()
+    return [TrialKey.of(json.loads(line)) for line in lines if line.strip()]
+
+
+def test_default_trial_counts_follow_the_paper():
+    keys = plan_trials(["clean-board", "pick-place", "pyramid-flat", "pyramid-irregular"], ["full"], None)
+    assert Counter(k.scene for k in keys) == {"clean-board": 10, "pick-place": 10,
+                                             "pyramid-flat": 5, "pyramid-irregular": 5}
+    assert [k.seed for k in keys if k.scene == "pyramid-flat"] == [0, 1, 2, 3, 4]
+
+
+def test_plan_crosses_variants_and_faults_with_shared_seeds():
+    keys = plan_trials(["pick-place"], ["full", "open-loop"], 3, faults=("none", "grasp-slip"))
+    assert len(keys) == 2 * 2 * 3
+    assert {k.seed for k in keys if k.variant == "open-loop" and k.fault == "grasp-slip"} == {0, 1, 2}
+
+
+@pytest.mark.parametrize("kwargs", [dict(scenes=["moon"], variants=["full"]),
+                                    dict(scenes=["pick-place"], variants=["half"]),
+                                    dict(scenes=["pick-place"], variants=["full"], faults=("meteor",)),
+                                    dict(scenes=["pick-place"], variants=["full"], trials=0)])
+def test_bad_names_and_counts_are_refused_before_running(kwargs, tmp_path):
+    with pytest.raises(ValueError):
+        run_campaign(**{"trials": 2, **kwargs}, out_dir=tmp_path, run_trial=fake_trial, workers=0, progress=False)
+    assert not (tmp_path / TRIALS_FILE).exists()
+
+
+def test_interrupted_campaign_resumes_without_duplicates(tmp_path):
+    args = dict(scenes=["pick-place", "pyramid-flat"], variants=["full", "no-cost-selection"], trials=3,
+                out_dir=tmp_path, workers=0, progress=False)
+    with pytest.raises(KeyboardInterrupt):
+        run_campaign(run_trial=InterruptAfter(5), **args)
+    assert len(stored_keys(tmp_path)) == 5  # every finished trial is on disk
+
+    result = run_campaign(run_trial=fake_trial, **args)
+    keys = stored_keys(tmp_path)
+    assert (result.ran, result.skipped) == (7, 5)
+    assert len(keys) == len(set(keys)) == 12
+    assert set(keys) == set(plan_trials(["pick-place", "pyramid-flat"], ["full", "no-cost-selection"], 3))
+    assert [TrialKey.of(r) for r in result.records] == plan_trials(
+        ["pick-place", "pyramid-flat"], ["full", "no-cost-selection"], 3)
+
+    again = run_campaign(run_trial=fake_trial, **args)
+    assert (again.ran, again.skipped) == (0, 12) and len(stored_keys(tmp_path)) == 12
+
+
+def test_raising_trial_is_a_failure_not_an_abort(tmp_path):
+    result = run_campaign(["pick-place"], ["full"], 2, tmp_path, workers=0, run_trial=crashing_trial,
+                          progress=False)
+    ok, crashed = result.records
+    assert ok["success"] is True
+    assert crashed["success"] is False and crashed["error"] is True
+    assert crashed["failure_reason"] == "error: RuntimeError: synthetic crash"
+    assert crashed["task_progress"] == 0.0 and crashed["seed"] == 1
+
+
+def test_two_workers_run_every_trial_once_and_survive_a_dead_process(tmp_path):
+    result = run_campaign(["pick-place", "clean-board"], ["full"], 4, tmp_path, workers=2,
+                          run_trial=crashing_trial, progress=False)
+    keys = stored_keys(tmp_path)
+    assert len(keys) == len(set(keys)) == 8 and result.ran == 8
+    by_seed = {(r["scene"], r["seed"]): r for r in result.records}
+    assert by_seed[("pick-place", 0)] == fake_trial(TrialKey("pick-place", "full", "rules", "none", 0))
+    assert by_seed[("clean-board", 1)]["failure_reason"] == "error: RuntimeError: synthetic crash"
+    assert by_seed[("clean-board", 2)]["failure_reason"] == "error: trial process exited with code 3"
+
+
+def test_store_survives_a_torn_last_line(tmp_path):
+    path = tmp_path / TRIALS_FILE
+    first = fake_trial(TrialKey("pick-place", "full", "rules", "none", 0))
+    append_record(path, first)
+    with open(path, "a") as f:
+        f.write('{"scene": "pick-pl')  # a write cut short by a kill
+    second = fake_trial(TrialKey("pick-place", "full", "rules", "none", 1))
+    append_record(path, second)
+    assert set(load_records(path)) == {TrialKey.of(first), TrialKey.of(second)}
+
+
+class FakeTTY(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_progress_prints_a_line_per_trial_off_a_terminal():
+    stream = io.StringIO()
+    bar = Progress(3, skipped=1, stream=stream)
+    bar.update(fake_trial(TrialKey("pick-place", "full", "rules", "none", 1)))
+    line = stream.getvalue()
+    assert line.startswith("[2/3] pick-place full fault=none seed=1: failure TP=50.0%")
+    assert "synthetic failure" in line and line.count("\n") == 1
+
+
+def test_progress_redraws_a_bar_with_eta_on_a_terminal():
+    stream = FakeTTY()
+    bar = Progress(4, stream=stream)
+    assert "ETA --" in stream.getvalue()
+    bar.update(fake_trial(TrialKey("pick-place", "full", "rules", "none", 0)))
+    assert "1/4" in bar.status() and "ETA 0s" in bar.status()
+    bar.close()
+    assert stream.getvalue().count("\r") == 2 and stream.getvalue().endswith("\n")
+    assert format_duration(3725) == "1h02m" and format_duration(185) == "3m05s"
