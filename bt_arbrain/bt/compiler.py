@@ -60,8 +60,21 @@ def guarded_action(action: AtomicAction, index: int) -> list[NodeSpec]:
     return out
 
 
-def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path | None = None) -> NodeSpec:
-    """The plan subtree: a memory sequence of goal blocks in plan order."""
+VERIFICATION_TYPES = ("Guard", "Observe", "VerifyGoal")
+
+
+def without_verification(spec: NodeSpec) -> NodeSpec:
+    """The open-loop ablation: the same tree with every guard, observation and goal check
+    removed (and no replanning budget)."""
+    kids = [without_verification(c) for c in spec.children if c.type not in VERIFICATION_TYPES]
+    params = {**spec.params, "max_replans": 0} if spec.type == "Replan" else dict(spec.params)
+    return NodeSpec(spec.type, spec.name, params, kids, spec.source)
+
+
+def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path | None = None,
+                 verify: bool = True) -> NodeSpec:
+    """The plan subtree: a memory sequence of goal blocks in plan order (`verify=False`
+    gives the open-loop ablation)."""
     folder = templates or trees_dir()
     template = load_tree(folder / FAMILY_TEMPLATES[task.family])
     goals = {g.id: g for g in task.goals}
@@ -75,7 +88,8 @@ def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path |
             blocks.append(NodeSpec("Sequence", "prepare", {"memory": True}, nodes))
     if not blocks:
         blocks.append(NodeSpec("TaskComplete", "nothing left to do"))
-    return NodeSpec("Sequence", "Plan", {"memory": True}, blocks)
+    plan = NodeSpec("Sequence", "Plan", {"memory": True}, blocks)
+    return plan if verify else without_verification(plan)
 
 
 def _template_vars(goal: Any) -> dict[str, str]:

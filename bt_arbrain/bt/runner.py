@@ -11,7 +11,7 @@ from py_trees.common import Status
 
 from . import builder
 from .brain import Brain
-from .compiler import compile_plan, trees_dir
+from .compiler import compile_plan, trees_dir, without_verification
 from .spec import NodeSpec
 from .view import TransitionLog, TreeView
 from .yaml_io import load_tree
@@ -32,26 +32,29 @@ class Runner:
 
     def __init__(self, brain: Brain, first_plan: Any, root_file: Path | None = None,
                  view: TreeView | None = None, log: TransitionLog | None = None,
-                 on_tick: Callable[[], None] | None = None) -> None:
+                 on_tick: Callable[[], None] | None = None, plan_spec: NodeSpec | None = None) -> None:
         self.brain = brain
         self.view = view
         self.log = log
         self.on_tick = on_tick
         self._pending: Any = None
+        self.verify = brain.config.variant != "open-loop"
         root_spec = load_tree(root_file or trees_dir() / "root.yaml")
+        root_spec = root_spec if self.verify else without_verification(root_spec)
         self.max_replans = next((n.params.get("max_replans", 8) for n in root_spec.walk() if n.type == "Replan"), 8)
         brain.config.max_replans = self.max_replans
         self.root = builder.build(root_spec, brain, install=self._request_install)
         self.slot = next(n for n in self.root.iterate() if n.name == _slot_name(root_spec))
         self.tree = py_trees.trees.BehaviourTree(self.root)
         self.tree.add_post_tick_handler(self._swap_pending)
-        self.plan_spec = self._install(first_plan)
+        self.plan_spec = self._install(first_plan, plan_spec)
 
     def _request_install(self, plan_result: Any) -> None:
         self._pending = plan_result
 
-    def _install(self, plan_result: Any) -> NodeSpec:
-        spec = compile_plan(plan_result.sequence, plan_result.task)
+    def _install(self, plan_result: Any, spec: NodeSpec | None = None) -> NodeSpec:
+        """Put a plan into the slot: compiled from `plan_result`, or a given spec (exec)."""
+        spec = spec or compile_plan(plan_result.sequence, plan_result.task, verify=self.verify)
         subtree = builder.build(spec, self.brain)
         self.tree.replace_subtree(self.slot.id, subtree)
         self.slot = subtree

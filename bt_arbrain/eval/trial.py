@@ -90,8 +90,10 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         recorder = VideoRecorder(scene, options.record_path) if options.record_path else None
         try:
             view = TreeView(options.tree_stream) if options.show_tree else None
-            runner = Runner(brain, first, view=view, log=TransitionLog(log_file) if log_file else None,
-                            on_tick=_chain(faults.tick, recorder.tick if recorder else None))
+            root_file, plan_spec = _tree_file(options.tree_file)
+            runner = Runner(brain, first, root_file=root_file, view=view,
+                            log=TransitionLog(log_file) if log_file else None,
+                            on_tick=_chain(faults.tick, recorder.tick if recorder else None), plan_spec=plan_spec)
             if options.save_tree:
                 from bt_arbrain.bt.yaml_io import save_tree
 
@@ -128,6 +130,20 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         return record
     finally:
         scene.close()
+
+
+def _tree_file(path: str | None) -> tuple[Any, Any]:
+    """exec: a file with a PlanSlot is a root tree; any other tree is run as the plan."""
+    if path is None:
+        return None, None
+    from pathlib import Path
+
+    from bt_arbrain.bt.yaml_io import load_tree
+
+    spec = load_tree(path)
+    if any(n.type == "PlanSlot" for n in spec.walk()):
+        return Path(path), None
+    return None, spec
 
 
 def _grounder(make_grounder: Callable[[str], Any], name: str) -> Any:
