@@ -112,7 +112,8 @@ def group_key(record: dict[str, Any]) -> GroupKey:
     return tuple(str(record[f]) for f in GROUP_FIELDS)  # type: ignore[return-value]
 
 
-def _protocol_order(group: GroupKey) -> tuple[int, str, int, str, int, str, int, str]:
+def protocol_order(group: GroupKey) -> tuple[int, str, int, str, int, str, int, str]:
+    """Sort key of a condition: scene, variant, planner, fault in protocol order."""
     scene, variant, planner, fault = group
     return (order_index(scene, SCENES), scene, order_index(variant, VARIANTS), variant,
             order_index(planner, PLANNERS), planner, order_index(fault, FAULTS), fault)
@@ -123,4 +124,11 @@ def summarize(records: Iterable[dict[str, Any]]) -> list[ConditionStats]:
     groups: dict[GroupKey, list[dict[str, Any]]] = {}
     for r in records:
         groups.setdefault(group_key(r), []).append(r)
-    return [condition_stats(g, groups[g]) for g in sorted(groups, key=_protocol_order)]
+    return [condition_stats(g, groups[g]) for g in sorted(groups, key=protocol_order)]
+
+
+def with_faults(stats: list[ConditionStats]) -> list[ConditionStats]:
+    """The conditions of every (scene, variant, planner) that was run with an injected fault,
+    fault-free row included, so each fault is read against its own baseline."""
+    faulted = {(s.scene, s.variant, s.planner) for s in stats if s.fault != "none"}
+    return [s for s in stats if (s.scene, s.variant, s.planner) in faulted]
