@@ -12,6 +12,8 @@ from typing import Sequence
 import numpy as np
 import pinocchio as pin
 
+from bt_arbrain.geometry import wrap_angle, yaw_of
+
 from .limits import FER_READY, JointLimits
 
 ARM_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
@@ -85,23 +87,29 @@ class PandaKinematics:
         q0: np.ndarray | None = None,
         tol_pos: float = 1e-3,
         tol_rot: float = 1e-2,
-        max_iter: int = 60,
+        max_iter: int = 100,
     ) -> np.ndarray | None:
         """Joint positions within the controller's limits that reach T_target, or None.
 
         Damped least squares, clamped to the limits every iteration, from q0 (default the
-        nominal posture) and, if that fails, once more from the nominal posture turned towards
-        the target. Tolerances: position (m) and rotation angle (rad). A few ms at most.
+        nominal posture) and, if that fails, once more from the nominal posture with the
+        shoulder turned towards the target and the wrist turned to its yaw. Tolerances:
+        position (m) and rotation angle (rad). Typically well under 1 ms, a few ms at most.
         """
-        starts = [self.nominal if q0 is None else np.asarray(q0, dtype=float)]
-        turned = self.nominal.copy()
-        turned[0] = np.arctan2(T_target[1, 3], T_target[0, 3])
-        starts.append(turned)
+        starts = [self.nominal if q0 is None else np.asarray(q0, dtype=float), self.seed(T_target)]
         for q_start in starts:
             q = self._dls(T_target, q_start, tol_pos, tol_rot, max_iter)
             if q is not None:
                 return q
         return None
+
+    def seed(self, T_target: np.ndarray) -> np.ndarray:
+        """Nominal posture turned towards a (top-down) target: joint 1 to its azimuth, joint 7
+        to its yaw (for the Panda's hand pointing down, yaw = q1 - (q7 - pi/4))."""
+        q = self.nominal.copy()
+        q[0] = np.arctan2(T_target[1, 3], T_target[0, 3])
+        q[6] = wrap_angle(self.nominal[6] + q[0] - yaw_of(T_target))
+        return np.clip(q, self.limits.lower, self.limits.upper)
 
     def _dls(
         self, T_target: np.ndarray, q0: np.ndarray, tol_pos: float, tol_rot: float, max_iter: int

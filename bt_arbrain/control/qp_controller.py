@@ -42,8 +42,8 @@ class QPGains:
     kp_pos: float = 40.0
     kp_rot: float = 40.0
     w_rot: float = 0.3
-    damping: float = 1e-4
-    posture_weight: float = 1e-3
+    damping: float = 1e-5
+    posture_weight: float = 1e-4
     posture_gain: float = 1.0
     max_lin_speed: float = 0.5
     max_ang_speed: float = 2.0

@@ -1,0 +1,81 @@
+"""PandaKinematics: FK against pybullet, Jacobian against finite differences, IK."""
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from bt_arbrain.control import JointLimits, PandaKinematics
+from bt_arbrain.control.limits import FER_LOWER, FER_UPPER
+from bt_arbrain.geometry import pose_from_xyzyaw, rotation_angle
+from conftest import random_q
+from control_arm import URDF
+
+
+def test_fk_matches_pybullet(kin, arm):
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        q = random_q(kin, rng)
+        T_bullet = arm.link_pose(q)
+        T = kin.fk(q)
+        assert np.linalg.norm(T[:3, 3] - T_bullet[:3, 3]) < 1e-6
+        assert rotation_angle(T[:3, :3], T_bullet[:3, :3]) < 1e-6
+
+
+def test_jacobian_is_local_world_aligned(kin):
+    """Columns equal d/dq_i of [p; rotation vector] in base axes (finite differences)."""
+    q = random_q(kin, np.random.default_rng(1))
+    J = kin.jacobian(q)
+    T0, h = kin.fk(q), 1e-6
+    for i in range(7):
+        dq = np.zeros(7)
+        dq[i] = h
+        T1 = kin.fk(q + dq)
+        col = np.concatenate(((T1[:3, 3] - T0[:3, 3]) / h, pin.log3(T1[:3, :3] @ T0[:3, :3].T) / h))
+        np.testing.assert_allclose(J[:, i], col, atol=1e-5)
+
+
+def test_limits_are_the_real_fer_with_margin(kin):
+    assert np.allclose(kin.limits.lower, FER_LOWER + 0.02)
+    assert np.allclose(kin.limits.upper, FER_UPPER - 0.02)
+    assert np.allclose(kin.limits.velocity[:4], 2.175 * 0.5)
+    assert np.all(kin.limits.lower <= kin.nominal) and np.all(kin.nominal <= kin.limits.upper)
+
+
+def test_joint_order_is_checked():
+    with pytest.raises(ValueError):
+        PandaKinematics(URDF, arm_joints=tuple(f"panda_joint{i}" for i in (2, 1, 3, 4, 5, 6, 7)))
+
+
+@pytest.mark.parametrize("xyzyaw", [(0.5, 0.0, 0.2, 0.0), (0.4, -0.25, 0.03, 1.2), (0.65, 0.25, 0.3, -2.0)])
+def test_ik_reaches_and_respects_limits(kin, xyzyaw):
+    T = pose_from_xyzyaw(xyzyaw)
+    q = kin.ik(T, kin.nominal)
+    assert q is not None
+    assert kin.limits.violation(q) == 0.0
+    T_q = kin.fk(q)
+    assert np.linalg.norm(T_q[:3, 3] - T[:3, 3]) <= 1e-3
+    assert rotation_angle(T_q[:3, :3], T[:3, :3]) <= 1e-2
+
+
+@pytest.mark.parametrize("xyzyaw", [(1.3, 0.0, 0.2, 0.0), (0.0, 0.0, -0.4, 0.0), (0.05, 0.0, 0.1, 0.0)])
+def test_ik_returns_none_when_unreachable(kin, xyzyaw):
+    assert kin.ik(pose_from_xyzyaw(xyzyaw), kin.nominal) is None
+
+
+def test_ik_is_fast(kin):
+    """Plan selection calls IK per candidate: a few ms even when it fails."""
+    t0 = time.perf_counter()
+    kin.ik(pose_from_xyzyaw((1.3, 0.0, 0.2, 0.0)), kin.nominal)
+    assert time.perf_counter() - t0 < 0.05  # generous: a loaded CI machine; typical ~3 ms
+
+
+def test_tighter_limits_bind_ik():
+    """A joint range that excludes every solution makes the target unreachable."""
+    lim = JointLimits.fer()
+    upper = lim.upper.copy()
+    upper[0] = -1.0  # shoulder may only face y < 0
+    kin = PandaKinematics(URDF, limits=JointLimits(lim.lower, upper, lim.velocity, lim.hard_lower, lim.hard_upper))
+    assert kin.ik(pose_from_xyzyaw((0.3, 0.4, 0.2, 0.0)), kin.nominal) is None
