@@ -36,10 +36,6 @@ class CampaignResult:
     skipped: int  # trials found already stored and not rerun
     wall_time_s: float  # wall-clock seconds of this call
 
-    @property
-    def trials_file(self) -> Path:
-        return self.out_dir / TRIALS_FILE
-
 
 def trials_for(scene: str, trials: int | None) -> int:
     """N for a scene: `trials` when given, else the paper's count (10, or 5 per pyramid condition)."""
@@ -140,8 +136,8 @@ def _run_in_processes(keys: list[TrialKey], run_trial: TrialFn, workers: int,
             proc.join()
 
 
-def run_campaign(scenes: Iterable[str], variants: Iterable[str] = ("full",), trials: int | None = None,
-                 out_dir: str | Path = "eval_out", workers: int = 1, faults: Iterable[str] = ("none",),
+def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | None, out_dir: str | Path,
+                 workers: int = 1, faults: Iterable[str] = ("none",),
                  planner: str = "rules", run_trial: TrialFn | None = None,
                  progress: bool = True) -> CampaignResult:
     """Run (or resume) a campaign into out_dir and return its records.

@@ -10,12 +10,12 @@ import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, Iterator
+from typing import Any, Iterator
 
 TRIALS_FILE = "trials.jsonl"
 
 
-@dataclass(frozen=True, order=True)
+@dataclass(frozen=True)
 class TrialKey:
     """What identifies one trial of a campaign; the field names match `trial.TrialSpec`."""
 
@@ -79,9 +79,6 @@ def load_records(path: Path) -> dict[TrialKey, dict[str, Any]]:
     return {TrialKey.of(r): r for r in iter_jsonl(path)}
 
 
-def records_in(out_dir: Path, keys: Iterable[TrialKey] | None = None) -> list[dict[str, Any]]:
-    """The records of `out_dir`'s store, optionally only those of `keys` (in key order given)."""
-    stored = load_records(Path(out_dir) / TRIALS_FILE)
-    if keys is None:
-        return list(stored.values())
-    return [stored[k] for k in keys if k in stored]
+def records_in(out_dir: str | Path) -> list[dict[str, Any]]:
+    """The records stored in `out_dir`, one per trial."""
+    return list(load_records(Path(out_dir) / TRIALS_FILE).values())
