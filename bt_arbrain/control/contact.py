@@ -53,6 +53,11 @@ class ContactController:
         #: Low-passed normal force (N).
         self.force = 0.0
 
+    @property
+    def force_error(self) -> float:
+        """Filtered normal force minus its target (N): near 0 once contact is established."""
+        return self.force - self.params.force
+
     def target(self, T_path: np.ndarray, twist: np.ndarray, normal_force: float) -> tuple[np.ndarray, np.ndarray]:
         """Advance the admittance state one period with the measured normal force (N) and
         return the pose target and twist to track."""

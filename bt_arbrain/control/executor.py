@@ -65,7 +65,7 @@ class Tolerances:
 
 class MotionExecutor:
     """Steps `trajectory` on `robot` through `controller` (or through `contact`, whose
-    controller then must be `controller`)."""
+    controller then must be `controller`), integrating the command from `q_start`."""
 
     def __init__(
         self,
@@ -74,6 +74,7 @@ class MotionExecutor:
         trajectory: Trajectory,
         contact: ContactController | None = None,
         tolerances: Tolerances = Tolerances(),
+        q_start: np.ndarray | None = None,
     ) -> None:
         if not math.isclose(controller.dt, robot.control_period, rel_tol=1e-6):
             raise ValueError(f"controller dt {controller.dt} s != robot control period {robot.control_period} s")
@@ -84,8 +85,10 @@ class MotionExecutor:
         self.trajectory = trajectory
         self.contact = contact
         self.tol = tolerances
-        #: Last joint command (rad): what stop() holds, and where the next motion may start.
-        self.q_command = np.asarray(robot.joint_positions(), dtype=float).copy()
+        #: Last joint command (rad): what stop() holds, and what the next motion passes as
+        #: q_start to continue the command signal exactly (default: the measured joints).
+        start = robot.joint_positions() if q_start is None else q_start
+        self.q_command = np.array(start, dtype=float)
         self._steps = 0
         self._settled = 0
         self.result: MotionResult | None = None
@@ -158,10 +161,11 @@ def execute(
     trajectory: Trajectory,
     contact: ContactController | None = None,
     tolerances: Tolerances = Tolerances(),
+    q_start: np.ndarray | None = None,
 ) -> MotionResult:
     """Run a trajectory to completion (blocking). On ControlError the arm is held at its
     last command and the error is re-raised."""
-    ex = MotionExecutor(robot, controller, trajectory, contact, tolerances)
+    ex = MotionExecutor(robot, controller, trajectory, contact, tolerances, q_start)
     try:
         while not ex.step():
             pass

@@ -7,6 +7,7 @@ angular parts expressed in base-frame axes, which pairs with the error
 """
 from __future__ import annotations
 
+import math
 from typing import Sequence
 
 import numpy as np
@@ -26,6 +27,19 @@ def pose_error(T_target: np.ndarray, T: np.ndarray) -> np.ndarray:
     e[:3] = T_target[:3, 3] - T[:3, 3]
     e[3:] = pin.log3(T_target[:3, :3] @ T[:3, :3].T)
     return e
+
+
+def wrist_friendly_yaw(yaw: float, x: float, y: float, period: float = math.pi) -> float:
+    """Of the yaws yaw + k * period (equivalent for a symmetric grasp), the one that keeps
+    joint 7 nearest the middle of its range for a top-down hand at (x, y).
+
+    Joint 7 spans only ~5.8 rad and, pointing down, yaw = q1 - (q7 - pi/4) with q1 about
+    the target's azimuth, so a yaw far from the azimuth drives joint 7 into its limit.
+    """
+    azimuth = math.atan2(y, x)
+    # q7 = pi/4 + azimuth - yaw, and the middle of q7's range is 0: aim for yaw = azimuth + pi/4.
+    k = round((azimuth + math.pi / 4 - yaw) / period)
+    return yaw + k * period
 
 
 class PandaKinematics:

@@ -76,7 +76,7 @@ class OsqpSolver:
             self._setup(H, f, lo, hi)
         else:
             self._qp.update(Px=H[self._triu], q=f, l=lo, u=hi)
-        res = self._qp.solve()
+        res = self._qp.solve(raise_error=False)
         if res.info.status_val != 1:  # 1 = solved
             return None
         return np.asarray(res.x)
