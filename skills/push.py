@@ -25,6 +25,8 @@ if TYPE_CHECKING:  # pragma: no cover
 TIP_HEIGHT = {"vertical": 0.065, "side": 0.0425}
 MIN_HEIGHT = 0.02  # m: lower and the fingertips scrape the table
 LEVEL_TOL = 0.002  # m: a push path is horizontal
+#: Impacts on the pushed object spike the contact force far above a free motion's bound.
+PUSH_MAX_FORCE = 200.0
 
 
 @register
@@ -34,8 +36,8 @@ class Push(Skill):
     params: ClassVar[tuple[Param, ...]] = (
         Param("path", "path", "xi", "m, rad",
               doc="waypoints [[x, y, z, yaw], ...] at one height; the hand starts at path[0]"),
-        Param("speed", "float", "xi", "m/s", required=False, default=0.05, low=0.005, high=0.3,
-              doc="push speed"),
+        Param("speed", "float", "xi", "m/s", required=False, default=0.1, low=0.005, high=0.3,
+              doc="push speed (at 0.05 m/s a side brick slides instead of tipping)"),
     )
     condition_names: ClassVar[tuple[str, ...]] = ("object_tipped_flat",)
     cost_doc: ClassVar[str] = "d = path length (m), theta = summed |yaw changes| (rad), g = 1 if the gripper was open"
@@ -66,12 +68,11 @@ class Push(Skill):
 
     @classmethod
     def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> py_trees.behaviour.Behaviour:
-        from .execution import ArmMotion, GripperMotion, MotionSpec
+        from .execution import ArmMotion, GripperMotion, MotionSpec, Steps
 
         cls.validate(action)
-        seq = py_trees.composites.Sequence(name or f"Push {action.target}".strip(), memory=True)
-        seq.add_children([
+        return Steps(name or f"Push {action.target}".strip(), [
             GripperMotion("close fingers", cls, action, ctx, lambda robot: robot.gripper_grasp(0.0, 40.0)),
-            ArmMotion("sweep", cls, action, ctx, MotionSpec(speed=float(cls.param(action, "speed")))),
+            ArmMotion("sweep", cls, action, ctx,
+                      MotionSpec(speed=float(cls.param(action, "speed")), max_force=PUSH_MAX_FORCE)),
         ])
-        return seq
