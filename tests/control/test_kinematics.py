@@ -8,6 +8,7 @@ import pinocchio as pin
 import pytest
 
 from bt_arbrain.control import JointLimits, PandaKinematics
+from bt_arbrain.control.kinematics import wrist_friendly_yaw
 from bt_arbrain.control.limits import FER_LOWER, FER_UPPER
 from bt_arbrain.geometry import pose_from_xyzyaw, rotation_angle
 from conftest import random_q
@@ -79,3 +80,13 @@ def test_tighter_limits_bind_ik():
     upper[0] = -1.0  # shoulder may only face y < 0
     kin = PandaKinematics(URDF, limits=JointLimits(lim.lower, upper, lim.velocity, lim.hard_lower, lim.hard_upper))
     assert kin.ik(pose_from_xyzyaw((0.3, 0.4, 0.2, 0.0)), kin.nominal) is None
+
+
+def test_wrist_friendly_yaw_keeps_joint_7_central(kin):
+    """Of the two equivalent yaws of a symmetric grasp, the chosen one has IK solutions with
+    joint 7 well inside its range."""
+    for yaw in np.linspace(-np.pi, np.pi, 9):
+        chosen = wrist_friendly_yaw(yaw, 0.5, 0.2)
+        assert abs((chosen - yaw) / np.pi - round((chosen - yaw) / np.pi)) < 1e-12
+        q = kin.ik(pose_from_xyzyaw((0.5, 0.2, 0.1, chosen)))
+        assert q is not None and abs(q[6]) < np.pi / 2 + 0.1
