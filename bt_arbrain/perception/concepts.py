@@ -1,0 +1,69 @@
+"""Loads the concept models of `concepts.yaml` (colour ranges, heights, catalog priors)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Any, Iterable
+
+import numpy as np
+import yaml
+
+from .. import catalog
+from .errors import PerceptionError
+
+CONCEPTS_FILE = Path(__file__).with_name("concepts.yaml")
+KINDS = ("box", "bowl", "board", "ink", "area")
+
+
+@dataclass(frozen=True)
+class ConceptModel:
+    """One concept: how to find it (HSV ranges per colour name, height band in m above the
+    table) and what it is (kind, catalog box model for boxes, id template, yaw symmetry)."""
+
+    name: str
+    kind: str
+    id_template: str
+    colors: dict[str, np.ndarray]  # colour name -> (n_ranges, 6) [h,s,v lo, h,s,v hi]
+    height: tuple[float, float]
+    model: catalog.BoxModel | None = None
+    symmetry: int = 1
+
+
+@dataclass(frozen=True)
+class PerceptionConfig:
+    """The whole concept file: plane-fit and segmentation settings plus concept models."""
+
+    plane: dict[str, float]
+    segmentation: dict[str, float]
+    concepts: dict[str, ConceptModel]
+
+    def resolve(self, names: Iterable[str] | None) -> list[ConceptModel]:
+        """Concept models for `names` (all when None); PerceptionError on an unknown name."""
+        if names is None:
+            return list(self.concepts.values())
+        names = list(names)
+        unknown = sorted(set(names) - set(self.concepts))
+        if unknown:
+            raise PerceptionError(f"unknown concept(s) {unknown}; known: {sorted(self.concepts)}")
+        return [self.concepts[n] for n in dict.fromkeys(names)]
+
+
+def _concept(name: str, raw: dict[str, Any]) -> ConceptModel:
+    kind = raw["kind"]
+    if kind not in KINDS:
+        raise PerceptionError(f"concept {name!r}: kind {kind!r} not in {KINDS}")
+    model = getattr(catalog, raw["model"]) if "model" in raw else None
+    if kind == "box" and not isinstance(model, catalog.BoxModel):
+        raise PerceptionError(f"concept {name!r}: a box needs a catalog BoxModel, got {raw.get('model')!r}")
+    colors = {c: np.asarray(r, dtype=np.uint8).reshape(-1, 6) for c, r in raw["colors"].items()}
+    lo, hi = raw["height"]
+    return ConceptModel(name, kind, raw["id"], colors, (float(lo), float(hi)), model, int(raw.get("symmetry", 1)))
+
+
+@lru_cache(maxsize=4)
+def load_config(path: str | Path = CONCEPTS_FILE) -> PerceptionConfig:
+    """Parse a concept file (safe YAML, data only); cached per path."""
+    raw = yaml.safe_load(Path(path).read_text())
+    concepts = {name: _concept(name, c) for name, c in raw["concepts"].items()}
+    return PerceptionConfig(dict(raw["plane"]), dict(raw["segmentation"]), concepts)

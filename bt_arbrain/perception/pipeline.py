@@ -1,0 +1,136 @@
+"""perceive(): S_t = Phi(O_t, q_t) -- segments -> 3-D geometry -> states -> ids -> relations."""
+from __future__ import annotations
+
+from typing import Sequence
+
+import cv2
+import numpy as np
+
+from .. import catalog
+from ..geometry import object_pose
+from ..types import RGBD, ObjectDescriptor, RobotState, SceneState
+from .backprojection import FrameGeometry, fit_footprint, frame_geometry
+from .board import board_region
+from .concepts import ConceptModel, PerceptionConfig, load_config
+from .regions import bowl_pose, bowl_region, pyramid_area_region
+from .relations import infer_relations, overlap_fraction, vertical_span
+from .segmentation import ColorDepthSegmenter, Segment, Segmenter, largest_component
+from .states import block_state, box_rotation, brick_state, classify_box
+from .tracking import assign_ids
+
+_DEFAULT_SEGMENTER: ColorDepthSegmenter | None = None
+
+
+def _segmenter(config: PerceptionConfig) -> Segmenter:
+    global _DEFAULT_SEGMENTER
+    if _DEFAULT_SEGMENTER is None or _DEFAULT_SEGMENTER.config is not config:
+        _DEFAULT_SEGMENTER = ColorDepthSegmenter(config)
+    return _DEFAULT_SEGMENTER
+
+
+def _box_detection(seg: Segment, model: ConceptModel, geom: FrameGeometry) -> ObjectDescriptor | None:
+    """A box with its footprint measured; orientation and state are decided later, once
+    every box's top is known (supports)."""
+    sel = seg.mask & geom.valid
+    if cv2.countNonZero(sel.view(np.uint8)) < 10:
+        return None
+    box = model.model
+    fp = fit_footprint(geom.points(sel), geom.height[sel], square=model.symmetry == 4)
+    pose = np.eye(4)
+    pose[:3, 3] = (fp.center[0], fp.center[1], fp.top)
+    return ObjectDescriptor(id="", concept=model.name, pose=pose, extent=box.extent.copy(), mask=seg.mask,
+                            score=seg.score, attrs={**seg.attrs, "top": fp.top, "face": fp.size, "yaw": fp.yaw})
+
+
+def _place_boxes(boxes: list[ObjectDescriptor], models: dict[str, ConceptModel], base_supports: list[float],
+                 geom: FrameGeometry) -> None:
+    """Decide each box's orientation and support, lowest first, so a box's candidate
+    supports are the table, the board and the tops of the boxes below it."""
+    placed: list[ObjectDescriptor] = []
+    for obj in sorted(boxes, key=lambda o: o.attrs["top"]):
+        model = models[obj.concept].model
+        top = obj.attrs["top"]
+        # The measured top face as a thin box: what lies below it overlaps its footprint.
+        probe = ObjectDescriptor("", obj.concept, object_pose(obj.pose[:3, 3], obj.attrs["yaw"]),
+                                 np.array([*obj.attrs["face"], 0.01]))
+        below = [vertical_span(p)[1] for p in placed if vertical_span(p)[1] < top - 0.01
+                 and overlap_fraction(probe, p) > 0.1]
+        st = classify_box(model, top, np.asarray(obj.attrs["face"]), base_supports + below)
+        x, y = obj.pose[:2, 3]
+        # Heights are above the fitted table plane; the pose is in the base frame.
+        z_table = geom.plane @ (x, y, 1.0)
+        obj.pose[:3, :3] = box_rotation(st.orientation, obj.attrs["yaw"])
+        obj.pose[2, 3] = z_table + top - st.orientation.thickness / 2.0
+        obj.attrs.update(orientation=st.orientation.name, support=st.support)
+        obj.state = brick_state(st) if obj.concept == "brick" else st.orientation.name
+        placed.append(obj)
+
+
+def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequence[str] | None = None,
+             previous: SceneState | None = None, segmenter: Segmenter | None = None,
+             config: PerceptionConfig | None = None) -> SceneState:
+    """Phi(O_t, q_t): the scene state of one RGB-D frame.
+
+    rgbd: a registered frame (depth m, K, T_base_cam); robot_state: q_t (held objects are
+    decided from its gripper and end-effector pose); concepts: names from concepts.yaml
+    (None = all); previous: the last SceneState, whose ids are kept; segmenter: defaults
+    to ColorDepthSegmenter. Raises PerceptionError (a ValueError) on bad input; an empty
+    table gives a SceneState without objects.
+    """
+    config = config or load_config()
+    models = config.resolve(concepts)
+    geom = frame_geometry(rgbd, config.plane)
+    seg = segmenter or _segmenter(config)
+    segments = seg.segment(rgbd, [m.name for m in models])
+    by_kind: dict[str, list[tuple[Segment, ConceptModel]]] = {}
+    for s in segments:
+        model = config.concepts[s.concept]
+        by_kind.setdefault(model.kind, []).append((s, model))
+    prev_regions = previous.regions if previous else {}
+    regions: dict[str, dict] = {}
+    detections: list[ObjectDescriptor] = []
+
+    for s, model in by_kind.get("bowl", [])[:1]:
+        sel = s.mask & geom.valid
+        region = bowl_region(geom.points(sel), geom.height[sel])
+        if region is not None:
+            regions["bowl"] = region
+            pose, extent = bowl_pose(region)
+            detections.append(ObjectDescriptor("", model.name, pose, extent, "on_table", s.mask, s.score, dict(s.attrs)))
+    for s, model in by_kind.get("area", [])[:1]:
+        region = pyramid_area_region(geom.points(s.mask & geom.valid))
+        if region is not None:
+            regions["pyramid_area"] = region
+    board_top = None
+    for s, model in by_kind.get("board", [])[:1]:
+        ink = np.zeros_like(s.mask)
+        for i, _ in by_kind.get("ink", []):
+            ink |= i.mask
+        surface = largest_component(s.mask | ink) & geom.valid
+        if surface.sum() < 100:
+            continue
+        region = board_region(geom.points(surface), ink[surface], prev_regions.get("board"))
+        regions["board"] = region
+        board_top = float(region["pose"][2, 3])
+        pose = region["pose"].copy()
+        pose[2, 3] -= catalog.BOARD.size[2] / 2.0
+        detections.append(ObjectDescriptor("", model.name, pose, np.array(catalog.BOARD.size), "on_table", surface,
+                                           s.score, dict(s.attrs)))
+
+    boxes = [d for s, m in by_kind.get("box", []) if (d := _box_detection(s, m, geom)) is not None]
+    supports = [0.0] + ([board_top] if board_top is not None else [])
+    if "bowl" in regions:
+        supports.append(catalog.BOWL.floor_thickness)
+    _place_boxes(boxes, config.concepts, supports, geom)
+    ee = robot_state.ee_pose[:3, 3] if robot_state is not None else None
+    width = robot_state.gripper_width if robot_state is not None else None
+    for b in boxes:
+        if b.concept == "block":
+            b.state = block_state(b.position, regions.get("bowl"), ee, width, catalog.BLOCK.size[0])
+    detections += boxes
+
+    templates = {m.name: m.id_template for m in config.concepts.values()}
+    objects = assign_ids(detections, templates, previous.objects if previous else {}, rgbd)
+    relations = infer_relations(objects, regions.get("bowl"))
+    return SceneState(objects=objects, relations=relations, robot=robot_state, regions=regions, stamp=rgbd.stamp)
+

@@ -1,0 +1,132 @@
+"""Splitting one colour's pixels into object instances, in a top-down height map.
+
+Pixels are rasterised by their base-frame (x, y) into square cells keeping the highest
+point, so each object's top face appears undistorted and un-occluded by perspective.
+Instances are then cut where neighbouring cells differ in height by more than a layer step
+(a brick on a brick, a side brick touching a flat one), and a region whose area holds
+several known faces (bricks touching at equal height) is split into that many rectangles
+of the known face size.
+"""
+from __future__ import annotations
+
+import math
+from typing import Callable
+
+import cv2
+import numpy as np
+
+#: Maps a top height (m) to the expected top-face size (long, short) in m.
+FaceOf = Callable[[float], tuple[float, float]]
+
+
+def rasterise(xy: np.ndarray, h: np.ndarray, cell: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Top-down max-height grid of points. Returns (grid (gh, gw) float32 m, 0 where empty;
+    cell index (N,) of each point into grid.ravel(); origin (2,) of cell (0, 0), m)."""
+    origin = xy.min(0) - cell
+    ij = ((xy - origin) / cell).astype(np.int64)
+    gw, gh = ij.max(0) + 2
+    flat = ij[:, 1] * gw + ij[:, 0]
+    grid = np.zeros(gh * gw, np.float32)
+    np.maximum.at(grid, flat, np.maximum(h, 1e-4).astype(np.float32))
+    return grid.reshape(gh, gw), flat, origin
+
+
+def layer_labels(grid: np.ndarray, step: float) -> np.ndarray:
+    """Connected regions of occupied cells whose neighbours differ by less than `step` (m).
+
+    Holes between sparse samples are closed first; cells on a height jump are given to
+    the nearest region so no object loses its border. Returns int32 labels (0 = empty).
+    """
+    occ = (grid > 0).astype(np.uint8)
+    filled = np.where(occ > 0, grid, cv2.dilate(grid, np.ones((3, 3), np.uint8)))
+    occ = cv2.morphologyEx(occ, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
+    smooth = cv2.medianBlur(filled.astype(np.float32), 5) * occ
+    jump = np.zeros(grid.shape, bool)
+    for axis in (0, 1):
+        d = np.abs(np.diff(smooth, axis=axis)) > step
+        lo = [slice(None)] * 2
+        hi = [slice(None)] * 2
+        lo[axis], hi[axis] = slice(0, -1), slice(1, None)
+        jump[tuple(lo)] |= d
+        jump[tuple(hi)] |= d
+    core = (occ > 0) & ~jump
+    n, labels = cv2.connectedComponents(core.astype(np.uint8), connectivity=4)
+    if n <= 1:
+        return labels
+    # Nearest labelled cell for every cell (distance transform to the labelled set).
+    _, nearest = cv2.distanceTransformWithLabels((labels == 0).astype(np.uint8), cv2.DIST_L2, 3,
+                                                 labelType=cv2.DIST_LABEL_PIXEL)
+    lut = np.concatenate([[0], labels.ravel()[labels.ravel() > 0]])
+    return np.where(occ > 0, lut[nearest], 0).astype(np.int32)
+
+
+def _rect_distance(xy: np.ndarray, center: np.ndarray, yaw: float, size: tuple[float, float]) -> np.ndarray:
+    """Signed distance (m) of points to a rectangle's border in its own axes (< 0 inside)."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    d = xy - center
+    lx, ly = d @ [c, s], d @ [-s, c]
+    return np.maximum(np.abs(lx) - size[0] / 2.0, np.abs(ly) - size[1] / 2.0)
+
+
+def split_rectangles(xy: np.ndarray, n: int, size: tuple[float, float], iters: int = 10) -> np.ndarray:
+    """Partition points (N, 2) into n rectangles of a known size (long, short, m).
+
+    k-means seeds the partition; then each point goes to the rectangle it lies deepest in
+    and each rectangle is refitted (mean, principal axis) until nothing changes: a
+    k-means whose clusters are rectangles, so bricks side by side split along their seam.
+    Returns labels (N,) in 0..n-1.
+    """
+    crit = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_MAX_ITER, 30, 1e-4)
+    _, labels, _ = cv2.kmeans(xy.astype(np.float32), n, None, crit, 3, cv2.KMEANS_PP_CENTERS)
+    labels = labels.ravel()
+    square = abs(size[0] - size[1]) < 0.2 * size[0]
+    for _ in range(iters):
+        dists = []
+        for k in range(n):
+            part = xy[labels == k]
+            if len(part) < 3:
+                return labels
+            if square:
+                yaw = math.radians(cv2.minAreaRect(part.astype(np.float32))[2])
+            else:
+                evecs = np.linalg.eigh(np.cov((part - part.mean(0)).T))[1]
+                yaw = math.atan2(evecs[1, 1], evecs[0, 1])
+            dists.append(_rect_distance(xy, part.mean(0), yaw, size))
+        new = np.argmin(np.stack(dists), axis=0)
+        if np.array_equal(new, labels):
+            break
+        labels = new
+    return labels
+
+
+def separate(xy: np.ndarray, h: np.ndarray, cell: float, step: float, face_of: FaceOf | None,
+             min_face_fraction: float) -> np.ndarray:
+    """Instance label (0 = dropped, 1..n) for each point of one colour (xy (N, 2), h (N,) m).
+
+    With face_of (boxes of known size), regions holding several faces are split and
+    regions much smaller than a face are dropped as fragments.
+    """
+    grid, flat, origin = rasterise(xy, h, cell)
+    cells = layer_labels(grid, step).ravel()
+    out = np.zeros(cells.shape, np.int32)
+    next_label = 1
+    ys, xs = np.divmod(np.arange(cells.size), grid.shape[1])
+    centers = origin + (np.stack([xs, ys], 1) + 0.5) * cell
+    for region in range(1, int(cells.max()) + 1):
+        idx = np.flatnonzero(cells == region)
+        if idx.size == 0:
+            continue
+        if face_of is None:
+            out[idx] = next_label
+            next_label += 1
+            continue
+        heights = grid.ravel()[idx]
+        face = face_of(float(np.median(heights[heights > 0])))
+        n_faces = idx.size * cell * cell / (face[0] * face[1])
+        if n_faces < min_face_fraction:
+            continue
+        n = max(1, int(round(n_faces)))
+        parts = split_rectangles(centers[idx], n, face) if n > 1 else np.zeros(idx.size, int)
+        out[idx] = next_label + parts
+        next_label += n
+    return out[flat]
