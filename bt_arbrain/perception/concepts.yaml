@@ -31,7 +31,7 @@ concepts:
     model: BLOCK
     id: "{color}_block"
     symmetry: 4
-    height: [0.004, 0.25]
+    height: [0.02, 0.3]        # a block's top is at least half a block up
     colors:
       red: [[0, 150, 60, 6, 255, 255], [172, 150, 60, 179, 255, 255]]
       green: [[45, 150, 50, 80, 255, 255]]
@@ -45,7 +45,7 @@ concepts:
     model: BRICK
     id: "brick_{k}"
     symmetry: 2
-    height: [0.004, 0.25]
+    height: [0.015, 0.3]       # the lowest brick top (flat) is at 3 cm
     colors:
       tan: [[9, 100, 60, 21, 200, 255]]
   eraser:

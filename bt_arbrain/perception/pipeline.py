@@ -42,10 +42,24 @@ def _box_detection(seg: Segment, model: ConceptModel, geom: FrameGeometry) -> Ob
                             score=seg.score, attrs={**seg.attrs, "top": fp.top, "face": fp.size, "yaw": fp.yaw})
 
 
+def _hidden_stack(obj: ObjectDescriptor, support: float, thickness: float, z_table: float) -> list[ObjectDescriptor]:
+    """Boxes inferred under a box that rests on a stack nobody can see (it covers them):
+    flat copies of its own model, centred under it, flagged attrs["inferred"]."""
+    n = int(round(support / thickness))
+    out = []
+    for k in range(n):
+        pose = object_pose((obj.pose[0, 3], obj.pose[1, 3], z_table + (k + 0.5) * thickness), obj.attrs["yaw"])
+        out.append(ObjectDescriptor("", obj.concept, pose, obj.extent.copy(), "flat" if k == 0 else "stacked",
+                                    None, 0.5 * obj.score, {**obj.attrs, "inferred": True, "top": (k + 1) * thickness}))
+    return out
+
+
 def _place_boxes(boxes: list[ObjectDescriptor], models: dict[str, ConceptModel], base_supports: list[float],
-                 geom: FrameGeometry) -> None:
+                 geom: FrameGeometry) -> list[ObjectDescriptor]:
     """Decide each box's orientation and support, lowest first, so a box's candidate
-    supports are the table, the board and the tops of the boxes below it."""
+    supports are the table, the board, the tops of the boxes below it and -- for a box
+    on a stack of its own kind that it hides completely -- the stack's height. Returns
+    the boxes plus the inferred hidden ones."""
     placed: list[ObjectDescriptor] = []
     for obj in sorted(boxes, key=lambda o: o.attrs["top"]):
         model = models[obj.concept].model
@@ -55,7 +69,8 @@ def _place_boxes(boxes: list[ObjectDescriptor], models: dict[str, ConceptModel],
                                  np.array([*obj.attrs["face"], 0.01]))
         below = [vertical_span(p)[1] for p in placed if vertical_span(p)[1] < top - 0.01
                  and overlap_fraction(probe, p) > 0.1]
-        st = classify_box(model, top, np.asarray(obj.attrs["face"]), base_supports + below)
+        stack = [] if below else [k * model.size[2] for k in (1, 2)]
+        st = classify_box(model, top, np.asarray(obj.attrs["face"]), base_supports + below + stack)
         x, y = obj.pose[:2, 3]
         # Heights are above the fitted table plane; the pose is in the base frame.
         z_table = geom.plane @ (x, y, 1.0)
@@ -63,7 +78,10 @@ def _place_boxes(boxes: list[ObjectDescriptor], models: dict[str, ConceptModel],
         obj.pose[2, 3] = z_table + top - st.orientation.thickness / 2.0
         obj.attrs.update(orientation=st.orientation.name, support=st.support)
         obj.state = brick_state(st) if obj.concept == "brick" else st.orientation.name
+        if st.support in stack:
+            placed += _hidden_stack(obj, st.support, model.size[2], z_table)
         placed.append(obj)
+    return placed
 
 
 def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequence[str] | None = None,
@@ -121,7 +139,7 @@ def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequen
     supports = [0.0] + ([board_top] if board_top is not None else [])
     if "bowl" in regions:
         supports.append(catalog.BOWL.floor_thickness)
-    _place_boxes(boxes, config.concepts, supports, geom)
+    boxes = _place_boxes(boxes, config.concepts, supports, geom)
     ee = robot_state.ee_pose[:3, 3] if robot_state is not None else None
     width = robot_state.gripper_width if robot_state is not None else None
     for b in boxes:
