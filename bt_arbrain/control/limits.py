@@ -49,16 +49,3 @@ class JointLimits:
     def violation(self, q: np.ndarray) -> float:
         """How far (rad) q lies outside [lower, upper]; 0 inside."""
         return float(max(0.0, np.max(self.lower - q), np.max(q - self.upper)))
-
-    def step_bounds(self, q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        """Box [lo, hi] on one step dq (rad) that keeps q + dq within the position limits and
-        |dq| <= velocity * dt.
-
-        A joint already beyond a limit (e.g. the robot started there) may hold or move back,
-        never further out: the box always contains 0, so the QP stays feasible and the
-        command never jumps.
-        """
-        v = self.velocity * dt
-        lo = np.maximum(-v, np.minimum(self.lower - q, 0.0))
-        hi = np.minimum(v, np.maximum(self.upper - q, 0.0))
-        return lo, hi
