@@ -1,0 +1,187 @@
+"""SimRobot: the Franka Panda of pybullet_data behind the `bt_arbrain.robot.Robot` protocol.
+
+Base frame = world frame (fixed base at the origin, table top z = 0). One `command` call is
+one 240 Hz physics step. The gripper grasps physically by friction (finger lateral
+friction 1.5, a gear constraint keeps the fingers symmetric, force-limited position
+control); an optional `sticky_grasp` adds a fixed constraint once both fingers touch an
+object, for experiments that want to take grasp physics out of the picture.
+"""
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pybullet as p
+import pybullet_data
+
+from bt_arbrain.catalog import GRIPPER_MAX_WIDTH
+
+from .world import DT, SimWorld, matrix_from_pose
+
+URDF = os.path.join(pybullet_data.getDataPath(), "franka_panda", "panda.urdf")
+ARM_JOINTS = tuple(range(7))
+FINGERS = (9, 10)
+HAND_LINK = 8
+GRASP_LINK = 11
+#: Links whose contacts the wrist "sensor" feels: hand and both fingers.
+HAND_LINKS = (HAND_LINK, *FINGERS)
+#: Franka's "ready" configuration (rad): the grasp frame points down at (0.307, 0, 0.485) m
+#: with yaw 0. It is also the observe pose: out of the overhead camera's view.
+HOME_Q = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
+#: Per-joint motor force limits (N m), the Franka's rated torques.
+ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
+#: Position-loop gain of pybullet's motor (dimensionless, 1 = reach the target in one
+#: step if the force allows). High because the brain streams a new target every step.
+POSITION_GAIN = 0.6
+VELOCITY_GAIN = 1.0
+FINGER_FRICTION = 1.5
+#: Force (N per finger) used to drive the fingers open; closing uses the grasp force.
+OPEN_FORCE = 20.0
+
+
+class SimRobot:
+    """The simulated Panda. Units: rad, m, s, N; frames: base frame."""
+
+    joint_names: tuple[str, ...] = tuple(f"panda_joint{i}" for i in range(1, 8))
+    ee_frame: str = "panda_grasptarget_hand"
+    control_period: float = DT
+
+    def __init__(self, world: SimWorld, q0: np.ndarray = HOME_Q, sticky_grasp: bool = False,
+                 rng: np.random.Generator | None = None) -> None:
+        self.world = world
+        self.cid = world.cid
+        self.uid = p.loadURDF(URDF, [0.0, 0.0, 0.0], useFixedBase=True,
+                              flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=self.cid)
+        world.robot_uid = self.uid
+        #: True when grasps are made kinematic (reports must say so).
+        self.sticky_grasp = bool(sticky_grasp)
+        #: Standard deviation (rad) of Gaussian noise added to every joint command.
+        self.actuation_noise = 0.0
+        self._rng = rng if rng is not None else np.random.default_rng(0)
+        for j in FINGERS:
+            p.changeDynamics(self.uid, j, lateralFriction=FINGER_FRICTION, physicsClientId=self.cid)
+        # The gear keeps the two prismatic fingers centred about the hand (ratio -1 because
+        # their axes are opposite in the URDF), as the real Franka hand's mechanism does.
+        gear = p.createConstraint(self.uid, FINGERS[0], self.uid, FINGERS[1], p.JOINT_GEAR, [1, 0, 0],
+                                  [0, 0, 0], [0, 0, 0], physicsClientId=self.cid)
+        p.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=50, physicsClientId=self.cid)
+        self._attach: int | None = None  # sticky constraint id
+        self._closing = False
+        self.reset(q0)
+
+    # -- protocol ---------------------------------------------------------------------
+    def urdf_path(self) -> str:
+        return URDF
+
+    def joint_positions(self) -> np.ndarray:
+        return np.array([s[0] for s in p.getJointStates(self.uid, ARM_JOINTS, physicsClientId=self.cid)])
+
+    def joint_velocities(self) -> np.ndarray:
+        return np.array([s[1] for s in p.getJointStates(self.uid, ARM_JOINTS, physicsClientId=self.cid)])
+
+    def command(self, q_target: np.ndarray) -> None:
+        """Position-control the arm towards q_target (rad) for one physics step."""
+        q = np.asarray(q_target, dtype=float)
+        if self.actuation_noise > 0.0:
+            q = q + self._rng.normal(0.0, self.actuation_noise, 7)
+        self._q_cmd = q
+        p.setJointMotorControlArray(self.uid, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=q.tolist(),
+                                    forces=ARM_FORCES, positionGains=[POSITION_GAIN] * 7,
+                                    velocityGains=[VELOCITY_GAIN] * 7, physicsClientId=self.cid)
+        self.world.step()
+        if self.sticky_grasp and self._closing and self._attach is None:
+            self._try_attach()
+
+    def gripper_open(self, width: float = GRIPPER_MAX_WIDTH, speed: float = 0.1) -> None:
+        """Start opening to `width` (m) at `speed` (m/s, both fingers together)."""
+        self._release_attach()
+        self._closing = False
+        self._drive_fingers(width, OPEN_FORCE, speed)
+
+    def gripper_grasp(self, width: float = 0.0, force: float = 40.0) -> None:
+        """Start closing towards `width` (m) squeezing with at most `force` (N per finger)."""
+        self._closing = True
+        # Aim a little inside the expected width so the fingers press with the full force.
+        self._drive_fingers(max(0.0, width - 0.01), force, 0.1)
+
+    def gripper_width(self) -> float:
+        return float(sum(s[0] for s in p.getJointStates(self.uid, FINGERS, physicsClientId=self.cid)))
+
+    def contact_force(self) -> np.ndarray:
+        """External force (N, base frame) on hand + fingers + a held object from other bodies:
+        the sum of contact normal forces (no gravity, no self-contact); +z pushes the hand up."""
+        held = self.held_body()
+        f = np.zeros(3)
+        for c in p.getContactPoints(bodyA=self.uid, physicsClientId=self.cid):
+            if c[3] in HAND_LINKS and c[2] != self.uid and c[2] != held:
+                # contactNormalOnB points from B towards A: the force B exerts on A.
+                f += c[9] * np.asarray(c[7])
+        if held is not None:
+            for c in p.getContactPoints(bodyA=held, physicsClientId=self.cid):
+                if c[2] != self.uid:
+                    f += c[9] * np.asarray(c[7])
+        return f
+
+    def time(self) -> float:
+        return self.world.time
+
+    # -- simulator extras -------------------------------------------------------------
+    def reset(self, q: np.ndarray, width: float = GRIPPER_MAX_WIDTH) -> None:
+        """Teleport the arm to q (rad) and the fingers to `width` (m), at rest, holding."""
+        for j, v in zip(ARM_JOINTS, q):
+            p.resetJointState(self.uid, j, float(v), 0.0, physicsClientId=self.cid)
+        for j in FINGERS:
+            p.resetJointState(self.uid, j, width / 2.0, 0.0, physicsClientId=self.cid)
+        self._q_cmd = np.asarray(q, dtype=float).copy()
+        p.setJointMotorControlArray(self.uid, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=self._q_cmd.tolist(),
+                                    forces=ARM_FORCES, physicsClientId=self.cid)
+        self.gripper_open(width)
+
+    def hold(self, steps: int) -> None:
+        """Keep commanding the last target for `steps` physics steps (the gripper moves on)."""
+        for _ in range(steps):
+            self.command(self._q_cmd)
+
+    def last_command(self) -> np.ndarray:
+        """The last joint target sent (rad), noise included."""
+        return self._q_cmd.copy()
+
+    def ee_pose(self) -> np.ndarray:
+        """4x4 pose of the grasp frame (URDF link frame of panda_grasptarget), base frame."""
+        s = p.getLinkState(self.uid, GRASP_LINK, computeForwardKinematics=True, physicsClientId=self.cid)
+        return matrix_from_pose(s[4], s[5], self.cid)
+
+    def held_body(self) -> int | None:
+        """The body between the fingers: sticky-attached, or touched by both fingers."""
+        if self._attach is not None:
+            return p.getConstraintInfo(self._attach, physicsClientId=self.cid)[2]
+        left = {c[2] for c in p.getContactPoints(bodyA=self.uid, linkIndexA=FINGERS[0], physicsClientId=self.cid)}
+        if not left:
+            return None
+        right = {c[2] for c in p.getContactPoints(bodyA=self.uid, linkIndexA=FINGERS[1], physicsClientId=self.cid)}
+        both = sorted(left & right - {self.uid, self.world.table_uid})
+        return both[0] if both else None
+
+    def _drive_fingers(self, width: float, force: float, speed: float) -> None:
+        half = float(np.clip(width, 0.0, GRIPPER_MAX_WIDTH)) / 2.0
+        for j in FINGERS:
+            p.setJointMotorControl2(self.uid, j, p.POSITION_CONTROL, targetPosition=half, force=force,
+                                    maxVelocity=speed / 2.0, physicsClientId=self.cid)
+
+    def _try_attach(self) -> None:
+        body = self.held_body()
+        if body is None:
+            return
+        # Constraint frames are relative to centres of mass: use the hand's COM frame ([0], [1]).
+        hand = p.getLinkState(self.uid, HAND_LINK, computeForwardKinematics=True, physicsClientId=self.cid)
+        pos, quat = p.getBasePositionAndOrientation(body, physicsClientId=self.cid)
+        inv_pos, inv_quat = p.invertTransform(hand[0], hand[1])
+        rel_pos, rel_quat = p.multiplyTransforms(inv_pos, inv_quat, pos, quat)
+        self._attach = p.createConstraint(self.uid, HAND_LINK, body, -1, p.JOINT_FIXED, [0, 0, 0], rel_pos,
+                                          [0, 0, 0], parentFrameOrientation=rel_quat, physicsClientId=self.cid)
+        p.changeConstraint(self._attach, maxForce=200, physicsClientId=self.cid)
+
+    def _release_attach(self) -> None:
+        if self._attach is not None:
+            p.removeConstraint(self._attach, physicsClientId=self.cid)
+            self._attach = None

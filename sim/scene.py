@@ -1,0 +1,46 @@
+"""Scene: one built world with its robot, camera, referee and fault hooks."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from . import truth
+from .camera import SimCamera
+from .faults import Faults
+from .referee import Referee
+from .robot import SimRobot
+from .world import SimWorld
+
+
+@dataclass
+class Scene:
+    """What `make_scene` returns. `options` are the typed scene options in effect."""
+
+    name: str
+    family: str  # "pick-place" | "pyramid" | "clean-board"
+    seed: int
+    world: SimWorld
+    robot: SimRobot
+    camera: SimCamera
+    referee: Referee
+    faults: Faults
+    options: dict[str, Any] = field(default_factory=dict)
+
+    def ground_truth(self) -> dict[str, dict[str, Any]]:
+        """Per object id: concept, pose (4x4, base frame), extent (m, own axes), state,
+        color (tests and benchmarks only; the brain never sees this)."""
+        return truth.describe(self.world, self.robot)
+
+    def regions(self) -> dict[str, dict[str, Any]]:
+        """Ground-truth task regions (bowl, pyramid_area with slots, board with its ink grid)."""
+        return truth.regions(self.world, self.referee.area, self.referee.ink)
+
+    def close(self) -> None:
+        """Disconnect the physics client."""
+        self.world.close()
+
+    def __enter__(self) -> "Scene":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
