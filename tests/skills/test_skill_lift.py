@@ -1,11 +1,13 @@
-"""Lift: specification (pure) and execution in the simulator."""
+"""Lift: specification (pure) and carrying a held block in the simulator."""
 from __future__ import annotations
 
 import pytest
+from py_trees.common import Status
 
 import skills
+from bt_arbrain.types import Condition
 from skills.base import HandState
-from skill_helpers import act
+from skill_helpers import act, pick
 
 Lift = skills.get("lift")
 
@@ -23,3 +25,19 @@ def test_lift_spec_keeps_what_is_held():
 def test_lift_without_width_checks_only_height_and_a_non_empty_grip():
     (cond,) = Lift.verification(act("lift", xi={"z": 0.2}))
     assert "width" not in cond.args
+
+
+# ---- in the simulator -------------------------------------------------------------------
+def test_lift_carries_the_held_block(skill_bench):
+    bench = skill_bench("pick-place", blocks="1")
+    origin = bench.position("red_block")
+    *grasp, lift = pick("red_block", bench.truth("red_block")["pose"], 0.04, lift_z=0.20)
+    assert [r.status for r in bench.run_all(grasp)] == [Status.SUCCESS] * 3
+    run = bench.run(lift)
+    assert run.status == Status.SUCCESS, run.message
+    block = bench.position("red_block")
+    assert block[2] > origin[2] + 0.15  # rose with the hand
+    assert abs(block[2] - 0.20) < 0.02  # grasped at its centre, so it rides at the grasp frame
+    check = Condition("object_lifted", {**Lift.verification(lift)[0].args, "origin": origin.tolist()})
+    ok, reason = bench.check(check)
+    assert ok, reason

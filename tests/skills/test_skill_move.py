@@ -3,9 +3,12 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
+from py_trees.common import Status
 
 import skills
+from bt_arbrain.geometry import wrap_angle, yaw_of
 from bt_arbrain.types import Condition
 from skills.base import HandState
 from skill_helpers import HOME, act
@@ -35,3 +38,38 @@ def test_contact_move_checks_position_in_the_plane_and_the_contact():
     names = [c.name for c in Move.verification(a)]
     assert names == ["ee_at_pose", "in_contact"]
     assert Move.verification(a)[0].args["check_z"] is False
+
+
+# ---- in the simulator -------------------------------------------------------------------
+
+def test_move_reaches_poses_within_2mm(skill_bench):
+    bench = skill_bench("pick-place", blocks="1")
+    for pose in ([0.45, 0.15, 0.25, 0.0], [0.55, -0.10, 0.12, 1.0], [0.35, 0.05, 0.35, -0.6]):
+        a = act("move", xi={"pose": pose})
+        run = bench.run(a)
+        assert run.status == Status.SUCCESS, run.message
+        assert np.linalg.norm(run.state.ee_pose[:3, 3] - pose[:3]) < 0.002
+        assert abs(wrap_angle(yaw_of(run.state.ee_pose) - pose[3])) < 0.01
+        assert bench.check(Move.verification(a)[0])[0]
+
+
+def test_move_along_a_path_ends_at_its_last_waypoint(skill_bench):
+    bench = skill_bench("pick-place", blocks="1")
+    path = [[0.40, 0.15, 0.20, 0.0], [0.50, 0.15, 0.20, 0.0], [0.50, 0.25, 0.15, 0.5]]
+    run = bench.run(act("move", xi={"path": path}))
+    assert run.status == Status.SUCCESS, run.message
+    assert np.linalg.norm(run.state.ee_pose[:3, 3] - path[-1][:3]) < 0.002
+
+
+def test_contact_move_keeps_pressing_while_it_wipes(skill_bench):
+    bench = skill_bench("pick-place", blocks="1")
+    z = 0.0  # the fingertips reach ~1 cm below the grasp frame: contact is above the path's z
+    setup = [act("move", xi={"pose": [0.45, 0.18, 0.05, 0.0]}), act("close", kappa={"width": 0.0}),
+             act("descend", xi={"z": -0.02})]
+    assert [r.status for r in bench.run_all(setup)] == [Status.SUCCESS] * 3
+    wipe = act("move", xi={"path": [[0.45, 0.18, z, 0.0], [0.53, 0.18, z, 0.0], [0.53, 0.24, z, 0.0]], "speed": 0.05},
+               kappa={"mode": "contact", "force": 10.0})
+    run = bench.run(wipe)
+    assert run.status == Status.SUCCESS, run.message
+    assert 4.0 < run.state.force[2] < 16.0
+    assert all(bench.check(c)[0] for c in Move.verification(wipe)), [bench.check(c) for c in Move.verification(wipe)]

@@ -1,11 +1,14 @@
-"""Rotate: specification (pure) and execution in the simulator."""
+"""Rotate: specification (pure) and turning in place in the simulator."""
 from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
+from py_trees.common import Status
 
 import skills
+from bt_arbrain.geometry import wrap_angle, yaw_of
 from skill_helpers import HOME, act
 
 Rotate = skills.get("rotate")
@@ -24,3 +27,17 @@ def test_rotate_spec(yaw):
 def test_theta_is_the_shortest_way_round():
     start = HOME.moved_to((0.45, 0.0, 0.3, 3.0))
     assert Rotate.cost_terms(start, act("rotate", xi={"yaw": -3.0})).theta == pytest.approx(2 * math.pi - 6.0)
+
+
+# ---- in the simulator -------------------------------------------------------------------
+def test_rotate_turns_plus_and_minus_90_degrees_in_place(skill_bench):
+    bench = skill_bench("pick-place", blocks="1")
+    assert bench.run(act("move", xi={"pose": [0.45, 0.15, 0.20, 0.0]})).status == Status.SUCCESS
+    for yaw in (math.pi / 2, 0.0, -math.pi / 2):
+        before = bench.ctx.robot_state().ee_pose[:3, 3]
+        a = act("rotate", xi={"yaw": yaw})
+        run = bench.run(a)
+        assert run.status == Status.SUCCESS, run.message
+        assert abs(wrap_angle(yaw_of(run.state.ee_pose) - yaw)) < 0.01
+        assert np.linalg.norm(run.state.ee_pose[:3, 3] - before) < 0.002  # in place
+        assert bench.check(Rotate.verification(a)[0])[0]
