@@ -1,0 +1,121 @@
+"""Building blocks shared by the family composers: validated actions, chaining, the
+approach Move, the pick and place bodies, grasp-yaw symmetry and safe heights.
+
+Poses are [x, y, z, yaw] of the grasp frame in the base frame (m, rad), top-down.
+"""
+from __future__ import annotations
+
+import math
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+import skills
+from bt_arbrain.catalog import GRIPPER_MAX_WIDTH
+from bt_arbrain.geometry import wrap_angle, yaw_of
+from bt_arbrain.types import AtomicAction, Condition, ObjectDescriptor, SceneState
+from skills import HandState
+
+Pose = tuple[float, float, float, float]
+
+CLEARANCE = 0.05  # m: held object's bottom above the tallest obstacle while transporting
+MIN_SAFE_Z = 0.15  # m: never transport lower than this
+GRASP_MIN_Z = 0.012  # m: keep the fingertips off the table
+RELEASE_GAP = 0.003  # m: release a brick this far above its resting height
+HOME = (0.4, 0.0, 0.35, 0.0)  # m, rad: assumed hand pose when the scene has no robot state
+
+
+class CompositionError(ValueError):
+    """No candidate can be composed for the grounded task in this scene (one-line reason)."""
+
+
+def act(kind: str, target: str = "", xi: dict[str, Any] | None = None, kappa: dict[str, Any] | None = None,
+        goal: str = "", extra: Sequence[Condition] = ()) -> AtomicAction:
+    """A validated atomic action whose verify lists the skill's conditions plus `extra`."""
+    action = AtomicAction(kind, target, dict(xi or {}), dict(kappa or {}), [], goal)
+    skill = skills.get(kind)
+    skill.validate(action)
+    action.verify = skill.verification(AtomicAction(kind, target, action.xi, action.kappa, list(extra), goal))
+    return action
+
+
+def chain(start: HandState, actions: Iterable[AtomicAction]) -> HandState:
+    """The hand state after running `actions` from `start` (Skill.predict)."""
+    state = start
+    for a in actions:
+        state = skills.get(a.kind).predict(state, a)
+    return state
+
+
+def approach(start: HandState, entry: Pose, safe_z: float, target: str = "", goal: str = "") -> AtomicAction:
+    """Move to `entry`; from below safe_z the hand first rises straight up, so it never
+    drags what it holds (or its fingers) through a bowl wall or a neighbouring brick."""
+    entry = tuple(float(v) for v in entry)  # type: ignore[assignment]
+    x, y, z, yaw = start.pose
+    if z < safe_z - 1e-3 and math.dist((x, y), entry[:2]) > 1e-3:
+        return act("move", target, {"path": [[x, y, safe_z, yaw], list(entry)]}, goal=goal)
+    return act("move", target, {"pose": list(entry)}, goal=goal)
+
+
+def hand_state(scene: SceneState) -> HandState:
+    """The planner's hand state now: pose from proprioception, holding what the scene
+    marks "held" (gripper closed on it)."""
+    if scene.robot is None:
+        pose: Pose = HOME
+        width = GRIPPER_MAX_WIDTH
+    else:
+        T = np.asarray(scene.robot.ee_pose)
+        pose = (float(T[0, 3]), float(T[1, 3]), float(T[2, 3]), yaw_of(T))
+        width = scene.robot.gripper_width
+    held = next((o.id for o in scene.objects.values() if o.state == "held"), "")
+    gripper = "closed" if held or width < GRIPPER_MAX_WIDTH - 0.01 else "open"
+    return HandState(pose, gripper, held)
+
+
+def symmetric_yaws(yaw: float, order: int) -> list[float]:
+    """The `order` equivalent yaws of a symmetric grasp, each wrapped to [-pi, pi)."""
+    return sorted(wrap_angle(yaw + 2.0 * math.pi * k / order) for k in range(order))
+
+
+def closest_yaw(options: Iterable[float], current: float) -> float:
+    """The yaw among `options` needing the smallest rotation from `current`."""
+    return min(options, key=lambda y: (abs(wrap_angle(y - current)), y))
+
+
+def top_z(obj: ObjectDescriptor) -> float:
+    """Highest point (m) of an object's oriented box."""
+    half = np.abs(obj.pose[:3, :3]) @ (np.asarray(obj.extent) / 2.0)
+    return float(obj.pose[2, 3] + half[2])
+
+
+def safe_height(objects: Iterable[ObjectDescriptor], held_height: float, also: float = 0.0) -> float:
+    """Transport height (m) of the grasp frame: a held object of `held_height` clears every
+    object (and the height `also`, e.g. a finished pyramid or a bowl rim) by CLEARANCE."""
+    tallest = max([also, *(top_z(o) for o in objects)], default=also)
+    return max(MIN_SAFE_Z, tallest + held_height + CLEARANCE)
+
+
+def grasp_z(obj: ObjectDescriptor) -> float:
+    """Grasp-frame height (m) for a top-down grasp at the object's centre."""
+    return max(float(obj.pose[2, 3]), GRASP_MIN_Z)
+
+
+def pick_body(obj_id: str, z_grasp: float, width: float, safe_z: float, goal: str) -> list[AtomicAction]:
+    """Descend -> Close -> Lift at the current xy (the hand is already above the object).
+    The descent does not stop on contact: touching the object's top is expected."""
+    return [
+        act("descend", obj_id, {"z": z_grasp}, {"stop_on_contact": False}, goal=goal),
+        act("close", obj_id, kappa={"width": width}, goal=goal),
+        act("lift", obj_id, {"z": safe_z}, {"width": width}, goal=goal),
+    ]
+
+
+def place_body(obj_id: str, above: Pose, z_release: float, goal: str, release_xi: dict[str, Any],
+               extra: Sequence[Condition] = ()) -> list[AtomicAction]:
+    """Move (above the target, rotating to its yaw) -> Descend (stops on contact) -> Release,
+    whose verification includes `extra` (the goal's condition)."""
+    return [
+        act("move", obj_id, {"pose": list(above)}, goal=goal),
+        act("descend", obj_id, {"z": z_release}, goal=goal),
+        act("release", obj_id, release_xi, goal=goal, extra=extra),
+    ]

@@ -1,0 +1,115 @@
+"""Pick-and-place composition: per block the nominal sequence of the paper,
+
+    Move(above block, safe z) -> Descend(grasp z) -> Close(4 cm) -> Lift(safe z)
+    -> Move(above a drop spot in the bowl) -> Descend(release z) -> Release,
+
+where the first Move is the approach that selection adds between units. Options per block
+are the 4 grasp yaws of a cube (90 deg symmetry); the k-th block placed goes to drop
+spot k, so the order is the only coupling between blocks (Held-Karp in selection).
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from bt_arbrain.catalog import BLOCK, BOWL
+from bt_arbrain.geometry import yaw_of
+from bt_arbrain.types import ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
+from skills import HandState
+from skills.conditions import in_region
+
+from .common import CompositionError, chain, grasp_z, hand_state, pick_body, place_body, safe_height, symmetric_yaws
+from .problem import Option, PlanProblem, Slot
+
+DROP_MARGIN = 0.035  # m: drop spots' distance inside the bowl's inner radius
+DROP_LIFT = 0.01  # m: a block is released this far above where it comes to rest
+SPOTS_PER_LAYER = 5  # a ring of 4 and the centre, then the next layer up
+
+
+def drop_spots(region: dict, n: int, occupied: list[np.ndarray]) -> list[tuple[float, float, float]]:
+    """n release points [x, y, z] (grasp frame, m) inside a bowl region, nearest to the robot
+    first, skipping spots an object already lying in the bowl takes."""
+    c = np.asarray(region["center"], dtype=float)
+    floor = c[2] - BOWL.wall_height + BOWL.floor_thickness
+    ring = max(float(region["radius"]) - DROP_MARGIN, 0.0)
+    toward_base = math.atan2(-c[1], -c[0])
+    planar = [c[:2] + ring * np.array([math.cos(toward_base + k * math.pi / 2), math.sin(toward_base + k * math.pi / 2)])
+              for k in range(SPOTS_PER_LAYER - 1)] + [c[:2]]
+    spots: list[tuple[float, float, float]] = []
+    layer = 0
+    while len(spots) < n:
+        for xy in planar:
+            if layer == 0 and any(np.linalg.norm(xy - o[:2]) < BLOCK.size[0] for o in occupied):
+                continue
+            z = floor + BLOCK.size[2] * (layer + 0.5) + DROP_LIFT
+            spots.append((float(xy[0]), float(xy[1]), float(z)))
+        layer += 1
+    return spots[:n]
+
+
+def grasp_axes(obj: ObjectDescriptor) -> tuple[float, float, int]:
+    """(hand yaw, width across the fingers (m), symmetry order) of a top-down grasp across
+    the narrower horizontal side of an upright object."""
+    yaw = yaw_of(obj.pose)
+    wx, wy = float(obj.extent[0]), float(obj.extent[1])
+    if math.isclose(wx, wy, abs_tol=0.005):
+        return yaw, wy, 4
+    return (yaw, wy, 2) if wy < wx else (yaw + math.pi / 2, wx, 2)
+
+
+def compose_pick_place(task: GroundedTask, scene: SceneState, record: ExecutionRecord | None = None) -> list[PlanProblem]:
+    """One plan problem: drop spots as a precedence chain, the goal blocks as resources."""
+    start = hand_state(scene)
+    open_goals = [g for g in task.goals if not _satisfied(g, scene)]
+    if not open_goals:
+        return [PlanProblem("pick-place", "nothing to move", start, [], {}, start.pose[2])]
+    region_name = open_goals[0].params["region"]
+    region = scene.regions[region_name]
+    if any(g.params["region"] != region_name for g in open_goals):
+        raise CompositionError("all blocks of one command go to one region")
+    inside = [o.position for o in scene.objects.values() if o.concept != "bowl" and in_region(o.position, region)]
+    targets = {g.target for g in open_goals}
+    if start.holding and start.holding not in targets:
+        raise CompositionError(f"the hand holds {start.holding}, which no goal places")
+    held_height = max(float(np.max(scene.objects[g.target].extent)) for g in open_goals)
+    safe_z = safe_height(scene.objects.values(), held_height, also=float(region["center"][2]))
+    spots = drop_spots(region, len(open_goals), inside)
+    slots = [Slot(f"spot_{k}", frozenset({f"spot_{k - 1}"}) if k else frozenset()) for k in range(len(spots))]
+    options: dict[tuple[str, str], list[Option]] = {}
+    orders = set()
+    for goal in open_goals:
+        obj = scene.objects[goal.target]
+        yaw, width, order = grasp_axes(obj)
+        orders.add(order)
+        for k, spot in enumerate(spots):
+            if start.holding and (k == 0) != (goal.target == start.holding):
+                continue  # a block already in the hand is placed first, in spot 0
+            options[(slots[k].name, goal.target)] = [
+                _option(slots[k].name, goal, obj, y, width, spot, region_name, safe_z, start)
+                for y in ([start.pose[3]] if goal.target == start.holding else symmetric_yaws(yaw, order))
+            ]
+    period = 2.0 * math.pi / min(orders)
+    return [PlanProblem("pick-place", f"{len(open_goals)} blocks into the {region_name}", start, slots, options,
+                        safe_z, period, obstacles=list(scene.objects.values()))]
+
+
+def _option(slot: str, goal: GroundedGoal, obj: ObjectDescriptor, yaw: float, width: float,
+            spot: tuple[float, float, float], region: str, safe_z: float, start: HandState) -> Option:
+    x, y, _ = (float(v) for v in obj.position)
+    place = place_body(obj.id, (spot[0], spot[1], safe_z, yaw), spot[2], goal.id, {"region": region},
+                       [goal.verify] if goal.verify else [])
+    if obj.id == start.holding:  # already grasped: rise where it is, then place
+        entry = HandState((start.pose[0], start.pose[1], safe_z, yaw), "closed", obj.id)
+        body = place
+    else:
+        entry = HandState((x, y, safe_z, yaw), "open", "")
+        body = pick_body(obj.id, grasp_z(obj), width, safe_z, goal.id) + place
+    return Option(slot, obj.id, f"{obj.id} yaw {math.degrees(yaw):.0f} -> {slot}", entry, tuple(body),
+                  chain(entry, body), goal.id)
+
+
+def _satisfied(goal: GroundedGoal, scene: SceneState) -> bool:
+    """Already in its region (and not held): nothing to do for this goal."""
+    obj = scene.objects[goal.target]
+    return obj.state != "held" and in_region(obj.position, scene.regions[goal.params["region"]])

@@ -1,0 +1,82 @@
+"""What composition hands to selection: a plan problem, not a list of every sequence.
+
+A task's candidate set C_t is implicit: fill every slot (a bowl drop spot, a pyramid slot,
+the board) with one resource (a block, a brick, the eraser) in an order that respects slot
+precedence, choosing one Option per step. An Option is the body of one unit (e.g. Descend
+-> Close -> Lift -> Move -> Descend -> Release) that starts at its `entry` pose; selection
+joins units with an approach Move (`PlanProblem.connect`). Enumerating orders x
+assignments x options gives the explicit candidates; selection searches them by DP.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from bt_arbrain.types import AtomicAction, ObjectDescriptor
+
+from skills import HandState
+
+from .common import approach
+
+Pose = tuple[float, float, float, float]
+
+
+@dataclass(frozen=True)
+class Option:
+    """One way to fill `slot` with `resource`: the body actions, run from `entry_state`
+    (the hand at `entry` = [x, y, z, yaw], base frame, m / rad), ending in `exit`."""
+
+    slot: str
+    resource: str
+    label: str
+    entry_state: HandState
+    body: tuple[AtomicAction, ...]
+    exit: HandState
+    goal: str = ""
+
+    @property
+    def entry(self) -> Pose:
+        return self.entry_state.pose  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class Slot:
+    """A place to fill; `requires`: slots that must be filled (and verified) before it."""
+
+    name: str
+    requires: frozenset[str] = frozenset()
+
+
+@dataclass
+class PlanProblem:
+    """One composition variant of a grounded task.
+
+    start: the hand when the first unit begins (after `prefix`); slots in canonical order;
+    options per (slot, resource); safe_z: transport height (m) of every approach;
+    yaw_period: the symmetry period (rad) shared by all options' grasp yaws (pi/2 for cubes,
+    pi for bricks), so exit yaws modulo it are equivalent; obstacles: the objects as they
+    stand when the first unit begins; movable: resources whose boxes vanish once used.
+    """
+
+    family: str
+    label: str
+    start: HandState
+    slots: list[Slot]
+    options: dict[tuple[str, str], list[Option]]
+    safe_z: float
+    yaw_period: float = 2.0 * math.pi
+    prefix: list[AtomicAction] = field(default_factory=list)
+    obstacles: list[ObjectDescriptor] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def resources(self) -> list[str]:
+        return sorted({r for _, r in self.options})
+
+    @property
+    def movable(self) -> frozenset[str]:
+        return frozenset(self.resources)
+
+    def connect(self, start: HandState, option: Option) -> AtomicAction:
+        """The approach Move from `start` to the option's entry (through safe_z)."""
+        return approach(start, option.entry, self.safe_z, target=option.resource, goal=option.goal)

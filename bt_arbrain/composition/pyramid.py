@@ -1,0 +1,211 @@
+"""Pyramid composition, conditioned on each brick's observed state.
+
+- flat (and the top brick of a stack): pick at its centre, place at the slot;
+- side / vertical: first tip it flat with a Push along its thin (3 cm) axis at the measured
+  height (grasp frame 4.25 cm for side, 6.5 cm for vertical bricks), in either direction,
+  then pick it where it is predicted to land. A top-down regrasp cannot turn a standing
+  brick over, so pushing is the only reorientation offered (see docs/reasoning.md);
+- stacked: either use the top brick first (selection's precedence: the lower brick's grasp
+  passes through the top one until it has been moved) or separate it first (a prefix puts
+  it flat in a free spot): two plan variants.
+
+Options per (slot, brick): push direction x hand yaw (180 deg symmetry); placement yaw is
+the slot yaw or its flip, whichever is closer to the grasp yaw. A slot's supports are its
+`requires`, so selection places a brick only after both supports.
+"""
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import replace
+
+import numpy as np
+
+from bt_arbrain.catalog import BRICK, PYRAMID
+from bt_arbrain.geometry import object_pose, yaw_of
+from bt_arbrain.grounding.goals import SlotSpec, pyramid_slots
+from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
+from skills import HandState
+from skills.push import TIP_HEIGHT
+
+from .common import (RELEASE_GAP, CompositionError, act, approach, chain, closest_yaw, grasp_z, hand_state,
+                     pick_body, place_body, safe_height, symmetric_yaws)
+from .problem import Option, PlanProblem, Slot
+
+PUSH_BACKOFF = 0.03  # m: the push starts this far behind the brick's face
+PUSH_OVERTRAVEL = 0.01  # m: and ends this far past its far face (beyond the tipping edge)
+PLACED_TOL = 0.02  # m: a brick this close to a verified slot is part of the pyramid
+MAX_SEPARATION_VARIANTS = 8
+FREE_SPOT_RADII = (0.12, 0.16)  # m from the stack
+WORKSPACE_RADII = (0.3, 0.72)  # m from the base axis, where a brick may be set down
+
+
+def compose_pyramid(task: GroundedTask, scene: SceneState, record: ExecutionRecord | None = None) -> list[PlanProblem]:
+    """Plan problems (separation variants) for the task's unfilled slots."""
+    slots = pyramid_slots(scene)
+    goals = {g.params["slot"]: g for g in task.goals}
+    placed = _placed_bricks(scene, [s for name, s in slots.items() if name not in goals])
+    bricks = [b for b in scene.of_concept("brick") if b.id not in placed]
+    unknown = [b.id for b in bricks if b.state not in ("flat", "side", "vertical", "stacked")]
+    bricks = [b for b in bricks if b.id not in unknown]
+    if len(bricks) < len(goals):
+        raise CompositionError(f"{len(goals)} slots to fill but only {len(bricks)} usable bricks"
+                               + (f" ({', '.join(unknown)} in an unknown state)" if unknown else ""))
+    start = hand_state(scene)
+    if start.holding:
+        raise CompositionError(f"the hand holds {start.holding}; release it before planning the pyramid")
+    safe_z = safe_height(scene.objects.values(), BRICK.size[2], also=BRICK.size[2] * len(PYRAMID.levels))
+    tops = [b for b in bricks if b.state == "stacked"]
+    variants = [()] + [c for k in range(1, len(tops) + 1) for c in itertools.combinations(tops, k)]
+    problems = []
+    for separated in variants[:MAX_SEPARATION_VARIANTS]:
+        problems.append(_variant(task, scene, goals, slots, bricks, list(separated), start, safe_z))
+    for p in problems:
+        p.notes += [f"{b} ignored: unknown state" for b in unknown]
+    return problems
+
+
+def _variant(task: GroundedTask, scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str, SlotSpec],
+             bricks: list[ObjectDescriptor], separated: list[ObjectDescriptor], start: HandState,
+             safe_z: float) -> PlanProblem:
+    objects = dict(scene.objects)
+    prefix = []
+    hand = start
+    for top in separated:
+        moved, actions = _separate(top, objects, scene, slots, hand, safe_z)
+        objects[top.id] = moved
+        prefix += actions
+        hand = chain(hand, actions)
+    usable = [objects[b.id] for b in bricks]
+    plan_slots = [Slot(name, frozenset(s for s in slots[name].supports if s in goals)) for name in goals]
+    options = {}
+    for name, goal in goals.items():
+        for brick in usable:
+            if goal.target and goal.target != brick.id:
+                continue
+            options[(name, brick.id)] = _options(goal, slots[name], brick, safe_z)
+    label = "separate " + ", ".join(b.id for b in separated) + " first" if separated else "stacks used top-first"
+    return PlanProblem("pyramid", label, hand, plan_slots, options, safe_z, math.pi, prefix,
+                       obstacles=list(objects.values()))
+
+
+def _placed_bricks(scene: SceneState, verified: list[SlotSpec]) -> set[str]:
+    return {b.id for b in scene.of_concept("brick") for s in verified
+            if np.linalg.norm(b.position - np.asarray(s.pose[:3])) < PLACED_TOL}
+
+
+def _options(goal: GroundedGoal, slot: SlotSpec, brick: ObjectDescriptor, safe_z: float) -> list[Option]:
+    """Every way to put `brick` into `slot`."""
+    out = []
+    if brick.state in ("side", "vertical"):
+        for sign in (1.0, -1.0):
+            push_dir, landed = _tipped(brick, sign)
+            for push_yaw in symmetric_yaws(math.atan2(push_dir[1], push_dir[0]), 2):
+                pre, hand = _push(brick, push_dir, push_yaw, safe_z, goal.id)
+                label = f"push {brick.id} {'+' if sign > 0 else '-'}thin axis, yaw {math.degrees(push_yaw):.0f}"
+                out.append(_unit(goal, slot, landed, closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw),
+                                 safe_z, label, pre, hand))
+    else:
+        for yaw in symmetric_yaws(yaw_of(brick.pose), 2):
+            out.append(_unit(goal, slot, brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}"))
+    return out
+
+
+def _unit(goal: GroundedGoal, slot: SlotSpec, brick: ObjectDescriptor, grasp_yaw: float, safe_z: float,
+          label: str, pre: list | None = None, entry: HandState | None = None) -> Option:
+    """[pre from entry -> approach the brick] -> pick -> place at the slot; without `pre`
+    the unit starts above the brick."""
+    above_brick = (float(brick.position[0]), float(brick.position[1]), safe_z, grasp_yaw)
+    body = list(pre or [])
+    if entry is not None:
+        body.append(approach(chain(entry, body), above_brick, safe_z, brick.id, goal.id))
+    else:
+        entry = HandState(above_brick, "open", "")
+    place_yaw = closest_yaw(symmetric_yaws(slot.pose[3], 2), grasp_yaw)
+    x, y, z, _ = slot.pose
+    checks = [Condition("object_released", {"object": brick.id, "place": [x, y, z], "pos_tol": goal.tolerance["pos"]})]
+    if goal.verify is not None:
+        checks.append(Condition(goal.verify.name, {**goal.verify.args, "object": brick.id}))
+    body += pick_body(brick.id, grasp_z(brick), BRICK.size[1], safe_z, goal.id)
+    body += place_body(brick.id, (x, y, safe_z, place_yaw), z + RELEASE_GAP, goal.id, {"place": [x, y, z]}, checks)
+    return Option(slot.name, brick.id, f"{label} -> {slot.name}", entry, tuple(body), chain(entry, body), goal.id)
+
+
+def _tipped(brick: ObjectDescriptor, sign: float) -> tuple[np.ndarray, ObjectDescriptor]:
+    """Push direction (unit xy) along the brick's thin axis and the flat brick it becomes:
+    it rolls over its far bottom edge, so its centre travels half the thickness plus half
+    the dimension that was upright, and a vertical brick's long axis ends along the push."""
+    thin = np.asarray(brick.pose[:2, 2], dtype=float)
+    d = sign * thin / max(np.linalg.norm(thin), 1e-9)
+    half_thin = BRICK.size[2] / 2.0
+    if brick.state == "vertical":
+        shift, yaw = half_thin + BRICK.size[0] / 2.0, math.atan2(d[1], d[0])
+    else:
+        shift, yaw = half_thin + BRICK.size[1] / 2.0, yaw_of(brick.pose)
+    xy = brick.position[:2] + shift * d
+    pose = object_pose((xy[0], xy[1], BRICK.size[2] / 2.0), yaw)
+    return d, replace(brick, pose=pose, state="flat", extent=BRICK.extent)
+
+
+def _push(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float, goal: str) -> tuple[list, HandState]:
+    """Descend beside the brick -> Push across it -> rise -> open (ready to grasp)."""
+    h = TIP_HEIGHT[brick.state]
+    half_thin = BRICK.size[2] / 2.0
+    a = brick.position[:2] - (half_thin + PUSH_BACKOFF) * d
+    b = brick.position[:2] + (half_thin + PUSH_OVERTRAVEL) * d
+    entry = HandState((float(a[0]), float(a[1]), safe_z, yaw), "open", "")
+    actions = [
+        act("descend", brick.id, {"z": h}, {"stop_on_contact": False}, goal=goal),
+        act("push", brick.id, {"path": [[float(a[0]), float(a[1]), h, yaw], [float(b[0]), float(b[1]), h, yaw]]},
+            goal=goal),
+        act("move", brick.id, {"pose": [float(b[0]), float(b[1]), safe_z, yaw]}, goal=goal),
+        act("release", goal=goal),
+    ]
+    return actions, entry
+
+
+def _separate(top: ObjectDescriptor, objects: dict[str, ObjectDescriptor], scene: SceneState,
+              slots: dict[str, SlotSpec], hand: HandState, safe_z: float) -> tuple[ObjectDescriptor, list]:
+    """Take a stacked brick off its stack and lay it flat in a free spot (no goal yet)."""
+    spot = _free_spot(top, objects, scene)
+    yaw = closest_yaw(symmetric_yaws(yaw_of(top.pose), 2), hand.pose[3])
+    place_yaw = closest_yaw(symmetric_yaws(next(iter(slots.values())).pose[3], 2), yaw)
+    z = BRICK.size[2] / 2.0
+    above = (float(top.position[0]), float(top.position[1]), safe_z, yaw)
+    actions = [approach(hand, above, safe_z, top.id)]
+    actions += pick_body(top.id, grasp_z(top), BRICK.size[1], safe_z, "")
+    actions += place_body(top.id, (spot[0], spot[1], safe_z, place_yaw), z + RELEASE_GAP, "",
+                          {"place": [spot[0], spot[1], z]})
+    moved = replace(top, pose=object_pose((spot[0], spot[1], z), place_yaw), state="flat")
+    return moved, actions
+
+
+def _free_spot(top: ObjectDescriptor, objects: dict[str, ObjectDescriptor], scene: SceneState) -> tuple[float, float]:
+    """A table spot near the stack, clear of every object and of the pyramid area, inside
+    the arm's comfortable reach; the one nearest the pyramid area wins (shorter transport)."""
+    area = scene.regions["pyramid_area"]
+    area_xy = np.asarray(area["pose"], dtype=float)[:2, 3]
+    clear = math.hypot(*BRICK.size[:2]) / 2.0 + 0.01
+    others = [o for o in objects.values() if o.id != top.id]
+    spots = []
+    for r in FREE_SPOT_RADII:
+        for k in range(16):
+            a = 2.0 * math.pi * k / 16
+            xy = top.position[:2] + r * np.array([math.cos(a), math.sin(a)])
+            if not WORKSPACE_RADII[0] <= np.linalg.norm(xy) <= WORKSPACE_RADII[1]:
+                continue
+            if _in_rect(xy, area, margin=clear):
+                continue
+            if any(np.linalg.norm(xy - o.position[:2]) < clear + np.max(o.extent[:2]) / 2.0 for o in others):
+                continue
+            spots.append((float(np.linalg.norm(xy - area_xy)), float(xy[0]), float(xy[1])))
+    if not spots:
+        raise CompositionError(f"no free spot to set {top.id} down")
+    _, x, y = min(spots)
+    return x, y
+
+
+def _in_rect(xy: np.ndarray, region: dict, margin: float) -> bool:
+    T = np.asarray(region["pose"], dtype=float)
+    local = T[:2, :2].T @ (xy - T[:2, 3])
+    return bool(np.all(np.abs(local) <= np.asarray(region["size"], dtype=float) / 2.0 + margin))

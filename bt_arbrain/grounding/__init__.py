@@ -1,0 +1,16 @@
+"""Stage 1 of the cerebellum: grounding Gamma(L, S_t, M_t) -> GroundedTask.
+
+    from bt_arbrain.grounding import make_grounder
+    task = make_grounder("rules").ground("put all blocks in the bowl", scene, record)
+
+Grounders: "rules" (offline, the default), "anthropic" (Claude, tool use), "openai" (any
+OpenAI-compatible chat endpoint). Every result passes `validate_task`.
+"""
+from .base import Grounder, GroundingError
+from .goals import SlotSpec, make_goal, pyramid_slots
+from .rules import RulesGrounder
+from .schema import TASK_SCHEMA, task_from_json, task_to_json
+from .validate import validate_task
+
+__all__ = ["TASK_SCHEMA", "Grounder", "GroundingError", "RulesGrounder", "SlotSpec", "make_goal", "pyramid_slots",
+           "task_from_json", "task_to_json", "validate_task"]

@@ -1,0 +1,120 @@
+"""Hand-built SceneStates for the reasoning tests and the planning benchmark (no simulator).
+
+Frames per docs/contracts.md: base frame, table at z = 0, metres, radians.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from bt_arbrain.catalog import BLOCK, BOARD, BOWL, BRICK, ERASER, PYRAMID
+from bt_arbrain.geometry import object_pose, pose_from_xyzyaw, rot_z
+from bt_arbrain.types import ObjectDescriptor, Relation, RobotState, SceneState
+
+HAND = (0.40, 0.0, 0.35, 0.0)
+BOWL_XY = (0.45, 0.32)
+PYRAMID_XY = (0.55, -0.22)
+
+
+def robot(pose=HAND, width: float = 0.08) -> RobotState:
+    return RobotState(q=np.zeros(7), gripper_width=width, ee_pose=pose_from_xyzyaw(pose))
+
+
+def block(color: str, x: float, y: float, yaw: float = 0.0, suffix: str = "", state: str = "on_table") -> ObjectDescriptor:
+    return ObjectDescriptor(f"{color}_block{suffix}", "block", object_pose((x, y, BLOCK.size[2] / 2), yaw),
+                            BLOCK.extent, state, attrs={"color": color})
+
+
+def bowl_object() -> ObjectDescriptor:
+    d = 2 * (BOWL.inner_radius + BOWL.wall_thickness)
+    return ObjectDescriptor("bowl", "bowl", object_pose((*BOWL_XY, BOWL.wall_height / 2), 0.0),
+                            np.array([d, d, BOWL.wall_height]), "unknown")
+
+
+def bowl_region() -> dict:
+    return {"center": np.array([*BOWL_XY, BOWL.wall_height]), "radius": BOWL.inner_radius}
+
+
+def pick_place(blocks: list[ObjectDescriptor] | None = None, hand=HAND) -> SceneState:
+    """Three blocks (red, green, blue) in front of the robot and a bowl to the left."""
+    blocks = blocks if blocks is not None else [
+        block("red", 0.45, -0.05, 0.3), block("green", 0.55, 0.10, -0.5), block("blue", 0.62, -0.15, 1.2)]
+    objects = {o.id: o for o in [*blocks, bowl_object()]}
+    return SceneState(objects, robot=robot(hand), regions={"bowl": bowl_region()})
+
+
+COLORS = ("red", "green", "blue", "yellow", "orange", "purple", "pink", "white", "black", "brown")
+
+
+def random_blocks(n: int, seed: int = 0) -> SceneState:
+    """n blocks at seeded, non-overlapping table positions within reach."""
+    rng = np.random.default_rng(seed)
+    placed: list[ObjectDescriptor] = []
+    while len(placed) < n:
+        x, y = rng.uniform(0.35, 0.68), rng.uniform(-0.30, 0.18)
+        if any(math.dist((x, y), o.position[:2]) < 0.07 for o in placed):
+            continue
+        k = len(placed)
+        placed.append(block(COLORS[k % len(COLORS)], x, y, rng.uniform(-math.pi, math.pi),
+                            suffix="" if k < len(COLORS) else f"_{k // len(COLORS) + 1}"))
+    return pick_place(placed)
+
+
+def brick(k: int, x: float, y: float, yaw: float = 0.0, state: str = "flat", z_base: float = 0.0) -> ObjectDescriptor:
+    """A brick in one of the perception states; poses follow perception's box_rotation
+    (side: width axis up; vertical: long axis up, width axis along yaw)."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    if state in ("flat", "stacked"):
+        R, height = rot_z(yaw), BRICK.size[2]
+    elif state == "side":
+        R, height = np.column_stack([(c, s, 0), (0, 0, 1), np.cross((c, s, 0), (0, 0, 1))]), BRICK.size[1]
+    else:  # vertical
+        R, height = np.column_stack([(0, 0, 1), (c, s, 0), np.cross((0, 0, 1), (c, s, 0))]), BRICK.size[0]
+    T = np.eye(4)
+    T[:3, :3] = R
+    T[:3, 3] = (x, y, z_base + height / 2)
+    return ObjectDescriptor(f"brick_{k}", "brick", T, BRICK.extent, state)
+
+
+def pyramid_region() -> dict:
+    return {"pose": object_pose((*PYRAMID_XY, 0.0), 0.0), "size": list(PYRAMID.area_size)}
+
+
+def pyramid(layout: str = "flat", n_bricks: int = 6, with_area: bool = True) -> SceneState:
+    """Six bricks: "flat" all lying flat; "irregular": one side, one vertical, one stacked."""
+    spots = [(0.40, 0.05, 0.2), (0.50, 0.12, -0.4), (0.62, 0.08, 1.0), (0.42, 0.22, 0.6), (0.58, 0.22, -1.2),
+             (0.68, -0.02, 0.1), (0.35, -0.10, 0.0)]
+    bricks = [brick(k, *spots[k]) for k in range(n_bricks)]
+    relations = []
+    if layout == "irregular":
+        bricks[1] = brick(1, *spots[1], state="side")
+        bricks[2] = brick(2, *spots[2], state="vertical")
+        x, y, yaw = spots[3]
+        bricks[4] = brick(4, x + 0.005, y, yaw + 0.2, state="stacked", z_base=BRICK.size[2])
+        relations.append(Relation("on", "brick_4", "brick_3"))
+    regions = {"pyramid_area": pyramid_region()} if with_area else {}
+    return SceneState({b.id: b for b in bricks}, relations, robot(), regions)
+
+
+def clean_board(residual: np.ndarray | None = None, held: bool = False) -> SceneState:
+    """A board in front of the robot, inked in a band, and the eraser beside it."""
+    board_T = object_pose((0.55, 0.0, BOARD.size[2]), 0.0)
+    ink = np.zeros(BOARD.grid, dtype=bool)
+    if residual is None:
+        ink[10:45, 8:30] = True
+    else:
+        ink = residual
+    board = ObjectDescriptor("board", "board", object_pose((0.55, 0.0, BOARD.size[2] / 2), 0.0),
+                             np.array(BOARD.size), "unknown")
+    eraser_pose = (0.40, 0.20, ERASER.size[2] / 2)
+    hand = HAND
+    width = 0.08
+    state = "unknown"
+    if held:
+        eraser_pose, hand, width, state = (0.45, 0.0, 0.2), (0.45, 0.0, 0.2, 0.0), ERASER.size[1], "held"
+    eraser = ObjectDescriptor("eraser", "eraser", object_pose(eraser_pose, 0.3 if not held else 0.0),
+                              ERASER.extent, state)
+    regions = {"board": {"pose": board_T, "size": list(BOARD.size[:2]), "residual": ink,
+                         "residual_area": float(ink.mean())}}
+    return SceneState({"board": board, "eraser": eraser}, robot=robot(hand, width), regions=regions)
