@@ -152,12 +152,14 @@ def frame_geometry(rgbd: RGBD, plane_settings: dict[str, float]) -> FrameGeometr
 @dataclass(frozen=True)
 class Footprint:
     """A box's footprint seen from above: centre (x, y) in m (base frame), yaw (rad) of its
-    longer side, size (long, short) in m, top height above the table (m)."""
+    longer side, size (long, short) in m, top height above the table (m), and how well a
+    rectangle explains the top face."""
 
     center: np.ndarray
     yaw: float
     size: np.ndarray
     top: float
+    fill: float  # convex-hull area of the top face over its rectangle's: ~1 for a box, pi/4 for a disc
 
 
 def principal_yaw(xy: np.ndarray, square: bool) -> float:
@@ -175,9 +177,9 @@ def principal_yaw(xy: np.ndarray, square: bool) -> float:
 def fit_footprint(points: np.ndarray, heights: np.ndarray, square: bool, top_band: float = 0.006) -> Footprint:
     """Footprint of one box from its points (N, 3) and heights (N,).
 
-    The top is the median height of the upper band of points (robust to depth noise); the
-    yaw comes from the top-face points; centre and size from trimmed extremes along the
-    box axes, using all points (side faces project onto the footprint's border).
+    The top is the median height of the upper band of points (robust to depth noise);
+    yaw, centre and size come from the top-face points (side faces, where seen, project
+    onto its border), the latter two from trimmed extremes along the box axes.
     """
     top_ref = float(np.percentile(heights, 97))
     top_pts = points[heights > top_ref - top_band]
@@ -193,4 +195,7 @@ def fit_footprint(points: np.ndarray, heights: np.ndarray, square: bool, top_ban
         yaw += math.pi / 2.0
         size = size[::-1]
     center = center_local @ axes
-    return Footprint(center=center, yaw=yaw, size=size, top=top)
+    hull = cv2.convexHull(top_pts[:, :2].astype(np.float32))
+    (_, _), (w, h), _ = cv2.minAreaRect(hull)
+    fill = float(cv2.contourArea(hull)) / max(w * h, 1e-12)
+    return Footprint(center=center, yaw=yaw, size=size, top=top, fill=fill)

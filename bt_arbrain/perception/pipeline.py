@@ -18,6 +18,9 @@ from .segmentation import ColorDepthSegmenter, Segment, Segmenter, largest_compo
 from .states import block_state, box_rotation, brick_state, classify_box
 from .tracking import assign_ids
 
+#: Least top-face fill of its rectangle for a box (a disc fills pi/4 = 0.79).
+MIN_FILL = 0.88
+
 _DEFAULT_SEGMENTER: ColorDepthSegmenter | None = None
 
 
@@ -36,6 +39,8 @@ def _box_detection(seg: Segment, model: ConceptModel, geom: FrameGeometry) -> Ob
         return None
     box = model.model
     fp = fit_footprint(geom.points(sel), geom.height[sel], square=model.symmetry == 4)
+    if fp.fill < MIN_FILL:  # a cylinder or a sphere of a block's colour, not a box
+        return None
     pose = np.eye(4)
     pose[:3, 3] = (fp.center[0], fp.center[1], fp.top)
     return ObjectDescriptor(id="", concept=model.name, pose=pose, extent=box.extent.copy(), mask=seg.mask,

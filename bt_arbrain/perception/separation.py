@@ -121,7 +121,10 @@ def separate(xy: np.ndarray, h: np.ndarray, cell: float, step: float, face_of: F
             next_label += 1
             continue
         heights = grid.ravel()[idx]
-        face = face_of(float(np.median(heights[heights > 0])))
+        heights = heights[heights > 0]  # closing may add cells that hold no point
+        if heights.size == 0:
+            continue
+        face = face_of(float(np.median(heights)))
         n_faces = idx.size * cell * cell / (face[0] * face[1])
         if n_faces < min_face_fraction:
             continue
