@@ -50,8 +50,9 @@ class SimRobot:
                  rng: np.random.Generator | None = None) -> None:
         self.world = world
         self.cid = world.cid
-        self.uid = p.loadURDF(URDF, [0.0, 0.0, 0.0], useFixedBase=True,
-                              flags=p.URDF_USE_INERTIA_FROM_FILE, physicsClientId=self.cid)
+        # Inertias come from the collision shapes, not the URDF: the URDF gives the massless
+        # grasp-target link an inertia of 0.1 kg m^2, which makes the wrist ring for seconds.
+        self.uid = p.loadURDF(URDF, [0.0, 0.0, 0.0], useFixedBase=True, physicsClientId=self.cid)
         world.robot_uid = self.uid
         #: True when grasps are made kinematic (reports must say so).
         self.sticky_grasp = bool(sticky_grasp)
