@@ -39,12 +39,14 @@ class Trajectory(Protocol):
 class MotionResult:
     """converged: the goal was held within tolerance; pos_err (m) / rot_err (rad) of the
     measured grasp frame from the goal (in contact mode: in-plane x, y only); time: robot
-    seconds spent; stopped: ended by stop()."""
+    seconds spent; q_command: the last joint command (rad), the q_start of a next motion;
+    stopped: ended by stop()."""
 
     converged: bool
     pos_err: float
     rot_err: float
     time: float
+    q_command: np.ndarray
     stopped: bool = False
 
 
@@ -135,7 +137,7 @@ class MotionExecutor:
         self.robot.command(self.q_command)
         if self.result is None:
             pos, rot = self.errors()
-            self.result = MotionResult(False, pos, rot, self.time, stopped=True)
+            self.result = MotionResult(False, pos, rot, self.time, self.q_command.copy(), stopped=True)
 
     def errors(self) -> tuple[float, float]:
         """(position m, rotation rad) error of the measured grasp frame from the goal; in
@@ -150,9 +152,9 @@ class MotionExecutor:
         pos, rot = self.errors()
         self._settled = self._settled + 1 if pos <= self.tol.pos and rot <= self.tol.rot else 0
         if self._settled >= self.tol.settle_steps:
-            self.result = MotionResult(True, pos, rot, self.time)
+            self.result = MotionResult(True, pos, rot, self.time, self.q_command.copy())
         elif self.time >= self.trajectory.duration + self.tol.settle_timeout:
-            self.result = MotionResult(False, pos, rot, self.time)
+            self.result = MotionResult(False, pos, rot, self.time, self.q_command.copy())
 
 
 def execute(

@@ -5,24 +5,36 @@ import time
 
 import numpy as np
 import pinocchio as pin
+import pybullet as p
 import pytest
 
 from bt_arbrain.control import JointLimits, PandaKinematics
 from bt_arbrain.control.kinematics import wrist_friendly_yaw
 from bt_arbrain.control.limits import FER_LOWER, FER_UPPER
 from bt_arbrain.geometry import pose_from_xyzyaw, rotation_angle
-from conftest import random_q
-from control_arm import URDF
+from conftest import URDF, random_q
 
 
-def test_fk_matches_pybullet(kin, arm):
-    rng = np.random.default_rng(0)
-    for _ in range(20):
-        q = random_q(kin, rng)
-        T_bullet = arm.link_pose(q)
-        T = kin.fk(q)
-        assert np.linalg.norm(T[:3, 3] - T_bullet[:3, 3]) < 1e-6
-        assert rotation_angle(T[:3, :3], T_bullet[:3, :3]) < 1e-6
+def test_fk_matches_pybullet(kin):
+    """Against pybullet's URDF frame of link 11 (panda_grasptarget), joints mapped by name."""
+    cid = p.connect(p.DIRECT)
+    try:
+        uid = p.loadURDF(URDF, useFixedBase=True, physicsClientId=cid)
+        index = {p.getJointInfo(uid, j, physicsClientId=cid)[1].decode(): j
+                 for j in range(p.getNumJoints(uid, physicsClientId=cid))}
+        link = index[kin.ee_frame]  # a fixed joint's index is its child link's index
+        rng = np.random.default_rng(0)
+        for _ in range(20):
+            q = random_q(kin, rng)
+            for name, v in zip(kin.joint_names, q):
+                p.resetJointState(uid, index[name], float(v), physicsClientId=cid)
+            s = p.getLinkState(uid, link, computeForwardKinematics=True, physicsClientId=cid)
+            R_bullet = np.array(p.getMatrixFromQuaternion(s[5])).reshape(3, 3)
+            T = kin.fk(q)
+            assert np.linalg.norm(T[:3, 3] - np.array(s[4])) < 1e-6
+            assert rotation_angle(T[:3, :3], R_bullet) < 1e-6
+    finally:
+        p.disconnect(cid)
 
 
 def test_jacobian_is_local_world_aligned(kin):
