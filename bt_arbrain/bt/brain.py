@@ -67,9 +67,13 @@ class Brain:
         from bt_arbrain.perception import perceive
 
         rgbd = self.camera.capture()
-        self.scene = perceive(rgbd, self.robot_state(), previous=self.scene,
-                              assume_flat=self.config.variant == "no-state-inference")
-        return self.scene
+        scene = perceive(rgbd, self.robot_state(), previous=self.scene)
+        if self.config.variant == "no-state-inference":
+            for obj in scene.objects.values():  # the ablation: every brick believed flat
+                if obj.concept == "brick":
+                    obj.state = "flat"
+        self.scene = scene
+        return scene
 
     def observe_pose(self) -> np.ndarray:
         return pose_from_xyzyaw(self.config.observe_pose)

@@ -50,7 +50,7 @@ def guarded_action(action: AtomicAction, index: int) -> list[NodeSpec]:
     out = [action_spec(action, index)]
     observed = False
     for cond in skills.get(action.kind).verification(action):
-        if conditions.get(cond.name).needs_scene and not observed:
+        if conditions.needs_scene(cond) and not observed:
             out.append(NodeSpec("Observe", f"observe after {index:02d}"))
             observed = True
         params: dict[str, Any] = {"condition": cond.name}

@@ -201,7 +201,7 @@ class FaultSchedule:
             scene.faults.set_camera_noise(0.002, 4.0)
             self.injected.append({"fault": "perception-noise", "depth_sigma_m": 0.002, "color_sigma": 4.0})
         elif spec.fault == "actuation-noise":
-            scene.faults.set_actuation_noise(0.002)
+            scene.faults.actuation_noise = 0.002
             self.injected.append({"fault": "actuation-noise", "sigma_rad": 0.002})
 
     def tick(self) -> None:
@@ -212,31 +212,70 @@ class FaultSchedule:
         elif self.spec.fault == "human-disturbance":
             self._maybe_disturb()
 
+    def _held(self) -> str | None:
+        uid = self.scene.robot.held_body()
+        return self.scene.world.id_of(uid) if uid is not None else None
+
     def _maybe_slip(self) -> None:
         robot = self.scene.robot
-        carrying = self.scene.faults.held_object() is not None and robot.gripper_width() > 0.01
+        held = self._held()
         now = robot.time()
-        if not carrying:
+        if held is None:
             self._carry_since = None
             return
         self._carry_since = self._carry_since if self._carry_since is not None else now
-        if now - self._carry_since > 0.4:
-            obj = self.scene.faults.held_object()
+        if now - self._carry_since > 0.4 and robot.ee_pose()[2, 3] > 0.08:
             self.scene.faults.slip()
-            self.injected.append({"fault": "grasp-slip", "t": round(now, 3), "object": obj})
+            self.injected.append({"fault": "grasp-slip", "t": round(now, 3), "object": held})
 
     def _maybe_disturb(self) -> None:
-        if self.scene.referee.progress() <= self._start_progress or self.scene.faults.held_object() is not None:
+        if self.scene.referee.progress() <= self._start_progress or self._held() is not None:
             return
-        moved = self.scene.faults.disturb(self.rng)
-        if moved:
-            self.injected.append({"fault": "human-disturbance", "t": round(self.scene.robot.time(), 3), **moved})
+        candidates = _unplaced_objects(self.scene)
+        if not candidates:
+            return
+        obj = candidates[int(self.rng.integers(len(candidates)))]
+        xyzyaw = _free_spot(self.scene, obj, self.rng)
+        if xyzyaw is None:
+            return
+        self.scene.faults.move_object(obj, xyzyaw)
+        self.injected.append({"fault": "human-disturbance", "t": round(self.scene.robot.time(), 3), "object": obj,
+                              "to": [round(v, 4) for v in xyzyaw]})
+
+
+def _unplaced_objects(scene: Any) -> list[str]:
+    """Objects the task still has to handle (ground truth): blocks on the table, bricks not
+    in any slot."""
+    import numpy as np
+
+    truth = scene.ground_truth()
+    if scene.family == "pick-place":
+        return sorted(k for k, v in truth.items() if v["concept"] == "block" and v["state"] == "on_table")
+    if scene.family == "pyramid":
+        slots = [np.asarray(T)[:3, 3] for T in scene.referee.area.slots().values()]
+        return sorted(k for k, v in truth.items() if v["concept"] == "brick"
+                      and min(np.linalg.norm(np.asarray(v["pose"])[:3, 3] - p) for p in slots) > 0.03)
+    return []
+
+
+def _free_spot(scene: Any, obj: str, rng: Any, clearance: float = 0.09) -> list[float] | None:
+    """A seeded table spot in the workspace at least `clearance` (m) from every other object."""
+    import numpy as np
+
+    truth = scene.ground_truth()
+    others = [np.asarray(v["pose"])[:2, 3] for k, v in truth.items() if k != obj and v["concept"] != "table"]
+    z = float(np.asarray(truth[obj]["pose"])[2, 3])
+    for _ in range(200):
+        xy = np.array([rng.uniform(0.38, 0.65), rng.uniform(-0.25, 0.25)])
+        if all(np.linalg.norm(xy - o) >= clearance for o in others):
+            return [float(xy[0]), float(xy[1]), z, float(rng.uniform(-np.pi, np.pi))]
+    return None
 
 
 class VideoRecorder:
-    """Writes the scene camera's colour frames to an MP4 at 10 frames per simulated second."""
+    """Writes the scene camera's colour frames to an MP4, 5 frames per simulated second."""
 
-    PERIOD_S = 0.1
+    PERIOD_S = 0.2
 
     def __init__(self, scene: Any, path: str) -> None:
         import imageio.v2 as imageio
@@ -248,7 +287,7 @@ class VideoRecorder:
     def tick(self) -> None:
         now = self.scene.robot.time()
         if now >= self._next:
-            self.writer.append_data(self.scene.render_video_frame())
+            self.writer.append_data(self.scene.camera.capture().rgb)
             self._next = now + self.PERIOD_S
 
     def close(self) -> None:
