@@ -9,8 +9,9 @@ import numpy as np
 from .. import catalog
 from ..geometry import object_pose
 from ..types import RGBD, ObjectDescriptor, RobotState, SceneState
-from .backprojection import FrameGeometry, fit_footprint, frame_geometry
+from .backprojection import FrameGeometry, fit_footprint, frame_geometry, pixels
 from .board import board_region
+from .hidden import fit_hidden_box
 from .concepts import ConceptModel, PerceptionConfig, load_config
 from .regions import bowl_pose, bowl_region, pyramid_area_region
 from .relations import infer_relations, overlap_fraction, vertical_span
@@ -18,6 +19,8 @@ from .segmentation import ColorDepthSegmenter, Segment, Segmenter, largest_compo
 from .states import block_state, box_rotation, brick_state, classify_box
 from .tracking import assign_ids
 
+#: Height band (m) of the points that show a hidden box's top (about the layer step).
+HIDDEN_BAND = 0.006
 #: Least top-face fill of its rectangle for a box (a disc fills pi/4 = 0.79).
 MIN_FILL = 0.88
 
@@ -47,13 +50,35 @@ def _box_detection(seg: Segment, model: ConceptModel, geom: FrameGeometry) -> Ob
                             score=seg.score, attrs={**seg.attrs, "top": fp.top, "face": fp.size, "yaw": fp.yaw})
 
 
-def _hidden_stack(obj: ObjectDescriptor, support: float, thickness: float, z_table: float) -> list[ObjectDescriptor]:
-    """Boxes inferred under a box that rests on a stack nobody can see (it covers them):
-    flat copies of its own model, centred under it, flagged attrs["inferred"]."""
+def _view_around(obj: ObjectDescriptor, geom: FrameGeometry, claimed: np.ndarray, level: float,
+                 reach: float = 0.04) -> tuple[np.ndarray, np.ndarray]:
+    """xy (m) of the unclaimed points at height `level` (m, +- the layer step) and of the
+    table points, within `reach` (m) of a box's image mask: the evidence for what it hides."""
+    x, y, w, h = cv2.boundingRect(obj.mask.view(np.uint8))
+    m = int(reach / geom.pixel_size)
+    r0, c0 = max(y - m, 0), max(x - m, 0)
+    win = np.s_[r0:y + h + m, c0:x + w + m]
+    hgt, ok = geom.height[win], geom.valid[win]
+    out = []
+    for sel in (ok & ~claimed[win] & (np.abs(hgt - level) < HIDDEN_BAND), ok & (hgt < HIDDEN_BAND)):
+        rows, cols = pixels(sel)
+        rows, cols = rows + r0, cols + c0
+        out.append(geom.rays.points(geom.depth[rows, cols], rows, cols)[:, :2])
+    return out[0], out[1]
+
+
+def _hidden_stack(obj: ObjectDescriptor, support: float, thickness: float, z_table: float,
+                  geom: FrameGeometry, claimed: np.ndarray) -> list[ObjectDescriptor]:
+    """Boxes inferred under a box that rests on a stack of its own kind it hides: flat
+    copies of its model, flagged attrs["inferred"]. The one just below is fitted to what
+    sticks out around the top box (hidden.py); lower ones are put under it."""
     n = int(round(support / thickness))
+    frag, free = _view_around(obj, geom, claimed, support)
+    face = tuple(sorted(obj.extent[:2], reverse=True))
+    xy, yaw = fit_hidden_box(obj.pose[:2, 3], obj.attrs["yaw"], face, frag, free)
     out = []
     for k in range(n):
-        pose = object_pose((obj.pose[0, 3], obj.pose[1, 3], z_table + (k + 0.5) * thickness), obj.attrs["yaw"])
+        pose = object_pose((xy[0], xy[1], z_table + (k + 0.5) * thickness), yaw)
         out.append(ObjectDescriptor("", obj.concept, pose, obj.extent.copy(), "flat" if k == 0 else "stacked",
                                     None, 0.5 * obj.score, {**obj.attrs, "inferred": True, "top": (k + 1) * thickness}))
     return out
@@ -66,6 +91,9 @@ def _place_boxes(boxes: list[ObjectDescriptor], models: dict[str, ConceptModel],
     on a stack of its own kind that it hides completely -- the stack's height. Returns
     the boxes plus the inferred hidden ones."""
     placed: list[ObjectDescriptor] = []
+    claimed = np.zeros(geom.valid.shape, bool)
+    for obj in boxes:
+        claimed |= obj.mask
     for obj in sorted(boxes, key=lambda o: o.attrs["top"]):
         model = models[obj.concept].model
         top = obj.attrs["top"]
@@ -84,7 +112,7 @@ def _place_boxes(boxes: list[ObjectDescriptor], models: dict[str, ConceptModel],
         obj.attrs.update(orientation=st.orientation.name, support=st.support)
         obj.state = brick_state(st) if obj.concept == "brick" else st.orientation.name
         if st.support in stack:
-            placed += _hidden_stack(obj, st.support, model.size[2], z_table)
+            placed += _hidden_stack(obj, st.support, model.size[2], z_table, geom, claimed)
         placed.append(obj)
     return placed
 
