@@ -82,7 +82,10 @@ def bowl(cid: int, model: BowlModel, mass: float, rgba: Sequence[float], pos: Ve
     r_mid = model.inner_radius + model.wall_thickness / 2.0
     # Each wall box spans its ring sector with a little overlap so the ring is closed.
     chord = 2.0 * (model.inner_radius + model.wall_thickness) * math.tan(math.pi / segments) * 1.05
-    wall_half = [model.wall_thickness / 2.0, chord / 2.0, model.wall_height / 2.0]
+    # The walls stop 1 mm above the floor's underside: only the floor touches the table,
+    # which keeps the bowl's contact manifold (and the physics step) small.
+    lift = 0.001
+    wall_half = [model.wall_thickness / 2.0, chord / 2.0, (model.wall_height - lift) / 2.0]
     bottom = -model.wall_height / 2.0
     types, halves, radii, lengths = [p.GEOM_CYLINDER], [[0.0, 0.0, 0.0]], [r_mid + model.wall_thickness / 2.0], \
         [model.floor_thickness]
@@ -93,7 +96,7 @@ def bowl(cid: int, model: BowlModel, mass: float, rgba: Sequence[float], pos: Ve
         halves.append(wall_half)
         radii.append(0.0)
         lengths.append(0.0)
-        positions.append([r_mid * math.cos(a), r_mid * math.sin(a), 0.0])
+        positions.append([r_mid * math.cos(a), r_mid * math.sin(a), lift / 2.0])
         quats.append(list(p.getQuaternionFromEuler((0.0, 0.0, a))))
     col = p.createCollisionShapeArray(types, radii=radii, halfExtents=halves, lengths=lengths,
                                       collisionFramePositions=positions, collisionFrameOrientations=quats,
