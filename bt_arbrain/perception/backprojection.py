@@ -128,15 +128,15 @@ def fit_table_plane(depth: np.ndarray, valid: np.ndarray, rays: Rays, settings: 
     return coef
 
 
-_last: tuple[RGBD, FrameGeometry] | None = None
+_last: tuple[RGBD, dict[str, float], FrameGeometry] | None = None
 
 
 def frame_geometry(rgbd: RGBD, plane_settings: dict[str, float]) -> FrameGeometry:
     """Back-project and fit the table once per frame (cached for the last frame object, so
-    the segmenter and the pose fit share the work)."""
+    the segmenter and the pose fit share the work; frames are immutable by contract)."""
     global _last
-    if _last is not None and _last[0] is rgbd:
-        return _last[1]
+    if _last is not None and _last[0] is rgbd and _last[1] is plane_settings:
+        return _last[2]
     valid = validate_frame(rgbd)
     K = np.asarray(rgbd.K, dtype=np.float64)
     depth = np.where(valid, rgbd.depth, np.nan).astype(np.float32)
@@ -145,7 +145,7 @@ def frame_geometry(rgbd: RGBD, plane_settings: dict[str, float]) -> FrameGeometr
     height = rays.linear(depth, np.array([-plane[0], -plane[1], 1.0]), -plane[2])
     pixel = float(np.nanmedian(depth[::8, ::8])) / float(K[0, 0])
     geom = FrameGeometry(depth, valid, height.astype(np.float32), plane, pixel, rays)
-    _last = (rgbd, geom)
+    _last = (rgbd, plane_settings, geom)
     return geom
 
 
@@ -166,11 +166,8 @@ def principal_yaw(xy: np.ndarray, square: bool) -> float:
     """Yaw (rad) of a point set's long axis: PCA, or for a square face the minimum-area
     rectangle (whose orientation PCA cannot see)."""
     if square:
-        (_, _), (w, h), ang = cv2.minAreaRect(xy.astype(np.float32))
-        return math.radians(ang)
-    c = np.cov((xy - xy.mean(0)).T)
-    evals, evecs = np.linalg.eigh(c)
-    v = evecs[:, 1]
+        return math.radians(cv2.minAreaRect(xy.astype(np.float32))[2])
+    v = np.linalg.eigh(np.cov((xy - xy.mean(0)).T))[1][:, 1]  # eigenvector of the largest eigenvalue
     return math.atan2(v[1], v[0])
 
 

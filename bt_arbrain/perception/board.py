@@ -11,15 +11,14 @@ import cv2
 import numpy as np
 
 from .. import catalog
-from ..geometry import wrap_angle, yaw_distance, yaw_of, rot_z
+from ..geometry import rot_z, wrap_angle, yaw_distance, yaw_of
 from .regions import rectangle_pose
 
 #: A cell is inked when more than this share of its observed pixels is ink.
 INK_SHARE = 0.5
 
 
-def board_pose(surface_xyz: np.ndarray, previous_yaw: float | None = None,
-               model: catalog.BoardModel = catalog.BOARD) -> np.ndarray:
+def board_pose(surface_xyz: np.ndarray, previous_yaw: float | None = None) -> np.ndarray:
     """4x4 pose of the board's top-surface centre from its top-surface points (N, 3) (white
     and ink). The height is the median surface height; of the two yaws a rectangle allows,
     the one nearer the previous estimate is kept so the ink grid does not flip."""
@@ -67,7 +66,7 @@ def board_region(surface_xyz: np.ndarray, is_ink: np.ndarray, previous: dict | N
                  model: catalog.BoardModel = catalog.BOARD) -> dict:
     """regions["board"]: {"pose", "size", "residual" (bool grid), "residual_area" (fraction)}."""
     prev_yaw = yaw_of(np.asarray(previous["pose"])) if previous else None
-    pose = board_pose(surface_xyz, prev_yaw, model)
+    pose = board_pose(surface_xyz, prev_yaw)
     residual = residual_grid(board_coordinates(surface_xyz, pose), is_ink,
                              previous.get("residual") if previous else None, model)
     return {"pose": pose, "size": list(model.size[:2]), "residual": residual,

@@ -15,6 +15,8 @@ from typing import Callable
 import cv2
 import numpy as np
 
+from .backprojection import principal_yaw
+
 #: Maps a top height (m) to the expected top-face size (long, short) in m.
 FaceOf = Callable[[float], tuple[float, float]]
 
@@ -86,12 +88,7 @@ def split_rectangles(xy: np.ndarray, n: int, size: tuple[float, float], iters: i
             part = xy[labels == k]
             if len(part) < 3:
                 return labels
-            if square:
-                yaw = math.radians(cv2.minAreaRect(part.astype(np.float32))[2])
-            else:
-                evecs = np.linalg.eigh(np.cov((part - part.mean(0)).T))[1]
-                yaw = math.atan2(evecs[1, 1], evecs[0, 1])
-            dists.append(_rect_distance(xy, part.mean(0), yaw, size))
+            dists.append(_rect_distance(xy, part.mean(0), principal_yaw(part, square), size))
         new = np.argmin(np.stack(dists), axis=0)
         if np.array_equal(new, labels):
             break
