@@ -134,13 +134,6 @@ class SimWorld:
         except KeyError:
             raise KeyError(f"no object {obj_id!r} in this scene (have {sorted(self.objects)})") from None
 
-    def id_of(self, uid: int) -> str | None:
-        """The name of a pybullet body, None for unnamed bodies (robot, table)."""
-        for obj in self.objects.values():
-            if obj.uid == uid:
-                return obj.id
-        return None
-
     def pose(self, obj_id: str) -> np.ndarray:
         """4x4 pose of an object's centre in the base frame."""
         pos, quat = p.getBasePositionAndOrientation(self.uid(obj_id), physicsClientId=self.cid)
@@ -171,11 +164,6 @@ class SimWorld:
         """True when the object moves slower than REST_LINEAR and REST_ANGULAR."""
         lin, ang = self.velocity(obj_id)
         return bool(np.linalg.norm(lin) < REST_LINEAR and np.linalg.norm(ang) < REST_ANGULAR)
-
-    def in_contact(self, uid_a: int, uid_b: int, link_a: int = -2) -> bool:
-        """True when two bodies touch (link_a = -2: any link of body a)."""
-        kwargs = {} if link_a == -2 else {"linkIndexA": link_a}
-        return bool(p.getContactPoints(bodyA=uid_a, bodyB=uid_b, physicsClientId=self.cid, **kwargs))
 
     def normal_force(self, uid_a: int, uid_b: int) -> float:
         """Sum of contact normal forces between two bodies (N)."""

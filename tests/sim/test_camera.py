@@ -6,6 +6,7 @@ import pytest
 
 from bt_arbrain.catalog import BLOCK
 from bt_arbrain.robot import Camera
+from sim import move_hand
 from sim.camera import TABLE_M_PER_PX
 
 
@@ -62,7 +63,6 @@ def test_workspace_is_seen_and_arm_at_home_is_not(scene_factory):
 
 
 def test_arm_over_the_table_is_seen(scene_factory):
-    from sim import move_hand
     s = scene_factory("pick-place", 0)
     move_hand(s.robot, [0.5, 0.0, 0.25, 0.0], seconds=0.5, settle_steps=5)
     _, masks = s.camera.capture_with_masks()
