@@ -25,6 +25,8 @@ HAND_LINK = 8
 GRASP_LINK = 11
 #: Links whose contacts the wrist "sensor" feels: hand and both fingers.
 HAND_LINKS = (HAND_LINK, *FINGERS)
+#: |z| of a contact normal above which a finger contact is a press, not a pinch.
+PINCH_MAX_NORMAL_Z = 0.7
 #: Franka's "ready" configuration (rad): the grasp frame points down at (0.307, 0, 0.485) m
 #: with yaw 0. It is also the observe pose: out of the overhead camera's view.
 HOME_Q = np.array([0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785])
@@ -156,12 +158,17 @@ class SimRobot:
         """The body between the fingers: sticky-attached, or touched by both fingers."""
         if self._attach is not None:
             return p.getConstraintInfo(self._attach, physicsClientId=self.cid)[2]
-        left = {c[2] for c in p.getContactPoints(bodyA=self.uid, linkIndexA=FINGERS[0], physicsClientId=self.cid)}
+        left = self._pinched_by(FINGERS[0])
         if not left:
             return None
-        right = {c[2] for c in p.getContactPoints(bodyA=self.uid, linkIndexA=FINGERS[1], physicsClientId=self.cid)}
-        both = sorted(left & right - {self.uid, self.world.table_uid})
+        both = sorted(left & self._pinched_by(FINGERS[1]) - {self.uid, self.world.table_uid})
         return both[0] if both else None
+
+    def _pinched_by(self, finger: int) -> set[int]:
+        """Bodies touching a finger's inner pad: the contact normal is near horizontal. A
+        fingertip pressing down on a surface (normal near vertical) is not a grasp."""
+        contacts = p.getContactPoints(bodyA=self.uid, linkIndexA=finger, physicsClientId=self.cid)
+        return {c[2] for c in contacts if abs(c[7][2]) < PINCH_MAX_NORMAL_Z}
 
     def _drive_fingers(self, width: float, force: float, speed: float) -> None:
         half = float(np.clip(width, 0.0, GRIPPER_MAX_WIDTH)) / 2.0

@@ -91,6 +91,19 @@ def test_contact_force_pushes_up_when_pressing_the_table(scene_factory):
     assert f[2] > 5.0 and abs(f[0]) < 0.2 * f[2] and abs(f[1]) < 0.2 * f[2]
 
 
+def test_pressing_down_on_a_block_is_contact_not_a_grasp(scene_factory):
+    # Both closed fingertips pressing on an object's top face must read as a contact force,
+    # not as the object being held (which would hide the force from Descend's contact stop).
+    s = scene_factory("pick-place", 0)
+    r = s.robot
+    x, y, z = s.world.pose("red_block")[:3, 3]
+    r.gripper_grasp(0.0, 40.0)
+    move_hand(r, [x, y, 0.12, 0.0], seconds=1.0)
+    move_hand(r, [x, y, z + BLOCK.size[2] / 2 - 0.003, 0.0], seconds=0.6)
+    assert r.held_body() is None
+    assert r.contact_force()[2] > 5.0
+
+
 def test_sticky_grasp_attaches_and_slip_drops(scene_factory):
     s = scene_factory("pick-place", 1, sticky_grasp="1")
     r, w = s.robot, s.world
