@@ -9,16 +9,15 @@ import time
 from dataclasses import dataclass, field
 from typing import IO, Any, Callable
 
+from .protocol import FAULTS, PLANNERS, SCENES, VARIANTS
+
+#: The command each scene's family is run with when none is given.
 DEFAULT_COMMANDS = {
     "pick-place": "put all blocks in the bowl",
     "pyramid-flat": "build a pyramid",
     "pyramid-irregular": "build a pyramid",
     "clean-board": "clean the board",
 }
-SCENES = tuple(DEFAULT_COMMANDS)
-VARIANTS = ("full", "no-state-inference", "no-cost-selection", "open-loop", "single-call")
-FAULTS = ("none", "human-disturbance", "grasp-slip", "perception-noise", "actuation-noise")
-PLANNERS = ("rules", "anthropic", "openai")
 
 
 class BadInput(ValueError):

@@ -117,15 +117,6 @@ def test_progress_redraws_a_bar_with_eta_on_a_terminal():
     assert format_duration(3725) == "1h02m" and format_duration(185) == "3m05s"
 
 
-def test_protocol_names_match_the_trial_runner():
-    from bt_arbrain.eval import protocol, trial
-
-    assert set(protocol.SCENES) == set(trial.SCENES)
-    assert set(protocol.VARIANTS) == set(trial.VARIANTS)
-    assert set(protocol.FAULTS) == set(trial.FAULTS)
-    assert set(protocol.PLANNERS) == set(trial.PLANNERS)
-
-
 def test_trials_the_runner_would_refuse_stop_the_campaign_before_it_starts(tmp_path):
     with pytest.raises(ValueError, match="single-call"):
         run_campaign(["pick-place"], ["single-call"], 1, tmp_path, planner="rules", progress=False)
