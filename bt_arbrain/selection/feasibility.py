@@ -1,0 +1,165 @@
+"""Feasibility of candidate units: workspace bounds, IK reachability and approach collisions.
+
+- workspace: every pose within a cylinder shell about the base axis (cheap, checked for
+  every unit);
+- reachability: an injected `reachable([x, y, z, yaw]) -> bool` (default none: workspace
+  only; `ik_reachable(PandaKinematics(...))` uses the arm's IK), checked lazily on the plans
+  selection is about to return, with results cached;
+- collisions: the grasp point, the fingertips and the bottom of what the hand holds are
+  swept along each straight segment of a unit and tested against the other objects'
+  boxes (shrunk by a few mm, so resting on a support is not a collision). Hitting a
+  movable resource only means "after that one has been moved" (e.g. the lower brick of a
+  stack); hitting anything else rejects the unit.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Callable, Sequence
+
+import numpy as np
+
+import skills
+from bt_arbrain.geometry import pose_from_xyzyaw
+from bt_arbrain.grounding.validate import NOT_GRASPABLE
+from bt_arbrain.types import AtomicAction, ObjectDescriptor
+from skills import CostTerms, HandState
+
+if TYPE_CHECKING:  # pragma: no cover
+    from bt_arbrain.control import PandaKinematics
+
+Pose = Sequence[float]
+Reachable = Callable[[Pose], bool]
+
+FINGER_DEPTH = 0.01  # m: fingertips below the grasp frame
+SHRINK = 0.003  # m: penetration tolerated before a contact counts as a collision
+STEP = 0.01  # m between swept samples
+
+
+def _fmt(pose: Pose) -> str:
+    return "[" + ", ".join(f"{v:.3f}" for v in pose) + "]"
+
+
+def pose_key(pose: Pose) -> tuple:
+    """A pose rounded to 1 mm / 1 mrad, for caching."""
+    return tuple(round(float(v), 3) for v in pose)
+
+
+@dataclass(frozen=True)
+class Workspace:
+    """Where the grasp frame may go: radius from the base's z axis (m) and height (m)."""
+
+    r_min: float = 0.25
+    r_max: float = 0.82
+    z_min: float = 0.0
+    z_max: float = 0.8
+
+    def violation(self, pose: Pose) -> str:
+        """Why `pose` is outside the workspace, or ""."""
+        r = math.hypot(pose[0], pose[1])
+        if not self.r_min <= r <= self.r_max:
+            return f"pose {_fmt(pose)} is {r:.2f} m from the base axis (workspace {self.r_min}-{self.r_max} m)"
+        if not self.z_min <= pose[2] <= self.z_max:
+            return f"pose {_fmt(pose)} height outside {self.z_min}-{self.z_max} m"
+        return ""
+
+
+def ik_reachable(kin: "PandaKinematics") -> Reachable:
+    """A reachability test from the arm's IK (about 0.5 ms a pose before caching)."""
+    return lambda pose: kin.ik(pose_from_xyzyaw(pose)) is not None
+
+
+@dataclass
+class Feasibility:
+    """The feasibility filter; `reachable` None means workspace bounds only."""
+
+    reachable: Reachable | None = None
+    workspace: Workspace = field(default_factory=Workspace)
+    _reach_cache: dict[tuple, bool] = field(default_factory=dict, repr=False)
+
+    def outside_workspace(self, poses: Sequence[Pose]) -> str:
+        """Why the first pose outside the workspace is, or ""."""
+        return next((w for w in (self.workspace.violation(p) for p in poses) if w), "")
+
+    def not_reachable(self, poses: Sequence[Pose]) -> dict[tuple, str]:
+        """The poses the IK cannot reach (rounded pose -> reason)."""
+        if self.reachable is None:
+            return {}
+        out = {}
+        for pose in poses:
+            key = pose_key(pose)
+            if key not in self._reach_cache:
+                self._reach_cache[key] = bool(self.reachable(pose))
+            if not self._reach_cache[key]:
+                out[key] = f"pose {_fmt(pose)} is not reachable (IK)"
+        return out
+
+
+@dataclass(frozen=True)
+class Segment:
+    """A straight hand motion from a to b (xyz, m) holding `holding` ("" for none)."""
+
+    a: tuple[float, float, float]
+    b: tuple[float, float, float]
+    holding: str
+
+
+@dataclass
+class Trace:
+    """A sequence walked from a hand state: its summed cost terms, every pose it passes
+    through, its straight segments and the hand state it ends in."""
+
+    terms: CostTerms
+    poses: list[Pose]
+    segments: list[Segment]
+    end: HandState
+
+
+def trace(start: HandState, actions: Sequence[AtomicAction]) -> Trace:
+    """One pass over `actions` with Skill.cost_terms, waypoints and predict."""
+    poses: list[Pose] = []
+    segments: list[Segment] = []
+    terms = CostTerms()
+    state = start
+    for a in actions:
+        skill = skills.get(a.kind)
+        terms = terms + skill.cost_terms(state, a)
+        prev = state.pose
+        for wp in skill.waypoints(state, a):
+            poses.append(wp)
+            if math.dist(prev[:3], wp[:3]) > 1e-6:
+                segments.append(Segment(tuple(prev[:3]), tuple(wp[:3]), state.holding))  # type: ignore[arg-type]
+            prev = wp
+        state = skill.predict(state, a)
+    return Trace(terms, poses, segments, state)
+
+
+class Obstacles:
+    """Oriented boxes of the objects a unit may hit, vectorised for point tests."""
+
+    def __init__(self, objects: Sequence[ObjectDescriptor]) -> None:
+        objs = [o for o in objects if o.concept not in NOT_GRASPABLE]
+        self.ids = [o.id for o in objs]
+        self.R = np.array([o.pose[:3, :3] for o in objs]).reshape(-1, 3, 3)
+        self.c = np.array([o.pose[:3, 3] for o in objs]).reshape(-1, 3)
+        self.half = np.array([np.asarray(o.extent) / 2.0 - SHRINK for o in objs]).reshape(-1, 3)
+        # How far below the grasp frame a held object reaches: half its height (centre grasp).
+        self.depth = {o.id: float((np.abs(o.pose[:3, :3]) @ np.asarray(o.extent))[2] / 2.0) for o in objects}
+        self._cache: dict[Segment, frozenset[str]] = {}
+
+    def hits(self, segment: Segment) -> frozenset[str]:
+        """Ids of the boxes the swept hand (grasp point, fingertips, held object's bottom) enters."""
+        cached = self._cache.get(segment)
+        if cached is not None:
+            return cached
+        a, b = np.asarray(segment.a), np.asarray(segment.b)
+        below = self.depth.get(segment.holding, FINGER_DEPTH) if segment.holding else FINGER_DEPTH
+        n = max(2, int(math.ceil(np.linalg.norm(b - a) / STEP)) + 1)
+        line = a + np.linspace(0.0, 1.0, n)[:, None] * (b - a)
+        offsets = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, -min(FINGER_DEPTH, below)], [0.0, 0.0, -below]])
+        points = (line[:, None, :] + offsets[None]).reshape(-1, 3)
+        local = np.einsum("mji,mpj->mpi", self.R, points[None] - self.c[:, None, :])
+        inside = np.all(np.abs(local) < self.half[:, None, :], axis=2).any(axis=1)
+        result = frozenset(i for i, hit in zip(self.ids, inside) if hit)
+        self._cache[segment] = result
+        return result
