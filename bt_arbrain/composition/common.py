@@ -30,9 +30,12 @@ class CompositionError(ValueError):
 
 
 def act(kind: str, target: str = "", xi: dict[str, Any] | None = None, kappa: dict[str, Any] | None = None,
-        goal: str = "", extra: Sequence[Condition] = ()) -> AtomicAction:
-    """A validated atomic action whose verify lists the skill's conditions plus `extra`."""
+        goal: str = "", extra: Sequence[Condition] = (), checked: bool = True) -> AtomicAction:
+    """A validated atomic action whose verify lists the skill's conditions plus `extra`
+    (checked=False: a bare action for costing only)."""
     action = AtomicAction(kind, target, dict(xi or {}), dict(kappa or {}), [], goal)
+    if not checked:
+        return action
     skill = skills.get(kind)
     skill.validate(action)
     action.verify = skill.verification(AtomicAction(kind, target, action.xi, action.kappa, list(extra), goal))
@@ -47,14 +50,15 @@ def chain(start: HandState, actions: Iterable[AtomicAction]) -> HandState:
     return state
 
 
-def approach(start: HandState, entry: Pose, safe_z: float, target: str = "", goal: str = "") -> AtomicAction:
+def approach(start: HandState, entry: Pose, safe_z: float, target: str = "", goal: str = "",
+             checked: bool = True) -> AtomicAction:
     """Move to `entry`; from below safe_z the hand first rises straight up, so it never
     drags what it holds (or its fingers) through a bowl wall or a neighbouring brick."""
     entry = tuple(float(v) for v in entry)  # type: ignore[assignment]
     x, y, z, yaw = start.pose
     if z < safe_z - 1e-3 and math.dist((x, y), entry[:2]) > 1e-3:
-        return act("move", target, {"path": [[x, y, safe_z, yaw], list(entry)]}, goal=goal)
-    return act("move", target, {"pose": list(entry)}, goal=goal)
+        return act("move", target, {"path": [[x, y, safe_z, yaw], list(entry)]}, goal=goal, checked=checked)
+    return act("move", target, {"pose": list(entry)}, goal=goal, checked=checked)
 
 
 def hand_state(scene: SceneState) -> HandState:
@@ -100,7 +104,7 @@ def grasp_z(obj: ObjectDescriptor) -> float:
     return max(float(obj.pose[2, 3]), GRASP_MIN_Z)
 
 
-def pick_body(obj_id: str, z_grasp: float, width: float, safe_z: float, goal: str) -> list[AtomicAction]:
+def pick_body(obj_id: str, z_grasp: float, width: float, safe_z: float, goal: str = "") -> list[AtomicAction]:
     """Descend -> Close -> Lift at the current xy (the hand is already above the object).
     The descent does not stop on contact: touching the object's top is expected."""
     return [

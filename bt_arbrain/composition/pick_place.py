@@ -20,7 +20,7 @@ from skills import HandState
 from skills.conditions import in_region
 
 from .common import CompositionError, chain, grasp_z, hand_state, pick_body, place_body, safe_height, symmetric_yaws
-from .problem import Option, PlanProblem, Slot
+from .problem import Option, Pickup, PlanProblem, Slot
 
 DROP_MARGIN = 0.035  # m: drop spots' distance inside the bowl's inner radius
 DROP_LIFT = 0.01  # m: a block is released this far above where it comes to rest
@@ -80,33 +80,38 @@ def compose_pick_place(task: GroundedTask, scene: SceneState, record: ExecutionR
     orders = set()
     for goal in open_goals:
         obj = scene.objects[goal.target]
-        yaw, width, order = grasp_axes(obj)
+        order, pickups = _pickups(obj, start, safe_z)
         orders.add(order)
         for k, spot in enumerate(spots):
             if start.holding and (k == 0) != (goal.target == start.holding):
                 continue  # a block already in the hand is placed first, in spot 0
             options[(slots[k].name, goal.target)] = [
-                _option(slots[k].name, goal, obj, y, width, spot, region_name, safe_z, start)
-                for y in ([start.pose[3]] if goal.target == start.holding else symmetric_yaws(yaw, order))
-            ]
+                _option(slots[k].name, goal, obj.id, p, spot, region_name, safe_z) for p in pickups]
     period = 2.0 * math.pi / min(orders)
     return [PlanProblem("pick-place", f"{len(open_goals)} blocks into the {region_name}", start, slots, options,
                         safe_z, period, obstacles=list(scene.objects.values()))]
 
 
-def _option(slot: str, goal: GroundedGoal, obj: ObjectDescriptor, yaw: float, width: float,
-            spot: tuple[float, float, float], region: str, safe_z: float, start: HandState) -> Option:
+def _pickups(obj: ObjectDescriptor, start: HandState, safe_z: float) -> tuple[int, list[Pickup]]:
+    """Symmetry order and the ways to pick the object up: one per symmetric grasp yaw, or
+    just rising with it when the hand already holds it."""
+    yaw, width, order = grasp_axes(obj)
+    if obj.id == start.holding:
+        entry = HandState((start.pose[0], start.pose[1], safe_z, start.pose[3]), "closed", obj.id)
+        return order, [Pickup(f"{obj.id} (held)", entry, (), start.pose[3])]
     x, y, _ = (float(v) for v in obj.position)
-    place = place_body(obj.id, (spot[0], spot[1], safe_z, yaw), spot[2], goal.id, {"region": region},
+    return order, [Pickup(f"{obj.id} yaw {math.degrees(g):.0f}", HandState((x, y, safe_z, g), "open", ""),
+                          tuple(pick_body(obj.id, grasp_z(obj), width, safe_z)), g)
+                   for g in symmetric_yaws(yaw, order)]
+
+
+def _option(slot: str, goal: GroundedGoal, obj: str, pickup: Pickup, spot: tuple[float, float, float], region: str,
+            safe_z: float) -> Option:
+    place = place_body(obj, (spot[0], spot[1], safe_z, pickup.yaw), spot[2], goal.id, {"region": region},
                        [goal.verify] if goal.verify else [])
-    if obj.id == start.holding:  # already grasped: rise where it is, then place
-        entry = HandState((start.pose[0], start.pose[1], safe_z, yaw), "closed", obj.id)
-        body = place
-    else:
-        entry = HandState((x, y, safe_z, yaw), "open", "")
-        body = pick_body(obj.id, grasp_z(obj), width, safe_z, goal.id) + place
-    return Option(slot, obj.id, f"{obj.id} yaw {math.degrees(yaw):.0f} -> {slot}", entry, tuple(body),
-                  chain(entry, body), goal.id)
+    body = pickup.actions + tuple(place)
+    return Option(slot, obj, f"{pickup.label} -> {slot}", pickup.entry_state, body,
+                  chain(pickup.entry_state, body), goal.id)
 
 
 def _satisfied(goal: GroundedGoal, scene: SceneState) -> bool:

@@ -22,9 +22,21 @@ Pose = tuple[float, float, float, float]
 
 
 @dataclass(frozen=True)
+class Pickup:
+    """The start of a unit, shared by every slot the object may go to: from `entry` the
+    actions that end with the object held above its old place (reorientation included)."""
+
+    label: str
+    entry_state: HandState
+    actions: tuple[AtomicAction, ...]
+    yaw: float  # rad, the hand's yaw while holding the object
+
+
+@dataclass(frozen=True)
 class Option:
     """One way to fill `slot` with `resource`: the body actions, run from `entry_state`
-    (the hand at `entry` = [x, y, z, yaw], base frame, m / rad), ending in `exit`."""
+    (the hand at `entry` = [x, y, z, yaw], base frame, m / rad), ending in `exit`. Actions
+    shared between options carry goal ""; `goal` is stamped on them in the selected plan."""
 
     slot: str
     resource: str
@@ -55,7 +67,8 @@ class PlanProblem:
     options per (slot, resource); safe_z: transport height (m) of every approach;
     yaw_period: the symmetry period (rad) shared by all options' grasp yaws (pi/2 for cubes,
     pi for bricks), so exit yaws modulo it are equivalent; obstacles: the objects as they
-    stand when the first unit begins; movable: resources whose boxes vanish once used.
+    stand when the first unit begins; movable: resources whose boxes vanish once used;
+    initial: the hand before `prefix` (None: no prefix, `start`).
     """
 
     family: str
@@ -68,6 +81,7 @@ class PlanProblem:
     prefix: list[AtomicAction] = field(default_factory=list)
     obstacles: list[ObjectDescriptor] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    initial: HandState | None = None
 
     @property
     def resources(self) -> list[str]:
@@ -77,6 +91,7 @@ class PlanProblem:
     def movable(self) -> frozenset[str]:
         return frozenset(self.resources)
 
-    def connect(self, start: HandState, option: Option) -> AtomicAction:
-        """The approach Move from `start` to the option's entry (through safe_z)."""
-        return approach(start, option.entry, self.safe_z, target=option.resource, goal=option.goal)
+    def connect(self, start: HandState, option: Option, checked: bool = True) -> AtomicAction:
+        """The approach Move from `start` to the option's entry (through safe_z);
+        checked=False skips validation (costing candidates only, never for execution)."""
+        return approach(start, option.entry, self.safe_z, option.resource, option.goal, checked)

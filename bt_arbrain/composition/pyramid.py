@@ -30,7 +30,7 @@ from skills.push import TIP_HEIGHT
 
 from .common import (RELEASE_GAP, CompositionError, act, approach, chain, closest_yaw, grasp_z, hand_state,
                      pick_body, place_body, safe_height, symmetric_yaws)
-from .problem import Option, PlanProblem, Slot
+from .problem import Option, Pickup, PlanProblem, Slot
 
 PUSH_BACKOFF = 0.03  # m: the push starts this far behind the brick's face
 PUSH_OVERTRAVEL = 0.01  # m: and ends this far past its far face (beyond the tipping edge)
@@ -59,13 +59,13 @@ def compose_pyramid(task: GroundedTask, scene: SceneState, record: ExecutionReco
     variants = [()] + [c for k in range(1, len(tops) + 1) for c in itertools.combinations(tops, k)]
     problems = []
     for separated in variants[:MAX_SEPARATION_VARIANTS]:
-        problems.append(_variant(task, scene, goals, slots, bricks, list(separated), start, safe_z))
+        problems.append(_variant(scene, goals, slots, bricks, list(separated), start, safe_z))
     for p in problems:
         p.notes += [f"{b} ignored: unknown state" for b in unknown]
     return problems
 
 
-def _variant(task: GroundedTask, scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str, SlotSpec],
+def _variant(scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str, SlotSpec],
              bricks: list[ObjectDescriptor], separated: list[ObjectDescriptor], start: HandState,
              safe_z: float) -> PlanProblem:
     objects = dict(scene.objects)
@@ -77,16 +77,13 @@ def _variant(task: GroundedTask, scene: SceneState, goals: dict[str, GroundedGoa
         prefix += actions
         hand = chain(hand, actions)
     usable = [objects[b.id] for b in bricks]
+    pickups = {b.id: _pickups(b, safe_z) for b in usable}
     plan_slots = [Slot(name, frozenset(s for s in slots[name].supports if s in goals)) for name in goals]
-    options = {}
-    for name, goal in goals.items():
-        for brick in usable:
-            if goal.target and goal.target != brick.id:
-                continue
-            options[(name, brick.id)] = _options(goal, slots[name], brick, safe_z)
+    options = {(name, b.id): [_unit(goal, slots[name], b.id, p) for p in pickups[b.id]]
+               for name, goal in goals.items() for b in usable if not goal.target or goal.target == b.id}
     label = "separate " + ", ".join(b.id for b in separated) + " first" if separated else "stacks used top-first"
     return PlanProblem("pyramid", label, hand, plan_slots, options, safe_z, math.pi, prefix,
-                       obstacles=list(objects.values()))
+                       obstacles=list(objects.values()), initial=start)
 
 
 def _placed_bricks(scene: SceneState, verified: list[SlotSpec]) -> set[str]:
@@ -94,41 +91,48 @@ def _placed_bricks(scene: SceneState, verified: list[SlotSpec]) -> set[str]:
             if np.linalg.norm(b.position - np.asarray(s.pose[:3])) < PLACED_TOL}
 
 
-def _options(goal: GroundedGoal, slot: SlotSpec, brick: ObjectDescriptor, safe_z: float) -> list[Option]:
-    """Every way to put `brick` into `slot`."""
+def _pickups(brick: ObjectDescriptor, safe_z: float) -> list[Pickup]:
+    """Every way to get `brick` into the hand, lying flat: grasp it (two yaws), or tip it
+    over first (two push directions x two hand yaws) and grasp it where it lands."""
+    if brick.state not in ("side", "vertical"):
+        return [_grasp(brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}")
+                for yaw in symmetric_yaws(yaw_of(brick.pose), 2)]
     out = []
-    if brick.state in ("side", "vertical"):
-        for sign in (1.0, -1.0):
-            push_dir, landed = _tipped(brick, sign)
-            for push_yaw in symmetric_yaws(math.atan2(push_dir[1], push_dir[0]), 2):
-                pre, hand = _push(brick, push_dir, push_yaw, safe_z, goal.id)
-                label = f"push {brick.id} {'+' if sign > 0 else '-'}thin axis, yaw {math.degrees(push_yaw):.0f}"
-                out.append(_unit(goal, slot, landed, closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw),
-                                 safe_z, label, pre, hand))
-    else:
-        for yaw in symmetric_yaws(yaw_of(brick.pose), 2):
-            out.append(_unit(goal, slot, brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}"))
+    for sign in (1.0, -1.0):
+        push_dir, landed = _tipped(brick, sign)
+        for push_yaw in symmetric_yaws(math.atan2(push_dir[1], push_dir[0]), 2):
+            pre, entry = _push(brick, push_dir, push_yaw, safe_z)
+            yaw = closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw)
+            label = f"push {brick.id} {'+' if sign > 0 else '-'}thin axis at yaw {math.degrees(push_yaw):.0f}, grasp"
+            out.append(_grasp(landed, yaw, safe_z, label, pre, entry))
     return out
 
 
-def _unit(goal: GroundedGoal, slot: SlotSpec, brick: ObjectDescriptor, grasp_yaw: float, safe_z: float,
-          label: str, pre: list | None = None, entry: HandState | None = None) -> Option:
-    """[pre from entry -> approach the brick] -> pick -> place at the slot; without `pre`
-    the unit starts above the brick."""
-    above_brick = (float(brick.position[0]), float(brick.position[1]), safe_z, grasp_yaw)
-    body = list(pre or [])
+def _grasp(brick: ObjectDescriptor, yaw: float, safe_z: float, label: str, pre: list | None = None,
+           entry: HandState | None = None) -> Pickup:
+    """[pre from entry -> approach the brick] -> pick; without `pre` it starts above the brick."""
+    above = (float(brick.position[0]), float(brick.position[1]), safe_z, yaw)
+    actions = list(pre or [])
     if entry is not None:
-        body.append(approach(chain(entry, body), above_brick, safe_z, brick.id, goal.id))
+        actions.append(approach(chain(entry, actions), above, safe_z, brick.id))
     else:
-        entry = HandState(above_brick, "open", "")
-    place_yaw = closest_yaw(symmetric_yaws(slot.pose[3], 2), grasp_yaw)
+        entry = HandState(above, "open", "")
+    actions += pick_body(brick.id, grasp_z(brick), BRICK.size[1], safe_z)
+    return Pickup(label, entry, tuple(actions), yaw)
+
+
+def _unit(goal: GroundedGoal, slot: SlotSpec, brick: str, pickup: Pickup) -> Option:
+    """Pickup -> place at the slot, turned to the slot yaw or its flip (less rotation)."""
+    safe_z = pickup.entry_state.pose[2]
+    place_yaw = closest_yaw(symmetric_yaws(slot.pose[3], 2), pickup.yaw)
     x, y, z, _ = slot.pose
-    checks = [Condition("object_released", {"object": brick.id, "place": [x, y, z], "pos_tol": goal.tolerance["pos"]})]
+    checks = [Condition("object_released", {"object": brick, "place": [x, y, z], "pos_tol": goal.tolerance["pos"]})]
     if goal.verify is not None:
-        checks.append(Condition(goal.verify.name, {**goal.verify.args, "object": brick.id}))
-    body += pick_body(brick.id, grasp_z(brick), BRICK.size[1], safe_z, goal.id)
-    body += place_body(brick.id, (x, y, safe_z, place_yaw), z + RELEASE_GAP, goal.id, {"place": [x, y, z]}, checks)
-    return Option(slot.name, brick.id, f"{label} -> {slot.name}", entry, tuple(body), chain(entry, body), goal.id)
+        checks.append(Condition(goal.verify.name, {**goal.verify.args, "object": brick}))
+    body = pickup.actions + tuple(place_body(brick, (x, y, safe_z, place_yaw), z + RELEASE_GAP, goal.id,
+                                             {"place": [x, y, z]}, checks))
+    return Option(slot.name, brick, f"{pickup.label} -> {slot.name}", pickup.entry_state, body,
+                  chain(pickup.entry_state, body), goal.id)
 
 
 def _tipped(brick: ObjectDescriptor, sign: float) -> tuple[np.ndarray, ObjectDescriptor]:
@@ -147,7 +151,7 @@ def _tipped(brick: ObjectDescriptor, sign: float) -> tuple[np.ndarray, ObjectDes
     return d, replace(brick, pose=pose, state="flat", extent=BRICK.extent)
 
 
-def _push(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float, goal: str) -> tuple[list, HandState]:
+def _push(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float) -> tuple[list, HandState]:
     """Descend beside the brick -> Push across it -> rise -> open (ready to grasp)."""
     h = TIP_HEIGHT[brick.state]
     half_thin = BRICK.size[2] / 2.0
@@ -155,11 +159,10 @@ def _push(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float, goa
     b = brick.position[:2] + (half_thin + PUSH_OVERTRAVEL) * d
     entry = HandState((float(a[0]), float(a[1]), safe_z, yaw), "open", "")
     actions = [
-        act("descend", brick.id, {"z": h}, {"stop_on_contact": False}, goal=goal),
-        act("push", brick.id, {"path": [[float(a[0]), float(a[1]), h, yaw], [float(b[0]), float(b[1]), h, yaw]]},
-            goal=goal),
-        act("move", brick.id, {"pose": [float(b[0]), float(b[1]), safe_z, yaw]}, goal=goal),
-        act("release", goal=goal),
+        act("descend", brick.id, {"z": h}, {"stop_on_contact": False}),
+        act("push", brick.id, {"path": [[float(a[0]), float(a[1]), h, yaw], [float(b[0]), float(b[1]), h, yaw]]}),
+        act("move", brick.id, {"pose": [float(b[0]), float(b[1]), safe_z, yaw]}),
+        act("release"),
     ]
     return actions, entry
 

@@ -7,10 +7,11 @@ Grounders: "rules" (offline, the default), "anthropic" (Claude, tool use), "open
 OpenAI-compatible chat endpoint). Every result passes `validate_task`.
 """
 from .base import Grounder, GroundingError
+from .factory import GROUNDERS, make_grounder
 from .goals import SlotSpec, make_goal, pyramid_slots
 from .rules import RulesGrounder
 from .schema import TASK_SCHEMA, task_from_json, task_to_json
 from .validate import validate_task
 
-__all__ = ["TASK_SCHEMA", "Grounder", "GroundingError", "RulesGrounder", "SlotSpec", "make_goal", "pyramid_slots",
+__all__ = ["GROUNDERS", "TASK_SCHEMA", "Grounder", "GroundingError", "RulesGrounder", "SlotSpec", "make_goal", "make_grounder", "pyramid_slots",
            "task_from_json", "task_to_json", "validate_task"]

@@ -57,6 +57,10 @@ TASK_SCHEMA: dict[str, Any] = {
     },
 }
 
+class Refusal(GroundingError):
+    """The model itself declared the command ungroundable (not retried)."""
+
+
 _TYPES = {"object": dict, "array": list, "string": str, "boolean": bool}
 
 
@@ -101,7 +105,7 @@ def task_from_json(data: Any, command: str, scene: SceneState) -> GroundedTask:
     if errors:
         raise GroundingError("reply does not follow the task schema: " + "; ".join(errors[:5]))
     if data.get("refusal"):
-        raise GroundingError(f"refused: {data['refusal']}")
+        raise Refusal(f"refused: {data['refusal']}")
     goals = [make_goal(g["target"], g["relation"], g["params"], scene, g.get("tolerance")) for g in data["goals"]]
     return GroundedTask(command, data["family"], goals)
 

@@ -109,6 +109,13 @@ class _Variant:
     rejected: str = ""
     ik_checked: bool = False
 
+    @property
+    def cost(self) -> float:
+        """J (s) of the variant's plan: its prefix plus the searched units."""
+        problem = self.ev.problem
+        prefix, _ = sequence_cost(self.ev.model, problem.initial or problem.start, problem.prefix)
+        return prefix + (self.sol.cost if self.sol is not None else math.inf)
+
 
 def _rank_problems(problems: list[PlanProblem], model: CostModel, feasibility: Feasibility, mode: str, seed: int,
                    exact_limit: int, budget: float) -> tuple[SelectionReport, ActionSequence | None]:
@@ -123,7 +130,7 @@ def _rank_problems(problems: list[PlanProblem], model: CostModel, feasibility: F
     rng = random.Random(seed)
     chosen: _Variant | None = None
     for _ in range(MAX_IK_ROUNDS):
-        chosen = _choose([v for v in variants if not v.rejected], lambda v: v.sol.cost, mode, rng)
+        chosen = _choose([v for v in variants if not v.rejected], lambda v: v.cost, mode, rng)
         if chosen is None or _ik_ok(chosen):
             break
         if not chosen.rejected:

@@ -1,15 +1,37 @@
-"""Hand-built SceneStates for the reasoning tests and the planning benchmark (no simulator).
+"""Planning benchmark: latency, candidate count and optimality gap of ground -> compose ->
+select on hand-built SceneStates (no simulator): pick-and-place with 3, 6, 10 and 20
+blocks, the 6-brick pyramid flat and irregular. The gap is measured against brute force
+(every order x assignment) where that is feasible (n <= 7), else bounded by the search's
+lower bound. Reachability uses the Panda's IK (pinocchio), as on the robot.
 
+    arbrain bench planning --json
+    python -m bt_arbrain.eval.bench_planning
+
+The scene builders below are also the reasoning tests' fixtures (tests/reasoning/reasoning_scenes.py).
 Frames per docs/contracts.md: base frame, table at z = 0, metres, radians.
 """
 from __future__ import annotations
 
+import json
 import math
+from dataclasses import asdict
+import os
+import statistics
+import time
+from typing import Any, Callable
 
 import numpy as np
+import pybullet_data
 
 from bt_arbrain.catalog import BLOCK, BOARD, BOWL, BRICK, ERASER, PYRAMID
+from bt_arbrain.composition import compose
+from bt_arbrain.control import PandaKinematics
 from bt_arbrain.geometry import object_pose, pose_from_xyzyaw, rot_z
+from bt_arbrain.grounding import RulesGrounder
+from bt_arbrain.selection import Feasibility, ik_reachable, select
+from bt_arbrain.selection.cost import CostModel, sequence_cost
+from bt_arbrain.selection.evaluate import EvaluatedProblem
+from bt_arbrain.selection.search import brute_force
 from bt_arbrain.types import ObjectDescriptor, Relation, RobotState, SceneState
 
 HAND = (0.40, 0.0, 0.35, 0.0)
@@ -118,3 +140,70 @@ def clean_board(residual: np.ndarray | None = None, held: bool = False) -> Scene
     regions = {"board": {"pose": board_T, "size": list(BOARD.size[:2]), "residual": ink,
                          "residual_area": float(ink.mean())}}
     return SceneState({"board": board, "eraser": eraser}, robot=robot(hand, width), regions=regions)
+
+
+# ---- the benchmark ------------------------------------------------------------------------
+URDF = os.path.join(pybullet_data.getDataPath(), "franka_panda", "panda.urdf")
+BRUTE_FORCE_MAX = 7
+REPEATS = 5
+
+CASES: list[tuple[str, Callable[[], SceneState], str]] = [
+    ("pick-place-3", lambda: random_blocks(3, seed=1), "put all blocks in the bowl"),
+    ("pick-place-6", lambda: random_blocks(6, seed=1), "put all blocks in the bowl"),
+    ("pick-place-10", lambda: random_blocks(10, seed=1), "put all blocks in the bowl"),
+    ("pick-place-20", lambda: random_blocks(20, seed=1), "put all blocks in the bowl"),
+    ("pyramid-flat", lambda: pyramid("flat"), "build a pyramid"),
+    ("pyramid-irregular", lambda: pyramid("irregular"), "build a pyramid"),
+]
+
+
+def _reference(problems: list, model: CostModel, feasibility: Feasibility) -> float:
+    """The brute-force optimum J (s) over every variant, every unit IK-checked up front."""
+    best = math.inf
+    for problem in problems:
+        ev = EvaluatedProblem(problem, model, feasibility)
+        ev.by_slot = {s: [i for i in ids if not feasibility.not_reachable(ev.units[i].poses)]
+                      for s, ids in ev.by_slot.items()}
+        sol = brute_force(ev)
+        if sol is not None:
+            prefix, _ = sequence_cost(model, problem.initial or problem.start, problem.prefix)
+            best = min(best, prefix + sol.cost)
+    return best
+
+
+def run(repeats: int = REPEATS) -> dict[str, Any]:
+    """{"cases": [{"case", "n_objects", "latency_ms", "candidates", "optimality_gap", ...}]}:
+    latency is the median over `repeats` of one plan() (ground + compose + select, IK cache
+    cleared each time)."""
+    kin = PandaKinematics(URDF)
+    model = CostModel()
+    grounder = RulesGrounder()
+    cases = []
+    for name, build, command in CASES:
+        scene = build()
+        times = []
+        for _ in range(repeats):
+            feasibility = Feasibility(ik_reachable(kin))
+            t0 = time.perf_counter()
+            task = grounder.ground(command, scene)
+            problems = compose(task, scene)
+            best, report = select(problems, model=model, feasibility=feasibility)
+            times.append((time.perf_counter() - t0) * 1000.0)
+        n = len(problems[0].resources)
+        row: dict[str, Any] = {"case": name, "n_objects": n, "latency_ms": round(statistics.median(times), 2),
+                               "candidates": report.candidates or None, "method": report.method,
+                               "plan_cost_s": round(best.cost, 3), "actions": len(best.actions)}
+        if n <= BRUTE_FORCE_MAX:
+            ref = _reference(problems, model, feasibility)
+            row["optimality_gap"] = round((best.cost - ref) / ref, 6)
+            row["gap_reference"] = "brute force"
+        else:
+            row["optimality_gap"] = None
+            row["optimality_gap_bound"] = round(report.gap_bound, 4)
+            row["gap_reference"] = "lower bound (relaxation)"
+        cases.append(row)
+    return {"cases": cases, "cost_model": asdict(model), "reachability": "Panda IK (pinocchio)"}
+
+
+if __name__ == "__main__":
+    print(json.dumps(run(), indent=2))

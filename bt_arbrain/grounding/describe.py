@@ -1,0 +1,44 @@
+"""Compact, JSON-ready scene serialisation for LLM prompts (mm-rounded, ids as perception
+names them). Large masks are summarised (residual area and inked bounding box)."""
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from bt_arbrain.geometry import yaw_of
+from bt_arbrain.types import SceneState
+
+from .goals import PYRAMID_REGION, pyramid_slots
+from .phrases import color_of
+
+
+def _r(values: Any, nd: int = 3) -> list[float]:
+    return [round(float(v), nd) for v in np.asarray(values, dtype=float).ravel()]
+
+
+def describe_scene(scene: SceneState) -> dict[str, Any]:
+    """Objects (id, concept, colour, state, centre m, yaw rad), regions (bowl, pyramid slots
+    with poses and supports, board residual) and relations."""
+    objects = [{"id": o.id, "concept": o.concept, **({"color": color_of(o)} if color_of(o) else {}),
+                "state": o.state, "position": _r(o.position), "yaw": round(yaw_of(o.pose), 2)}
+               for o in sorted(scene.objects.values(), key=lambda o: o.id)]
+    regions: dict[str, Any] = {}
+    for name, region in scene.regions.items():
+        if "radius" in region:
+            regions[name] = {"center": _r(region["center"]), "radius": round(float(region["radius"]), 3)}
+        elif name == PYRAMID_REGION:
+            regions[name] = {"slots": [{"slot": s.name, "pose": _r(s.pose), "supports": list(s.supports)}
+                                       for s in pyramid_slots(scene).values()]}
+        elif "residual" in region:
+            cells = np.argwhere(np.asarray(region["residual"], dtype=bool))
+            regions[name] = {"size": _r(region["size"]), "residual_area": round(float(region.get("residual_area", 0.0)), 4),
+                             "inked_cells": int(len(cells))}
+        else:
+            regions[name] = {k: v for k, v in region.items() if isinstance(v, (int, float, str)) and not
+                             (isinstance(v, float) and math.isnan(v))}
+    out: dict[str, Any] = {"objects": objects, "regions": regions}
+    if scene.relations:
+        out["relations"] = [[r.kind, r.subject, r.object] for r in scene.relations]
+    return out

@@ -1,0 +1,107 @@
+"""The rules grounder's command language: positive commands per family and refusals."""
+import pytest
+
+from bt_arbrain.grounding import GroundingError, RulesGrounder
+from bt_arbrain.types import ExecutionRecord
+
+import reasoning_scenes as scenes
+
+G = RulesGrounder()
+
+
+def targets(command, scene):
+    return sorted(g.target for g in G.ground(command, scene).goals)
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("put all blocks in the bowl", ["blue_block", "green_block", "red_block"]),
+    ("Put every cube into the bowl.", ["blue_block", "green_block", "red_block"]),
+    ("put the red and blue blocks in the bowl", ["blue_block", "red_block"]),
+    ("place the red block and the green block into the bowl", ["green_block", "red_block"]),
+    ("move every block except the green one into the bowl", ["blue_block", "red_block"]),
+    ("transfer all the blocks other than the red and blue ones to the bowl", ["green_block"]),
+    ("drop the blue cube in the bowl", ["blue_block"]),
+    ("please pick up the red block and put it in the bowl", ["red_block"]),
+    ("put two blocks in the bowl", ["green_block", "red_block"]),  # the two nearest the hand
+    ("put a block in the bowl", ["red_block"]),
+    ("bring red, green and blue blocks into the bowl", ["blue_block", "green_block", "red_block"]),
+])
+def test_pick_place_commands(command, expected):
+    scene = scenes.pick_place()
+    assert targets(command, scene) == expected
+    task = G.ground(command, scene)
+    assert task.family == "pick-place"
+    for goal in task.goals:
+        assert goal.relation == "in" and goal.params == {"region": "bowl"}
+        assert goal.verify.name == "in_region" and goal.verify.args["object"] == goal.target
+        assert goal.id == f"in:{goal.target}:bowl"
+
+
+def test_duplicate_colours_need_counts_or_plurals():
+    scene = scenes.pick_place([scenes.block("red", 0.45, 0.0), scenes.block("red", 0.6, 0.1, suffix="_2"),
+                               scenes.block("blue", 0.5, -0.2)])
+    assert targets("put the red blocks in the bowl", scene) == ["red_block", "red_block_2"]
+    assert targets("put one red block in the bowl", scene) == ["red_block"]
+    with pytest.raises(GroundingError, match="ambiguous"):
+        G.ground("put the red block in the bowl", scene)
+
+
+@pytest.mark.parametrize("command", [
+    "build a pyramid", "stack the bricks into a 3-2-1 pyramid", "make a pyramid out of the six bricks",
+    "assemble the bricks as a pyramid", "put the bricks into a pyramid", "stack the bricks",
+])
+def test_pyramid_commands(command):
+    task = G.ground(command, scenes.pyramid("irregular"))
+    assert task.family == "pyramid"
+    assert [g.params["slot"] for g in task.goals] == ["L0_0", "L0_1", "L0_2", "L1_0", "L1_1", "L2_0"]
+    l1 = task.goals[3]
+    assert l1.target == "" and l1.params["supports"] == ["L0_0", "L0_1"]
+    assert l1.tolerance == {"pos": 0.01, "yaw": 0.26} and len(l1.params["pose"]) == 4
+
+
+@pytest.mark.parametrize("command", ["clean the whiteboard", "wipe the board", "erase the white board",
+                                     "clean the board with the eraser", "please wipe off the board"])
+def test_clean_commands(command):
+    task = G.ground(command, scenes.clean_board())
+    assert task.family == "clean-board"
+    (goal,) = task.goals
+    assert (goal.target, goal.relation) == ("board", "clean")
+    assert goal.params["tool"] == "eraser" and goal.params["min_progress"] == 0.8
+
+
+@pytest.mark.parametrize("scene, command, reason", [
+    ("pick", "put the purple block in the bowl", "no purple block"),
+    ("pick", "move every block except the purple one into the bowl", "no purple block"),
+    ("pick", "put the red block in the box", "no 'box'"),
+    ("pick", "put the red block", "destination"),
+    ("pick", "sing a song", "verb"),
+    ("pick", "put the fluffy block in the bowl", "unknown word 'fluffy'"),
+    ("pick", "put five blocks in the bowl", "asked for 5"),
+    ("pick", "put the bowl in the bowl", "cannot be carried"),
+    ("pick", "put the red block in the bowl and clean the board", "one task"),
+    ("pick", "move every block except the red green and blue ones into the bowl", "nothing is left"),
+    ("pyr", "build a tower", "unknown word 'tower'"),
+    ("pyr", "build a 4-3-2-1 pyramid", "only the 3-2-1"),
+    ("few", "build a pyramid", "needs 6 bricks"),
+    ("noarea", "build a pyramid", "pyramid_area"),
+    ("pyr", "build a pyramid from the red bricks", "colour"),
+    ("board", "clean the table", "unknown word 'table'"),
+    ("board", "clean the board with the sponge", "sponge"),
+    ("pick", "clean the board", "not in the scene|no residual|no eraser"),
+])
+def test_refusals(scene, command, reason):
+    built = {"pick": scenes.pick_place, "pyr": lambda: scenes.pyramid("flat"),
+             "few": lambda: scenes.pyramid("flat", n_bricks=5), "noarea": lambda: scenes.pyramid(with_area=False),
+             "board": scenes.clean_board}[scene]()
+    with pytest.raises(GroundingError, match=reason):
+        G.ground(command, built)
+
+
+def test_verified_goals_are_not_grounded_again():
+    scene = scenes.pick_place()
+    record = ExecutionRecord(verified_goals=["in:red_block:bowl"])
+    assert targets("put all blocks in the bowl", scene) == ["blue_block", "green_block", "red_block"]
+    assert sorted(g.target for g in G.ground("put all blocks in the bowl", scene, record).goals) == \
+        ["blue_block", "green_block"]
+    done = ExecutionRecord(verified_goals=[f"in:{c}_block:bowl" for c in ("red", "green", "blue")])
+    assert G.ground("put all blocks in the bowl", scene, done).goals == []
