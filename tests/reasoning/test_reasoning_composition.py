@@ -1,0 +1,162 @@
+"""Composition: the structure of the candidate units per family and per brick state."""
+import math
+
+import numpy as np
+import pytest
+
+import skills
+from bt_arbrain.composition import CompositionError, compose
+from bt_arbrain.grounding import RulesGrounder
+from bt_arbrain.selection import plan
+
+import reasoning_scenes as scenes
+
+G = RulesGrounder()
+
+
+def problems(command, scene):
+    return compose(G.ground(command, scene), scene)
+
+
+def end_pose(move):
+    return move.xi["pose"] if "pose" in move.xi else move.xi["path"][-1]
+
+
+def kinds(actions):
+    return [a.kind for a in actions]
+
+
+def all_actions(problem):
+    yield from problem.prefix
+    for options in problem.options.values():
+        for o in options:
+            yield from o.body
+
+
+@pytest.mark.parametrize("scene, command", [
+    (scenes.pick_place(), "put all blocks in the bowl"), (scenes.pyramid("irregular"), "build a pyramid"),
+    (scenes.clean_board(), "wipe the board")])
+def test_every_composed_action_validates(scene, command):
+    for problem in problems(command, scene):
+        for action in all_actions(problem):
+            skills.get(action.kind).validate(action)
+            assert action.verify, f"{action.kind} has no verification"
+
+
+def test_pick_place_is_the_nominal_seven_action_sequence():
+    result = plan("put the red block in the bowl", scenes.pick_place())
+    actions = result.sequence.actions
+    assert kinds(actions) == ["move", "descend", "close", "lift", "move", "descend", "release"]
+    assert {a.goal for a in actions} == {"in:red_block:bowl"}
+    move, descend, close, lift, transport, lower, release = actions
+    assert close.kappa["width"] == pytest.approx(0.04)
+    assert move.xi["pose"][2] == pytest.approx(lift.xi["z"]) == pytest.approx(transport.xi["pose"][2])
+    assert descend.xi["z"] == pytest.approx(0.02)
+    bowl = scenes.bowl_region()
+    assert np.linalg.norm(np.array(transport.xi["pose"][:2]) - bowl["center"][:2]) < bowl["radius"]
+    assert lower.xi["z"] < bowl["center"][2]  # released inside the bowl, below the rim
+    names = {c.name for c in release.verify}
+    assert {"gripper_open", "object_released", "in_region"} <= names
+    assert {c.name for c in close.verify} == {"object_held"} and {c.name for c in lift.verify} == {"object_lifted"}
+    # 4-fold symmetry: the grasp yaw is the block's yaw turned by 90 deg steps, closest to the hand (yaw 0)
+    assert abs(move.xi["pose"][3]) <= math.pi / 4 + 1e-9
+    assert math.remainder(move.xi["pose"][3] - 0.3, math.pi / 2) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_second_unit_leaves_the_bowl_straight_up():
+    actions = plan("put the red and blue blocks in the bowl", scenes.pick_place()).sequence.actions
+    retreat = actions[7]
+    assert retreat.kind == "move" and len(retreat.xi["path"]) == 2
+    assert retreat.xi["path"][0][:2] == pytest.approx(actions[4].xi["pose"][:2])
+
+
+def _units(problem, brick):
+    return [o for (s, b), opts in problem.options.items() if b == brick for o in opts]
+
+
+def test_flat_brick_goes_straight_to_grasp_and_place():
+    (problem,) = problems("build a pyramid", scenes.pyramid("flat"))
+    for option in _units(problem, "brick_0"):
+        assert kinds(option.body) == ["descend", "close", "lift", "move", "descend", "release"]
+
+
+@pytest.mark.parametrize("brick, height", [("brick_1", 0.0425), ("brick_2", 0.065)])
+def test_side_and_vertical_bricks_are_pushed_over_first(brick, height):
+    problem = problems("build a pyramid", scenes.pyramid("irregular"))[0]
+    options = _units(problem, brick)
+    assert len(options) == 6 * 4  # six slots x (two push directions x two hand yaws)
+    for option in options:
+        body = kinds(option.body)
+        assert body[:4] == ["descend", "push", "move", "release"]
+        assert body.index("push") < body.index("close")
+        push = option.body[1]
+        assert option.body[0].xi["z"] == pytest.approx(height)
+        (a, b) = push.xi["path"]
+        direction = np.subtract(b[:2], a[:2])
+        thin = scenes.pyramid("irregular").objects[brick].pose[:2, 2]
+        assert abs(np.dot(direction, thin)) == pytest.approx(np.linalg.norm(direction), rel=1e-6)  # along the thin axis
+
+
+def test_stacked_brick_variants():
+    top_first, separate = problems("build a pyramid", scenes.pyramid("irregular"))
+    assert top_first.label == "stacks used top-first" and not top_first.prefix
+    assert kinds(separate.prefix) == ["move", "descend", "close", "lift", "move", "descend", "release"]
+    assert separate.prefix[2].target == "brick_4"
+    moved = next(o for o in separate.obstacles if o.id == "brick_4")
+    assert moved.state == "flat" and moved.position[2] == pytest.approx(0.015)
+
+
+def test_selected_pyramid_respects_precedence_and_stack_order():
+    result = plan("build a pyramid", scenes.pyramid("irregular"))
+    placed = [a.xi["place"] for a in result.sequence.actions if a.kind == "release" and "place" in a.xi]
+    slots = [a.goal for a in result.sequence.actions if a.kind == "release" and a.goal and "place" in a.xi]
+    assert slots.index("at_slot:L2_0") == len(slots) - 1
+    for upper, supports in (("L1_0", ("L0_0", "L0_1")), ("L1_1", ("L0_1", "L0_2"))):
+        assert all(slots.index(f"at_slot:{s}") < slots.index(f"at_slot:{upper}") for s in supports)
+    closes = [a.target for a in result.sequence.actions if a.kind == "close"]
+    if "separate" not in result.report.chosen:
+        assert closes.index("brick_4") < closes.index("brick_3")  # the top brick leaves the stack first
+    assert len(placed) == 6 + ("separate" in result.report.chosen)
+
+
+def test_placement_yaw_and_grasp_yaw_use_the_brick_symmetry():
+    result = plan("build a pyramid", scenes.pyramid("flat"))
+    actions = result.sequence.actions
+    for i, a in enumerate(actions):
+        if a.kind == "close":
+            grasp_yaw = end_pose(actions[i - 2])[3]
+            place_yaw = actions[i + 2].xi["pose"][3]
+            assert abs(math.remainder(place_yaw, math.pi)) < 1e-9  # the slot yaw (0) or its flip
+            assert abs(math.remainder(grasp_yaw - place_yaw, 2 * math.pi)) <= math.pi / 2 + 1e-9
+
+
+def test_clean_board_strokes_cover_the_residual_within_the_board():
+    scene = scenes.clean_board()
+    (problem,) = problems("wipe the board", scene)
+    options = next(iter(problem.options.values()))
+    assert len(options) == 2 * 2 * 4 * 2
+    board = scene.regions["board"]
+    for option in options:
+        body = option.body
+        assert kinds(body)[:5] == ["descend", "close", "lift", "move", "descend"] and body[-1].kind == "lift"
+        assert body[4].kappa["stop_on_contact"] is True
+        wipes = [a for a in body if a.kind == "move" and a.kappa.get("mode") == "contact"]
+        assert wipes and all(a.kappa["force"] == 10.0 for a in wipes)
+        for a in wipes:
+            local = np.linalg.inv(board["pose"]) @ np.array([*a.xi["pose"][:2], board["pose"][2, 3], 1.0])
+            assert np.all(np.abs(local[:2]) <= np.array(board["size"]) / 2)
+        assert body[-1].verify[-1].name == "board_clean"
+
+
+def test_clean_board_with_the_eraser_in_hand_skips_the_grasp():
+    (problem,) = problems("wipe the board", scenes.clean_board(held=True))
+    option = next(iter(problem.options.values()))[0]
+    assert kinds(option.body)[:2] == ["move", "descend"]
+
+
+def test_composition_refuses_what_it_cannot_build():
+    scene = scenes.pyramid("flat")
+    for b in ("brick_0", "brick_1"):
+        scene.objects[b].state = "unknown"
+    with pytest.raises(CompositionError, match="only 4 usable bricks.*unknown state"):
+        problems("build a pyramid", scene)
