@@ -162,8 +162,7 @@ def _reference(problems: list, model: CostModel, feasibility: Feasibility) -> fl
     best = math.inf
     for problem in problems:
         ev = EvaluatedProblem(problem, model, feasibility)
-        ev.by_slot = {s: [i for i in ids if not feasibility.not_reachable(ev.units[i].poses)]
-                      for s, ids in ev.by_slot.items()}
+        ev.ban({i: "IK" for i, u in enumerate(ev.units) if not u.rejected and feasibility.not_reachable(u.poses)})
         sol = brute_force(ev)
         if sol is not None:
             prefix, _ = sequence_cost(model, problem.initial or problem.start, problem.prefix)

@@ -50,9 +50,11 @@ class EvaluatedProblem:
         self.slot_names = [s.name for s in problem.slots]
         self.requires = {s.name: s.requires for s in problem.slots}
         self.by_slot: dict[str, list[int]] = {name: [] for name in self.slot_names}
+        self.by_pair: dict[tuple[str, str], list[int]] = {}
         for i, u in enumerate(self.units):
             if not u.rejected:
                 self.by_slot[u.option.slot].append(i)
+                self.by_pair.setdefault((u.option.slot, u.option.resource), []).append(i)
         self.start_key = self.key(problem.start)
         self.exits: dict[ExitKey, HandState] = {self.start_key: problem.start}
         for u in self.units:
@@ -100,6 +102,18 @@ class EvaluatedProblem:
                     if self.units[i].option.resource not in used
                     and self.units[i].needs_moved <= used]
         return out
+
+    def ban(self, banned: dict[int, str]) -> None:
+        """Remove units (index -> reason) from the search, e.g. after an IK failure."""
+        self.banned.update(banned)
+        self.by_slot = {s: [i for i in ids if i not in self.banned] for s, ids in self.by_slot.items()}
+        self.by_pair = {k: [i for i in ids if i not in self.banned] for k, ids in self.by_pair.items()}
+
+    def pair_moves(self, slot: str, resource: str, done: frozenset[str], used: frozenset[str]) -> list[int]:
+        """The usable units that fill `slot` with `resource` next (empty if not allowed)."""
+        if slot in done or resource in used or not self.requires[slot] <= done:
+            return []
+        return [i for i in self.by_pair.get((slot, resource), ()) if self.units[i].needs_moved <= used]
 
     def rejections(self) -> list[dict[str, str]]:
         """Every unit rejected so far, with its reason."""

@@ -108,7 +108,7 @@ def order_cost(ev: EvaluatedProblem, order: list[tuple[str, str]]) -> tuple[floa
     done, used, state = frozenset(), frozenset(), ev.problem.start
     total, steps = 0.0, []
     for slot, res in order:
-        legal = [i for i in ev.moves(done, used) if ev.units[i].option.slot == slot and ev.units[i].option.resource == res]
+        legal = ev.pair_moves(slot, res, done, used)
         if not legal:
             return None
         c, i = min((ev.conn(state, i) + ev.units[i].cost, i) for i in legal)

@@ -178,11 +178,9 @@ def _ik_ok(v: _Variant) -> bool:
     if not failing:
         v.ik_checked = True
         return True
-    for i, u in enumerate(ev.units):
-        hit = next((failing[k] for k in map(pose_key, u.poses) if k in failing), "")
-        if hit and not u.rejected:
-            ev.banned[i] = hit
-    ev.by_slot = {s: [i for i in ids if i not in ev.banned] for s, ids in ev.by_slot.items()}
+    hits = {i: next((failing[k] for k in map(pose_key, u.poses) if k in failing), "") for i, u in enumerate(ev.units)
+            if not u.rejected}
+    ev.ban({i: why for i, why in hits.items() if why})
     return False
 
 
