@@ -111,7 +111,7 @@ def _option(slot: str, goal: GroundedGoal, obj: str, pickup: Pickup, spot: tuple
                        [goal.verify] if goal.verify else [])
     body = pickup.actions + tuple(place)
     return Option(slot, obj, f"{pickup.label} -> {slot}", pickup.entry_state, body,
-                  chain(pickup.entry_state, body), goal.id)
+                  chain(pickup.entry_state, body), goal.id, pickup)
 
 
 def _satisfied(goal: GroundedGoal, scene: SceneState) -> bool:

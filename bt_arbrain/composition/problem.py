@@ -35,8 +35,9 @@ class Pickup:
 @dataclass(frozen=True)
 class Option:
     """One way to fill `slot` with `resource`: the body actions, run from `entry_state`
-    (the hand at `entry` = [x, y, z, yaw], base frame, m / rad), ending in `exit`. Actions
-    shared between options carry goal ""; `goal` is stamped on them in the selected plan."""
+    (the hand at `entry` = [x, y, z, yaw], base frame, m / rad), ending in `exit`. When the
+    body starts with a shared `pickup` (its actions first), selection evaluates that part
+    once; shared actions carry goal "", stamped with `goal` in the selected plan."""
 
     slot: str
     resource: str
@@ -45,6 +46,7 @@ class Option:
     body: tuple[AtomicAction, ...]
     exit: HandState
     goal: str = ""
+    pickup: Pickup | None = None
 
     @property
     def entry(self) -> Pose:

@@ -132,7 +132,7 @@ def _unit(goal: GroundedGoal, slot: SlotSpec, brick: str, pickup: Pickup) -> Opt
     body = pickup.actions + tuple(place_body(brick, (x, y, safe_z, place_yaw), z + RELEASE_GAP, goal.id,
                                              {"place": [x, y, z]}, checks))
     return Option(slot.name, brick, f"{pickup.label} -> {slot.name}", pickup.entry_state, body,
-                  chain(pickup.entry_state, body), goal.id)
+                  chain(pickup.entry_state, body), goal.id, pickup)
 
 
 def _tipped(brick: ObjectDescriptor, sign: float) -> tuple[np.ndarray, ObjectDescriptor]:

@@ -194,7 +194,7 @@ def run(repeats: int = REPEATS) -> dict[str, Any]:
                                "plan_cost_s": round(best.cost, 3), "actions": len(best.actions)}
         if n <= BRUTE_FORCE_MAX:
             ref = _reference(problems, model, feasibility)
-            row["optimality_gap"] = round((best.cost - ref) / ref, 6)
+            row["optimality_gap"] = round(max(best.cost - ref, 0.0) / ref, 6)  # no "-0.0" from rounding noise
             row["gap_reference"] = "brute force"
         else:
             row["optimality_gap"] = None

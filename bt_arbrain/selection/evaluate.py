@@ -16,7 +16,7 @@ from bt_arbrain.composition import Option, PlanProblem
 from skills import CostTerms, HandState
 
 from .cost import CostModel, sequence_terms
-from .feasibility import Feasibility, Obstacles, trace
+from .feasibility import Feasibility, Obstacles, Trace, trace
 
 ExitKey = tuple
 
@@ -43,6 +43,7 @@ class EvaluatedProblem:
         self.model = model
         self.feasibility = feasibility
         obstacles = Obstacles(problem.obstacles)
+        self._pickups: dict[int, Trace] = {}
         self.units: list[Unit] = []
         for opts in problem.options.values():
             for option in opts:
@@ -59,7 +60,7 @@ class EvaluatedProblem:
         self.exits: dict[ExitKey, HandState] = {self.start_key: problem.start}
         for u in self.units:
             self.exits.setdefault(u.exit_key, u.option.exit)
-        self._conn: dict[tuple[HandState, tuple], float] = {}
+        self._conn: dict[tuple[int, int], float] = {}
         self.banned: dict[int, str] = {}  # units removed from by_slot by the lazy IK check
 
     def key(self, state: HandState) -> ExitKey:
@@ -68,7 +69,7 @@ class EvaluatedProblem:
                 state.gripper, state.holding)
 
     def _unit(self, option: Option, obstacles: Obstacles) -> Unit:
-        walk = trace(option.entry_state, option.body)
+        walk = self._trace(option)
         segments = walk.segments
         poses = [option.entry, *walk.poses, (*option.exit.pose[:2], self.problem.safe_z, option.exit.pose[3])]
         unit = Unit(option, self.model.of(walk.terms), walk.terms, self.key(option.exit), poses=poses)
@@ -81,10 +82,23 @@ class EvaluatedProblem:
             unit.needs_moved = hits & self.problem.movable
         return unit
 
+    def _trace(self, option: Option) -> Trace:
+        """trace() of the body, its shared pickup part walked once for all slots."""
+        if option.pickup is None:
+            return trace(option.entry_state, option.body)
+        key = id(option.pickup)
+        head = self._pickups.get(key)
+        if head is None:
+            head = self._pickups[key] = trace(option.entry_state, option.pickup.actions)
+        tail = trace(head.end, option.body[len(option.pickup.actions):])
+        return Trace(head.terms + tail.terms, head.poses + tail.poses, head.segments + tail.segments, tail.end)
+
     def conn(self, start: HandState, index: int) -> float:
-        """Cost (s) of the approach Move from `start` to unit `index`'s entry."""
+        """Cost (s) of the approach Move from `start` to unit `index`'s entry. The cache is
+        keyed by object identity: exits and entry states live as long as the problem, and
+        many units (one block, every drop spot) share one entry state."""
         option = self.units[index].option
-        key = (start, option.entry)  # many units (e.g. one block, every drop spot) share an entry
+        key = (id(start), id(option.entry_state))
         cost = self._conn.get(key)
         if cost is None:
             terms = sequence_terms(start, [self.problem.connect(start, option, checked=False)])
@@ -121,9 +135,18 @@ class EvaluatedProblem:
         out += [{"candidate": self.units[i].option.label, "reason": why} for i, why in self.banned.items()]
         return out
 
-    def entry_bound(self) -> dict[int, float]:
-        """Per usable unit, a lower bound (s) on its approach: a_d times the straight-line
-        distance from the nearest exit any unit (or the start) can leave the hand at."""
-        exits = {tuple(round(v, 4) for v in s.pose[:3]) for s in self.exits.values()}
-        return {i: self.model.alpha_d * min(math.dist(e, u.option.entry[:3]) for e in exits)
-                for i, u in enumerate(self.units) if not u.rejected}
+    def entry_bound(self) -> tuple[dict[int, float], dict[int, float]]:
+        """Per usable unit, lower bounds (s) on its approach from the start and from any unit's
+        exit: a_d times the path length, which rises to safe_z first from a lower exit."""
+        safe_z = self.problem.safe_z
+        exits = {tuple(round(v, 4) for v in u.option.exit.pose[:3]) for u in self.units if not u.rejected}
+
+        def bound(e: tuple, entry: tuple) -> float:
+            return self.model.alpha_d * (max(0.0, safe_z - e[2])
+                                         + math.hypot(math.dist(e[:2], entry[:2]), entry[2] - max(e[2], safe_z)))
+
+        start = self.problem.start.pose[:3]
+        from_start = {i: bound(start, u.option.entry) for i, u in enumerate(self.units) if not u.rejected}
+        from_exits = {i: min((bound(e, u.option.entry) for e in exits), default=math.inf)
+                      for i, u in enumerate(self.units) if not u.rejected}
+        return from_start, from_exits

@@ -145,6 +145,8 @@ class Obstacles:
         self.half = np.array([np.asarray(o.extent) / 2.0 - SHRINK for o in objs]).reshape(-1, 3)
         # How far below the grasp frame a held object reaches: half its height (centre grasp).
         self.depth = {o.id: float((np.abs(o.pose[:3, :3]) @ np.asarray(o.extent))[2] / 2.0) for o in objects}
+        tops = [o.pose[2, 3] + float((np.abs(o.pose[:3, :3]) @ np.asarray(o.extent))[2] / 2.0) for o in objs]
+        self.top = max(tops, default=-np.inf)
         self._cache: dict[Segment, frozenset[str]] = {}
 
     def hits(self, segment: Segment) -> frozenset[str]:
@@ -152,8 +154,10 @@ class Obstacles:
         cached = self._cache.get(segment)
         if cached is not None:
             return cached
-        a, b = np.asarray(segment.a), np.asarray(segment.b)
         below = self.depth.get(segment.holding, FINGER_DEPTH) if segment.holding else FINGER_DEPTH
+        if min(segment.a[2], segment.b[2]) - below > self.top:
+            return frozenset()  # above everything (every transport at the safe height)
+        a, b = np.asarray(segment.a), np.asarray(segment.b)
         n = max(2, int(math.ceil(np.linalg.norm(b - a) / STEP)) + 1)
         line = a + np.linspace(0.0, 1.0, n)[:, None] * (b - a)
         offsets = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, -min(FINGER_DEPTH, below)], [0.0, 0.0, -below]])

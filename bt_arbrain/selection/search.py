@@ -148,19 +148,23 @@ def two_opt(ev: EvaluatedProblem, sol: Solution, deadline: Callable[[], bool]) -
 
 
 def lower_bound(ev: EvaluatedProblem) -> float:
-    """A relaxation's optimum (s): every slot filled by its cheapest unit and, when every
-    resource must be used, every resource used by its cheapest unit, each entered from the
-    nearest exit any unit can leave (approach >= a_d x straight distance)."""
-    entry = ev.entry_bound()
-    per_slot = [min((ev.units[i].cost + entry[i] for i in ev.by_slot[s]), default=math.inf) for s in ev.slot_names]
-    bound = sum(per_slot)
-    resources = ev.problem.resources
-    if len(resources) == len(ev.slot_names):
-        per_res: dict[str, float] = {}
-        for i, c in entry.items():
-            r = ev.units[i].option.resource
-            per_res[r] = min(per_res.get(r, math.inf), ev.units[i].cost + c)
-        bound = max(bound, sum(per_res.get(r, math.inf) for r in resources))
+    """A relaxation's optimum (s): every slot (and, when all must be used, every resource)
+    filled by its cheapest unit, entered from the nearest exit any unit can leave the hand
+    at, except that one of them may be entered from the start instead."""
+    from_start, from_exits = ev.entry_bound()
+
+    def relaxed(group_of) -> float:
+        later: dict[str, float] = {}
+        first: dict[str, float] = {}
+        for i in from_exits:
+            g, body = group_of(i), ev.units[i].cost
+            later[g] = min(later.get(g, math.inf), body + from_exits[i])
+            first[g] = min(first.get(g, math.inf), body + from_start[i])
+        return sum(later.values()) - max((max(0.0, later[g] - first[g]) for g in later), default=0.0)
+
+    bound = relaxed(lambda i: ev.units[i].option.slot) if len(ev.slot_names) else 0.0
+    if len(ev.problem.resources) == len(ev.slot_names):
+        bound = max(bound, relaxed(lambda i: ev.units[i].option.resource))
     return bound
 
 
