@@ -45,10 +45,6 @@ class SlotSpec:
     pose: tuple[float, float, float, float]
     supports: tuple[str, ...]
 
-    @property
-    def level(self) -> int:
-        return int(self.name[1:].split("_")[0])
-
 
 def pyramid_slots(scene: SceneState) -> dict[str, SlotSpec]:
     """Slots of the catalog pyramid in the scene's pyramid area, in precedence order

@@ -16,7 +16,7 @@ from dataclasses import asdict, dataclass, field, replace
 from typing import Any, Sequence
 
 from bt_arbrain.composition import PlanProblem
-from bt_arbrain.types import ActionSequence, AtomicAction, ObjectDescriptor
+from bt_arbrain.types import ActionSequence, ObjectDescriptor
 from skills import HandState
 
 from . import search
