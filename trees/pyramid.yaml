@@ -1,7 +1,7 @@
 # Goal template for pyramid stacking: one brick into its slot, only on verified supports.
 root:
   type: Sequence
-  name: "${target} at ${slot}"
+  name: "brick at ${slot}"
   memory: true
   children:
     - type: Guard
@@ -12,5 +12,5 @@ root:
     - type: Observe
       name: observe ${slot}
     - type: VerifyGoal
-      name: "${target} at ${slot}?"
+      name: "brick at ${slot}?"
       goal: "${goal}"

@@ -8,9 +8,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-import numpy as np
-
-from bt_arbrain.geometry import pose_from_xyzyaw
 from bt_arbrain.robot import Camera, Robot
 from bt_arbrain.types import ExecutionRecord, GroundedTask, RobotState, SceneState
 
@@ -27,6 +24,7 @@ class BrainConfig:
     clear_height: float = 0.22  # m: rise to this height before crossing the workspace
     steps_per_tick: int = 8
     time_limit_s: float = 900.0
+    seed: int = 0  # for the seeded-random selection ablation
 
 
 class PlanningFailed(RuntimeError):
@@ -38,6 +36,7 @@ class Brain:
 
     def __init__(self, robot: Robot, camera: Camera, command: str, config: BrainConfig, grounder: Any) -> None:
         from bt_arbrain.control import PandaKinematics
+        from bt_arbrain.selection import Feasibility, ik_reachable
         from skills.context import SkillContext
 
         self.robot = robot
@@ -46,13 +45,16 @@ class Brain:
         self.config = config
         self.grounder = grounder
         self.kinematics = PandaKinematics(robot.urdf_path(), ee_frame=robot.ee_frame)
+        self.feasibility = Feasibility(ik_reachable(self.kinematics))  # caches IK across replans
         self.skill_ctx = SkillContext.create(robot, self.kinematics, steps_per_tick=config.steps_per_tick,
                                              perceive=self.perceive_scene)
         self.scene: SceneState | None = None
-        self.task: GroundedTask | None = None
+        self.task: GroundedTask | None = None  # G_t as first grounded: its goals define "complete"
+        self.active_task: GroundedTask | None = None  # the latest grounding (unverified goals only)
         self.record = ExecutionRecord()
         self.plan_cost_s = 0.0
         self.last_plan: Any = None
+        self.plan_failed = False  # latched by the runner when the guarded plan fails
         self.blackboard: dict[str, Any] = {}  # port values ("{key}" in tree files)
         self._last_failure = ""
 
@@ -75,33 +77,35 @@ class Brain:
         self.scene = scene
         return scene
 
-    def observe_pose(self) -> np.ndarray:
-        return pose_from_xyzyaw(self.config.observe_pose)
-
     # ---- reasoning ---------------------------------------------------------------
     def make_plan(self) -> Any:
-        """Ground, compose and select from the current scene and record (no motion)."""
-        from bt_arbrain.selection.planner import plan
+        """Ground, compose and select from the current scene and record (no motion).
+
+        Raises PlanningFailed with the grounding / composition / selection reason."""
+        from bt_arbrain.composition import CompositionError
+        from bt_arbrain.grounding import GroundingError
+        from bt_arbrain.selection import SelectionError, plan
 
         if self.scene is None:
             raise PlanningFailed("no scene perceived yet")
-        result = plan(self.command, self.scene, self.record, self.grounder, variant=self.config.variant,
-                      hand=self.skill_ctx.hand, reachable=self.reachable)
-        self.task = result.task
+        variant = "no-cost-selection" if self.config.variant == "no-cost-selection" else "full"
+        try:
+            result = plan(self.command, self.scene, self.record, self.grounder, variant=variant,
+                          feasibility=self.feasibility, seed=self.config.seed)
+        except (GroundingError, CompositionError, SelectionError) as exc:
+            raise PlanningFailed(str(exc)) from None
+        self.task = self.task or result.task
+        self.active_task = result.task
         self.last_plan = result
         self.plan_cost_s += result.sequence.cost
         return result
-
-    def reachable(self, pose_xyzyaw: Any) -> bool:
-        """IK feasibility of a top-down hand pose from the current joints."""
-        return self.kinematics.ik(pose_from_xyzyaw(pose_xyzyaw), self.robot.joint_positions()) is not None
 
     # ---- verification --------------------------------------------------------------
     def condition_context(self) -> Any:
         from skills.conditions import ConditionContext
 
         return ConditionContext(robot=self.robot_state(), scene=self.scene, hand=self.skill_ctx.hand,
-                                task=self.task, outcome=self.skill_ctx.outcome)
+                                task=self.active_task, outcome=self.skill_ctx.outcome)
 
     def check(self, name: str, args: dict[str, Any]) -> tuple[bool, str]:
         """Evaluate a verification predicate now (run-level guards first, then skills')."""
@@ -121,7 +125,8 @@ class Brain:
         """Decide a grounded goal from the refreshed scene; record it when verified."""
         from skills import conditions
 
-        goal = next((g for g in (self.task.goals if self.task else []) if g.id == goal_id), None)
+        goals = [*(self.active_task.goals if self.active_task else []), *(self.task.goals if self.task else [])]
+        goal = next((g for g in goals if g.id == goal_id), None)
         if goal is None or goal.verify is None:
             return False, f"goal {goal_id!r} has no verification condition"
         ok, reason = conditions.evaluate(goal.verify, self.condition_context())

@@ -38,7 +38,17 @@ def supports_verified(brain: "Brain", goal: str) -> Result:
     return True, "supports verified"
 
 
+def plan_intact(brain: "Brain") -> Result:
+    """The installed plan has not failed. A failed plan stays failed until Replan swaps in
+    a new one; without this latch the memoryless root would restart the old plan and
+    preempt the replanning subtree on the next tick."""
+    if brain.plan_failed:
+        return False, "the plan failed; waiting for a new one"
+    return True, "plan intact"
+
+
 BRAIN_CONDITIONS: dict[str, Callable[..., Result]] = {
+    "plan_intact": plan_intact,
     "holding_consistent": holding_consistent,
     "supports_verified": supports_verified,
 }

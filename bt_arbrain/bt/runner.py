@@ -45,6 +45,7 @@ class Runner:
         brain.config.max_replans = self.max_replans
         self.root = builder.build(root_spec, brain, install=self._request_install)
         self.slot = next(n for n in self.root.iterate() if n.name == _slot_name(root_spec))
+        self.guarded = self.slot.parent
         self.tree = py_trees.trees.BehaviourTree(self.root)
         self.tree.add_post_tick_handler(self._swap_pending)
         self.plan_spec = self._install(first_plan, plan_spec)
@@ -61,8 +62,12 @@ class Runner:
         return spec
 
     def _swap_pending(self, _tree: py_trees.trees.BehaviourTree) -> None:
+        """Post-tick: latch a failed plan, then swap in a pending new plan (which clears it)."""
+        if self.guarded is not None and self.guarded.status == Status.FAILURE:
+            self.brain.plan_failed = True
         if self._pending is not None:
             self.plan_spec = self._install(self._pending)
+            self.brain.plan_failed = False
             self._pending = None
 
     def run(self) -> RunOutcome:

@@ -32,7 +32,7 @@ DEFAULT_TOLERANCE: dict[str, dict[str, float]] = {
     "at_slot": {"pos": 0.01, "yaw": 0.26},
     "clean": {"force": 5.0},
 }
-DEFAULT_MIN_PROGRESS = 0.8  # the paper's clean-board success criterion TP > 80 %
+DEFAULT_MIN_PROGRESS = 0.9  # the brain aims above the paper's TP > 80 % success bar: its own ink estimate has error
 PYRAMID_REGION = "pyramid_area"
 
 
