@@ -181,12 +181,19 @@ def cmd_skills(_args: argparse.Namespace) -> int:
 
 def cmd_eval(args: argparse.Namespace) -> int:
     from bt_arbrain.eval.campaign import run_campaign
+    from bt_arbrain.eval.report import write_reports
     from bt_arbrain.eval.trial import SCENES
 
-    result = run_campaign(scenes=args.scene or list(SCENES), variants=args.variant or ["full"],
-                          faults=args.fault or ["none"], planner=args.planner, trials=args.trials,
-                          out_dir=args.out, workers=args.workers)
-    print(result.summary_text())
+    try:
+        result = run_campaign(scenes=args.scene or list(SCENES), variants=args.variant or ["full"],
+                              faults=args.fault or ["none"], planner=args.planner, trials=args.trials,
+                              out_dir=args.out, workers=args.workers)
+    except ValueError as exc:
+        raise CliError(str(exc)) from None
+    paths = write_reports(args.out)
+    ok = sum(1 for r in result.records if r.get("success"))
+    print(f"{len(result.records)} trials ({result.ran} run, {result.skipped} already stored) in "
+          f"{result.wall_time_s:.0f} s wall: {ok} succeeded (referee). Report: {paths['markdown']}")
     return 0
 
 

@@ -56,11 +56,23 @@ def build(spec: NodeSpec, brain: Brain, install: Installer | None = None) -> py_
     raise TreeError(f"{spec.source or '<compiled>'}: type: {t} cannot be instantiated here")
 
 
+def rise_to_clearance(action: AtomicAction, brain: Brain) -> AtomicAction:
+    """Lift to the clearance height, or stay at the current height when already above it."""
+    z_now = float(brain.kinematics.fk(brain.robot.joint_positions())[2, 3])
+    return AtomicAction("lift", action.target, {**action.xi, "z": max(brain.config.clear_height, z_now)},
+                        dict(action.kappa), list(action.verify), action.goal)
+
+
+def _rise(name: str, brain: Brain) -> nodes.SkillNode:
+    return nodes.SkillNode(name, brain, AtomicAction("lift", xi={"z": brain.config.clear_height}),
+                           adapt=rise_to_clearance)
+
+
 def recovery(brain: Brain) -> py_trees.behaviour.Behaviour:
     """Before replanning: open the hand (whatever it holds is no longer trusted), rise and
     move out of the camera's view."""
     release = nodes.SkillNode("recover: open", brain, AtomicAction("release", kappa={"width": 0.08}))
-    rise = nodes.SkillNode("recover: rise", brain, AtomicAction("lift", xi={"z": brain.config.clear_height}))
+    rise = _rise("recover: rise", brain)
     move = nodes.SkillNode("recover: clear view", brain, AtomicAction("move", xi={"pose": list(brain.config.observe_pose)}))
     return py_trees.composites.Sequence("recover", memory=True, children=[release, rise, move])
 
@@ -68,7 +80,7 @@ def recovery(brain: Brain) -> py_trees.behaviour.Behaviour:
 def observe(name: str, brain: Brain, pose: list[float] | None) -> py_trees.behaviour.Behaviour:
     """Rise straight up clear of the objects, move out of the camera's view, then perceive."""
     target = list(pose) if pose is not None else list(brain.config.observe_pose)
-    rise = nodes.SkillNode(f"{name}: rise", brain, AtomicAction("lift", xi={"z": brain.config.clear_height}))
+    rise = _rise(f"{name}: rise", brain)
     move = nodes.SkillNode(f"{name}: clear view", brain, AtomicAction("move", xi={"pose": target}))
     steps = [rise, move, nodes.Perceive(f"{name}: perceive", brain)]
     return py_trees.composites.Sequence(name, memory=True, children=steps)

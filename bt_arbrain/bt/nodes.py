@@ -37,10 +37,12 @@ class SkillNode(py_trees.behaviour.Behaviour):
     """An atomic action as an action node: builds the skill's behaviour when it starts
     (ports resolved then), delegates ticks, and stops the motion when preempted."""
 
-    def __init__(self, name: str, brain: Brain, action: AtomicAction) -> None:
+    def __init__(self, name: str, brain: Brain, action: AtomicAction,
+                 adapt: Callable[[AtomicAction, Brain], AtomicAction] | None = None) -> None:
         super().__init__(name)
         self.brain = brain
         self.action = action
+        self.adapt = adapt  # fills parameters that depend on the state when the node starts
         self._inner: py_trees.behaviour.Behaviour | None = None
         self._t0 = 0.0
         self._terms: dict[str, float] = {}
@@ -56,6 +58,8 @@ class SkillNode(py_trees.behaviour.Behaviour):
             list(self.action.verify),
             self.action.goal,
         )
+        if self.adapt is not None:
+            action = self.adapt(action, self.brain)
         skill = skills.get(action.kind)
         terms = skill.cost_terms(self.brain.skill_ctx.hand, action)
         self._terms = {"d": terms.d, "theta": terms.theta, "g": terms.g}
@@ -175,7 +179,9 @@ class Replan(py_trees.behaviour.Behaviour):
             self.feedback_message = "moving out of view to re-observe"
             return Status.RUNNING
         if status == Status.FAILURE:
-            self.feedback_message = f"recovery motion failed: {self._recovery.feedback_message}"
+            why = next((n.feedback_message for n in self._recovery.iterate()
+                        if n.status == Status.FAILURE and n.feedback_message), "")
+            self.feedback_message = f"recovery motion failed: {why}"
             return Status.FAILURE
         brain.record.replans += 1
         try:

@@ -33,7 +33,10 @@ class RulesGrounder:
         goals = _FAMILIES[family](rest, scene)
         task = GroundedTask(command, family, goals)
         validate_task(task, scene)
-        return drop_verified(task, record)
+        task = drop_verified(task, record)
+        if family == "pyramid":
+            _check_free_bricks(task, scene)
+        return task
 
 
 def _family(tokens: list[str]) -> str:
@@ -118,11 +121,23 @@ def _pyramid(tokens: list[str], scene: SceneState) -> list[GroundedGoal]:
             raise GroundingError(f"unknown word {t!r}")
     if lx.STRUCTURE not in tokens and not any(lx.singular(t, {"brick"}) for t in tokens):
         raise GroundingError("build what? e.g. 'build a pyramid'")
-    bricks = scene.of_concept("brick")
-    if len(bricks) < n_slots:
-        raise GroundingError(f"a {levels} pyramid needs {n_slots} bricks, the scene has {len(bricks)}")
     # target "" lets selection choose which brick fills which slot (cost-based assignment).
     return [make_goal("", "at_slot", {"slot": name}, scene) for name in pyramid_slots(scene)]
+
+
+#: A brick this close (m) to a slot already verified is part of the structure.
+_IN_STRUCTURE = 0.02
+
+
+def _check_free_bricks(task: GroundedTask, scene: SceneState) -> None:
+    """Enough bricks outside the verified part of the structure for the slots still open.
+    Bricks inside the structure may be hidden from the camera, so they are not counted."""
+    open_slots = {g.params["slot"] for g in task.goals}
+    built = [np.asarray(spec.pose[:3]) for name, spec in pyramid_slots(scene).items() if name not in open_slots]
+    free = [b for b in scene.of_concept("brick")
+            if all(np.linalg.norm(b.position - p) > _IN_STRUCTURE for p in built)]
+    if len(free) < len(open_slots):
+        raise GroundingError(f"the pyramid needs {len(open_slots)} more bricks, the scene has {len(free)} free")
 
 
 # ---- clean board -----------------------------------------------------------------------

@@ -66,7 +66,7 @@ def test_clean_commands(command):
     assert task.family == "clean-board"
     (goal,) = task.goals
     assert (goal.target, goal.relation) == ("board", "clean")
-    assert goal.params["tool"] == "eraser" and goal.params["min_progress"] == 0.8
+    assert goal.params["tool"] == "eraser" and goal.params["min_progress"] == 0.9
 
 
 @pytest.mark.parametrize("scene, command, reason", [
@@ -82,7 +82,7 @@ def test_clean_commands(command):
     ("pick", "move every block except the red green and blue ones into the bowl", "nothing is left"),
     ("pyr", "build a tower", "unknown word 'tower'"),
     ("pyr", "build a 4-3-2-1 pyramid", "only the 3-2-1"),
-    ("few", "build a pyramid", "needs 6 bricks"),
+    ("few", "build a pyramid", "needs 6 more bricks"),
     ("noarea", "build a pyramid", "pyramid_area"),
     ("pyr", "build a pyramid from the red bricks", "colour"),
     ("board", "clean the table", "unknown word 'table'"),
@@ -105,3 +105,13 @@ def test_verified_goals_are_not_grounded_again():
         ["blue_block", "green_block"]
     done = ExecutionRecord(verified_goals=[f"in:{c}_block:bowl" for c in ("red", "green", "blue")])
     assert G.ground("put all blocks in the bowl", scene, done).goals == []
+
+
+def test_bricks_hidden_inside_the_verified_structure_are_not_required():
+    # Five bricks in view: the sixth sits in verified slot L0_1 (a camera above may not see it).
+    scene = scenes.pyramid("flat", n_bricks=5)
+    record = ExecutionRecord(verified_goals=["at_slot:L0_1"])
+    task = G.ground("build a pyramid", scene, record)
+    assert sorted(g.params["slot"] for g in task.goals) == ["L0_0", "L0_2", "L1_0", "L1_1", "L2_0"]
+    with pytest.raises(GroundingError, match="needs 6 more bricks, the scene has 5 free"):
+        G.ground("build a pyramid", scene, ExecutionRecord())
