@@ -29,6 +29,9 @@ class Descend(Skill):
               doc="stop as soon as the upward contact force exceeds contact_force"),
         Param("contact_force", "float", "kappa", "N", required=False, default=DEFAULT_CONTACT_FORCE, low=0.5,
               high=50.0, doc="contact detection threshold"),
+        Param("pregrasp_width", "float", "kappa", "m", required=False, default=None, low=0.0, high=0.08,
+              doc="pre-shape the fingers to this opening as the descent starts, so a grasp "
+                  "descent between close neighbours does not land a finger on them"),
     )
     condition_names: ClassVar[tuple[str, ...]] = ("depth_reached_or_contact",)
     cost_doc: ClassVar[str] = "d = |dz| (m), theta = 0, g = 0"
@@ -49,5 +52,6 @@ class Descend(Skill):
 
         cls.validate(action)
         stop = float(cls.param(action, "contact_force")) if cls.param(action, "stop_on_contact") else None
-        spec = MotionSpec(speed=float(cls.param(action, "speed")), stop_force=stop)
+        spec = MotionSpec(speed=float(cls.param(action, "speed")), stop_force=stop,
+                          gripper_width=cls.param(action, "pregrasp_width"))
         return ArmMotion(name or "Descend", cls, action, ctx, spec)

@@ -40,13 +40,16 @@ class MotionSpec:
     """How an arm skill moves: peak speed (m/s) and yaw rate (rad/s), None for the context's
     defaults; stop_force (N): stop early once the upward contact force reaches it;
     contact_force (N): follow the path in contact, regulating this normal force;
-    max_force (N): safety bound on the contact force in free motion (None: the default)."""
+    max_force (N): safety bound on the contact force in free motion (None: the default);
+    gripper_width (m): move the fingers to this opening as the motion starts (pre-shaping;
+    the fingers finish long before the arm)."""
 
     speed: float | None = None
     yaw_speed: float | None = None
     stop_force: float | None = None
     contact_force: float | None = None
     max_force: float | None = None
+    gripper_width: float | None = None
 
 
 class SkillBehaviour(py_trees.behaviour.Behaviour):
@@ -148,6 +151,8 @@ class ArmMotion(SkillBehaviour):
             contact = ContactController(ctx.controller, z_contact=waypoints[-1][2], params=params)
         tol = MOTION_TOLERANCES if spec.max_force is None else replace(MOTION_TOLERANCES, max_force=spec.max_force)
         self.executor = MotionExecutor(ctx.robot, ctx.controller, traj, contact, tol, q_start=q_start)
+        if spec.gripper_width is not None:
+            ctx.robot.gripper_open(spec.gripper_width)
         return traj.duration + MOTION_TOLERANCES.settle_timeout
 
     def advance(self) -> Status:

@@ -104,11 +104,17 @@ def grasp_z(obj: ObjectDescriptor) -> float:
     return max(float(obj.pose[2, 3]), GRASP_MIN_Z)
 
 
+#: Opening (m) beyond the object's width the fingers are pre-shaped to for a grasp descent.
+PREGRASP_MARGIN = 0.024
+
+
 def pick_body(obj_id: str, z_grasp: float, width: float, safe_z: float, goal: str = "") -> list[AtomicAction]:
     """Descend -> Close -> Lift at the current xy (the hand is already above the object).
-    The descent does not stop on contact: touching the object's top is expected."""
+    The descent pre-shapes the fingers to the object's width plus a margin and does not
+    stop on contact: touching the object's top is expected."""
+    pregrasp = min(GRIPPER_MAX_WIDTH, width + PREGRASP_MARGIN)
     return [
-        act("descend", obj_id, {"z": z_grasp}, {"stop_on_contact": False}, goal=goal),
+        act("descend", obj_id, {"z": z_grasp}, {"stop_on_contact": False, "pregrasp_width": pregrasp}, goal=goal),
         act("close", obj_id, kappa={"width": width}, goal=goal),
         act("lift", obj_id, {"z": safe_z}, {"width": width}, goal=goal),
     ]
