@@ -3,14 +3,18 @@ scenes of the three task families, fault hooks and the referee (docs/sim.md).
 
 The brain never imports this package.
 """
-from .camera import SimCamera
-from .referee import CleanBoardReferee, PickPlaceReferee, PyramidReferee, Referee
-from .robot import HOME_Q, SimRobot
-from .scene import Scene
-from .scenes import SCENES, make_scene, scene_options
-from .scenes.options import SceneOptionError
-from .scripted import hold, ik, move_hand
-from .world import DT, SimWorld
+from ._quiet import quiet_import_pybullet
+
+quiet_import_pybullet()  # before any submodule imports it: its banner would break one-line errors
+
+from .camera import SimCamera  # noqa: E402
+from .referee import CleanBoardReferee, PickPlaceReferee, PyramidReferee, Referee  # noqa: E402
+from .robot import HOME_Q, SimRobot  # noqa: E402
+from .scene import Scene  # noqa: E402
+from .scenes import SCENES, make_scene, scene_options  # noqa: E402
+from .scenes.options import SceneOptionError  # noqa: E402
+from .scripted import hold, ik, move_hand  # noqa: E402
+from .world import DT, SimWorld  # noqa: E402
 
 __all__ = [
     "DT", "HOME_Q", "SCENES", "CleanBoardReferee", "PickPlaceReferee", "PyramidReferee", "Referee", "Scene",

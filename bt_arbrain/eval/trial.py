@@ -5,6 +5,7 @@ come from the simulator's referee, never from the brain's belief.
 """
 from __future__ import annotations
 
+import os
 import time
 from dataclasses import dataclass, field
 from typing import IO, Any, Callable
@@ -70,6 +71,8 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
 
     options = options or RunOptions()
     validate_spec(spec)
+    if options.gui and not os.environ.get("DISPLAY"):
+        raise BadInput("--gui needs a display (DISPLAY is not set); drop --gui to run headless")
     command = spec.command or DEFAULT_COMMANDS[spec.scene]
     wall0 = time.perf_counter()
     try:
@@ -213,7 +216,7 @@ class FaultSchedule:
 
     def _held(self) -> str | None:
         uid = self.scene.robot.held_body()
-        return self.scene.world.id_of(uid) if uid is not None else None
+        return next((k for k, o in self.scene.world.objects.items() if o.uid == uid), None) if uid is not None else None
 
     def _maybe_slip(self) -> None:
         robot = self.scene.robot

@@ -1,0 +1,100 @@
+"""The `arbrain` command line: exit codes 0 / 1 / 2, the --json contract, one-line reasons
+and no motion on bad input."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import sim
+from bt_arbrain.eval.trial import BadInput, TrialSpec, run_trial
+
+pytestmark = pytest.mark.slow
+
+JSON_KEYS = {"command", "scene", "seed", "planner", "success", "task_progress", "sim_time_s", "wall_time_s",
+             "replans", "actions_executed", "plan_cost_s", "failure_reason", "referee"}
+
+
+def arbrain(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "bt_arbrain.cli", *args], capture_output=True, text=True,
+                          timeout=300)
+
+
+def test_success_exits_0_with_the_json_contract():
+    out = arbrain("run", "put the red block in the bowl", "--scene", "pick-place", "--scene-opt", "blocks=1",
+                  "--json")
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    assert JSON_KEYS <= set(result)
+    assert result["success"] is True and result["task_progress"] == 100.0
+    assert result["referee"]["objects"]["red_block"]["pose"]
+    assert "bowl" in result["referee"]["regions"]
+
+
+def test_a_task_that_fails_exits_1():
+    # Open loop (no guards, no replanning) cannot notice the dropped block.
+    out = arbrain("run", "put all blocks in the bowl", "--scene", "pick-place", "--scene-opt", "blocks=1",
+                  "--variant", "open-loop", "--fault", "grasp-slip", "--json")
+    assert out.returncode == 1, out.stderr
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    assert result["success"] is False and result["failure_reason"]
+
+
+@pytest.mark.parametrize("args, reason", [
+    (("run", "put the purple block in the bowl", "--scene", "pick-place"), "purple"),
+    (("run", "dance a little", "--scene", "pick-place"), ""),
+    (("run", "build a pyramid", "--scene", "moon"), "unknown scene"),
+    (("run", "build a pyramid", "--scene", "pyramid-flat", "--scene-opt", "bricks=banana"), "bricks"),
+    (("run", "build a pyramid", "--scene", "pyramid-flat", "--scene-opt", "oops"), "KEY=VALUE"),
+    (("run", "build a pyramid", "--scene", "pyramid-flat", "--variant", "single-call"), "single-call"),
+])
+def test_bad_input_exits_2_with_one_line(args, reason):
+    out = arbrain(*args)
+    assert out.returncode == 2
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("arbrain: ") and reason in lines[0]
+    assert "Traceback" not in out.stderr
+
+
+def test_invalid_tree_file_exits_2_with_file_line(tmp_path: Path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("root:\n  type: Sequence\n  memory: true\n  children:\n    - type: Skill\n      kind: teleport\n")
+    for cmd in (("tree", "validate", str(bad)), ("exec", str(bad), "--scene", "pick-place")):
+        out = arbrain(*cmd)
+        assert out.returncode == 2
+        assert out.stderr.strip() == f"arbrain: {bad}:5: kind: unknown skill 'teleport'; known skills: " \
+                                     "move, descend, rotate, close, lift, release, push"
+
+
+def test_bad_input_moves_nothing(monkeypatch):
+    built = []
+    make_scene = sim.make_scene
+
+    def spy(*args, **kwargs):
+        scene = make_scene(*args, **kwargs)
+        built.append(scene)
+        return scene
+
+    monkeypatch.setattr(sim, "make_scene", spy)
+    with pytest.raises(BadInput, match="purple"):
+        run_trial(TrialSpec("pick-place", command="put the purple block in the bowl"))
+    assert built and built[0].world.time == 0.0  # not one physics step was taken
+
+
+def test_saved_plan_runs_with_exec(tmp_path: Path):
+    plan = tmp_path / "plan.yaml"
+    first = arbrain("run", "put the green block in the bowl", "--scene", "pick-place", "--scene-opt", "blocks=1",
+                    "--scene-opt", "colors=green", "--save-tree", str(plan))
+    assert first.returncode == 0, first.stderr
+    out = arbrain("exec", str(plan), "--scene", "pick-place", "--scene-opt", "blocks=1", "--scene-opt",
+                  "colors=green", "--json")
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout.strip().splitlines()[-1])["success"] is True
+
+
+def test_help_teaches():
+    out = arbrain("--help")
+    assert out.returncode == 0 and "examples:" in out.stdout and "arbrain run" in out.stdout

@@ -1,0 +1,84 @@
+"""The tree at run time on the real simulator: replanning from verified progress after a
+failed guard, recovery from a grasp slip, preemption, the live view and the log."""
+from __future__ import annotations
+
+import io
+import json
+import re
+
+import numpy as np
+import pytest
+from py_trees.common import Status
+
+import sim
+from bt_arbrain.bt.brain import Brain, BrainConfig
+from bt_arbrain.bt.nodes import SkillNode
+from bt_arbrain.bt.runner import Runner
+from bt_arbrain.eval.trial import RunOptions, TrialSpec, run_trial
+from bt_arbrain.grounding import make_grounder
+
+pytestmark = pytest.mark.slow
+
+
+def test_moved_object_fails_a_guard_and_the_new_plan_keeps_verified_progress():
+    rec = run_trial(TrialSpec("pick-place", seed=1, fault="human-disturbance", scene_opts=(("blocks", "2"),)))
+    moved = [f for f in rec["faults_injected"] if f["fault"] == "human-disturbance"]
+    assert moved, "the disturbance was not injected"
+    assert rec["replans"] >= 1
+    assert rec["success"] and rec["task_progress"] == 100.0
+    closes = [a["target"] for a in rec["actions"] if a["kind"] == "close"]
+    first = closes[0]
+    # The block verified before the disturbance is never grasped again.
+    assert closes.count(first) == 1 and moved[0]["object"] != first
+
+
+def test_grasp_slip_is_caught_mid_transport_and_recovered():
+    rec = run_trial(TrialSpec("pick-place", seed=2, fault="grasp-slip", scene_opts=(("blocks", "1"),)))
+    assert [f["fault"] for f in rec["faults_injected"]] == ["grasp-slip"]
+    assert rec["replans"] >= 1
+    assert rec["success"] and rec["task_progress"] == 100.0
+
+
+def test_preempting_the_tree_stops_the_arm():
+    scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
+    try:
+        brain = Brain(scene.robot, scene.camera, "put the red block in the bowl", BrainConfig(), make_grounder("rules"))
+        brain.perceive_scene()
+        runner = Runner(brain, brain.make_plan())
+        moving = None
+        for _ in range(400):
+            runner.tree.tick()
+            moving = next((n for n in runner.root.iterate() if isinstance(n, SkillNode) and n.status == Status.RUNNING
+                           and n.action.kind == "move"), None)
+            if moving is not None and np.linalg.norm(scene.robot.joint_velocities()) > 0.2:
+                break
+        assert moving is not None, "no move started"
+        runner.root.stop(Status.INVALID)
+        assert moving.status == Status.INVALID
+        hold = brain.skill_ctx.q_command
+        for _ in range(48):  # 0.2 s holding the last command, as a real controller does
+            scene.robot.command(hold)
+        before = brain.kinematics.fk(scene.robot.joint_positions())[:3, 3]
+        for _ in range(48):
+            scene.robot.command(hold)
+        after = brain.kinematics.fk(scene.robot.joint_positions())[:3, 3]
+        assert np.linalg.norm(scene.robot.joint_velocities()) < 0.01
+        assert np.linalg.norm(after - before) < 1e-3
+    finally:
+        scene.close()
+
+
+def test_live_view_prints_snapshots_on_change_and_log_records_transitions(tmp_path):
+    stream = io.StringIO()
+    log = tmp_path / "run.jsonl"
+    rec = run_trial(TrialSpec("clean-board", seed=0), RunOptions(show_tree=True, tree_stream=stream, log_path=str(log)))
+    assert rec["success"]
+    snapshots = [s for s in re.split(r"^(?=t=)", stream.getvalue(), flags=re.M) if s.strip()]
+    assert len(snapshots) > 10
+    assert all(a != b for a, b in zip(snapshots, snapshots[1:]))  # only on change
+    assert "\x1b[" not in stream.getvalue()  # not a terminal: no colour codes
+    assert "Root" in snapshots[-1] and "Replan" in snapshots[-1]
+    lines = [json.loads(line) for line in log.read_text().splitlines()]
+    assert {"t", "node", "from", "to", "feedback"} <= set(lines[0])
+    assert any(r["node"] == "Root" and r["to"] == "SUCCESS" for r in lines)
+    assert all(r["from"] != r["to"] for r in lines)
