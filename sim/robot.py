@@ -158,17 +158,21 @@ class SimRobot:
         """The body between the fingers: sticky-attached, or touched by both fingers."""
         if self._attach is not None:
             return p.getConstraintInfo(self._attach, physicsClientId=self.cid)[2]
-        left = self._pinched_by(FINGERS[0])
-        if not left:
-            return None
-        both = sorted(left & self._pinched_by(FINGERS[1]) - {self.uid, self.world.table_uid})
-        return both[0] if both else None
+        left, right = self._pad_normals(FINGERS[0]), self._pad_normals(FINGERS[1])
+        pinched = sorted(b for b in set(left) & set(right) - {self.uid, self.world.table_uid}
+                         if float(np.dot(left[b], right[b])) < -0.5)
+        return pinched[0] if pinched else None
 
-    def _pinched_by(self, finger: int) -> set[int]:
-        """Bodies touching a finger's inner pad: the contact normal is near horizontal. A
-        fingertip pressing down on a surface (normal near vertical) is not a grasp."""
-        contacts = p.getContactPoints(bodyA=self.uid, linkIndexA=finger, physicsClientId=self.cid)
-        return {c[2] for c in contacts if abs(c[7][2]) < PINCH_MAX_NORMAL_Z}
+    def _pad_normals(self, finger: int) -> dict[int, np.ndarray]:
+        """Mean contact normal per body touching a finger's pad sideways. A grasp presses
+        the two fingers from opposite sides (opposite normals); closed fingers pushing a
+        brick touch it from the same side, and a fingertip pressing down touches with a
+        near-vertical normal - neither is a grasp."""
+        normals: dict[int, list[np.ndarray]] = {}
+        for c in p.getContactPoints(bodyA=self.uid, linkIndexA=finger, physicsClientId=self.cid):
+            if abs(c[7][2]) < PINCH_MAX_NORMAL_Z:
+                normals.setdefault(c[2], []).append(np.asarray(c[7]))
+        return {b: np.mean(ns, axis=0) for b, ns in normals.items()}
 
     def _drive_fingers(self, width: float, force: float, speed: float) -> None:
         half = float(np.clip(width, 0.0, GRIPPER_MAX_WIDTH)) / 2.0

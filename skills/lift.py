@@ -23,6 +23,9 @@ class Lift(Skill):
         Param("speed", "float", "xi", "m/s", required=False, default=0.1, low=0.005, high=0.5, doc="lift speed"),
         Param("width", "float", "kappa", "m", required=False, default=None, low=0.0, high=0.08,
               doc="expected width of the held object (enables the still-held width check)"),
+        Param("max_force", "float", "kappa", "N", required=False, default=None, low=1.0, high=150.0,
+              doc="contact-force safety bound while rising (default: the free-motion bound); "
+                  "a recovery rise from a jammed hand moves away from the contact"),
     )
     condition_names: ClassVar[tuple[str, ...]] = ("object_lifted",)
     cost_doc: ClassVar[str] = "d = |dz| (m), theta = 0, g = 0"
@@ -44,4 +47,5 @@ class Lift(Skill):
         from .execution import ArmMotion, MotionSpec
 
         cls.validate(action)
-        return ArmMotion(name or "Lift", cls, action, ctx, MotionSpec(speed=float(cls.param(action, "speed"))))
+        spec = MotionSpec(speed=float(cls.param(action, "speed")), max_force=cls.param(action, "max_force"))
+        return ArmMotion(name or "Lift", cls, action, ctx, spec)

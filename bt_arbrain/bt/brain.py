@@ -77,6 +77,14 @@ class Brain:
         self.scene = scene
         return scene
 
+    def yield_arm(self) -> None:
+        """After a failed action, hold the arm where it is measured rather than where it was
+        last commanded: a motion that stalled against an object would otherwise keep
+        pressing on it through the position controller."""
+        q = self.robot.joint_positions()
+        self.skill_ctx.q_command = q
+        self.robot.command(q)
+
     # ---- reasoning ---------------------------------------------------------------
     def make_plan(self) -> Any:
         """Ground, compose and select from the current scene and record (no motion).

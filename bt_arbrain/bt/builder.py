@@ -63,9 +63,14 @@ def rise_to_clearance(action: AtomicAction, brain: Brain) -> AtomicAction:
                         dict(action.kappa), list(action.verify), action.goal)
 
 
+#: Force bound (N) of the rises before observing and replanning: they move away from
+#: whatever the hand touches, and may start jammed against it after a failed action.
+RISE_MAX_FORCE = 120.0
+
+
 def _rise(name: str, brain: Brain) -> nodes.SkillNode:
-    return nodes.SkillNode(name, brain, AtomicAction("lift", xi={"z": brain.config.clear_height}),
-                           adapt=rise_to_clearance)
+    action = AtomicAction("lift", xi={"z": brain.config.clear_height}, kappa={"max_force": RISE_MAX_FORCE})
+    return nodes.SkillNode(name, brain, action, adapt=rise_to_clearance)
 
 
 def recovery(brain: Brain) -> py_trees.behaviour.Behaviour:

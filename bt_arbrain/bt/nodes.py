@@ -72,6 +72,7 @@ class SkillNode(py_trees.behaviour.Behaviour):
         self.feedback_message = self._inner.feedback_message
         if status == Status.FAILURE:
             self.brain.note_failure(f"{self.name}: {self.feedback_message}")
+            self.brain.yield_arm()
         if status in (Status.SUCCESS, Status.FAILURE):
             self.brain.record.actions.append(
                 ActionResult(self.action.kind, self.action.target, status.name,

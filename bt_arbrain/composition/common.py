@@ -99,9 +99,18 @@ def safe_height(objects: Iterable[ObjectDescriptor], held_height: float, also: f
     return max(MIN_SAFE_Z, tallest + held_height + CLEARANCE)
 
 
+#: How far the Panda's fingertips reach below the grasp frame (m, measured on the URDF's
+#: collision shapes), and the gap (m) they keep above whatever the object stands on.
+FINGERTIP_DEPTH = 0.0112
+SUPPORT_CLEARANCE = 0.008
+
+
 def grasp_z(obj: ObjectDescriptor) -> float:
-    """Grasp-frame height (m) for a top-down grasp at the object's centre."""
-    return max(float(obj.pose[2, 3]), GRASP_MIN_Z)
+    """Grasp-frame height (m) for a top-down grasp: at the object's centre, but high enough
+    that the fingertips clear its support (a stacked brick's lower brick, the table)."""
+    half = np.abs(obj.pose[:3, :3]) @ (np.asarray(obj.extent) / 2.0)
+    bottom = float(obj.pose[2, 3] - half[2])
+    return max(float(obj.pose[2, 3]), bottom + FINGERTIP_DEPTH + SUPPORT_CLEARANCE, GRASP_MIN_Z)
 
 
 #: Opening (m) beyond the object's width the fingers are pre-shaped to for a grasp descent.

@@ -33,7 +33,12 @@ from .common import (RELEASE_GAP, CompositionError, act, approach, chain, closes
 from .problem import Option, Pickup, PlanProblem, Slot
 
 PUSH_BACKOFF = 0.03  # m: the push starts this far behind the brick's face
-PUSH_OVERTRAVEL = 0.01  # m: and ends this far past its far face (beyond the tipping edge)
+#: The push ends when the fingers' leading face is this far (m) past the brick's far bottom
+#: edge (its pivot): past the point where its centre of mass crosses the pivot, so gravity
+#: finishes the tip, but short of the ground the brick lands on (the fingertips pass only
+#: ~1.5 mm above a fallen brick's top, and would wedge on it).
+PUSH_PAST_PIVOT = 0.006
+FINGER_HALF_DEPTH = 0.0145  # m: half the closed fingers' depth along the push (URDF collision shapes)
 PLACED_TOL = 0.02  # m: a brick this close to a verified slot is part of the pyramid
 MAX_SEPARATION_VARIANTS = 8
 FREE_SPOT_RADII = (0.12, 0.16)  # m from the stack
@@ -156,10 +161,11 @@ def _push(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float) -> 
     h = TIP_HEIGHT[brick.state]
     half_thin = BRICK.size[2] / 2.0
     a = brick.position[:2] - (half_thin + PUSH_BACKOFF) * d
-    b = brick.position[:2] + (half_thin + PUSH_OVERTRAVEL) * d
+    b = brick.position[:2] + (half_thin + PUSH_PAST_PIVOT - FINGER_HALF_DEPTH) * d
     entry = HandState((float(a[0]), float(a[1]), safe_z, yaw), "open", "")
+    # The fingers shut as the descent starts: open, they would land on a neighbouring brick.
     actions = [
-        act("descend", brick.id, {"z": h}, {"stop_on_contact": False}),
+        act("descend", brick.id, {"z": h}, {"stop_on_contact": False, "pregrasp_width": 0.0}),
         act("push", brick.id, {"path": [[float(a[0]), float(a[1]), h, yaw], [float(b[0]), float(b[1]), h, yaw]]}),
         act("move", brick.id, {"pose": [float(b[0]), float(b[1]), safe_z, yaw]}),
         act("release"),

@@ -122,6 +122,9 @@ class MotionExecutor:
             q_next = self.contact.step(self.q_command, T, twist, force)
         else:
             if self.tol.max_force is not None and float(np.linalg.norm(force)) > self.tol.max_force:
+                # Yield: from now on hold where the arm is, not the command that was pressing
+                # into the obstacle (holding that would keep the force on).
+                self.q_command = q_meas.copy()
                 raise ControlError(f"contact force {np.linalg.norm(force):.1f} N in free motion")
             q_next = self.controller.step(self.q_command, T, twist)
         self.robot.command(q_next)
@@ -133,7 +136,8 @@ class MotionExecutor:
 
     def stop(self) -> None:
         """End the motion now and hold the last commanded joints for one period (the
-        command stays continuous, so nothing jumps)."""
+        command stays continuous, so nothing jumps; after a force stop the last command is
+        where the arm was measured, so it yields instead of pressing on)."""
         self.robot.command(self.q_command)
         if self.result is None:
             pos, rot = self.errors()
