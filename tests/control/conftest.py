@@ -1,17 +1,11 @@
 """Fixtures for the controller's tests: the kinematic model and seeded sim scenes."""
 from __future__ import annotations
 
-import os
-
-import numpy as np
-import pybullet_data
 import pytest
 
 from bt_arbrain.control import CartesianQPController, PandaKinematics
+from control_helpers import URDF
 from sim import SimRobot, make_scene
-
-
-URDF = os.path.join(pybullet_data.getDataPath(), "franka_panda", "panda.urdf")
 
 
 @pytest.fixture(scope="session")
@@ -29,13 +23,3 @@ def pick_place():
     scene = make_scene("pick-place", seed=0)
     yield scene
     scene.close()
-
-
-def random_q(kin: PandaKinematics, rng: np.random.Generator) -> np.ndarray:
-    return rng.uniform(kin.limits.lower, kin.limits.upper)
-
-
-def hold(robot, q: np.ndarray, steps: int) -> None:
-    """Command q for `steps` periods (the gripper moves meanwhile)."""
-    for _ in range(steps):
-        robot.command(q)

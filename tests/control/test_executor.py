@@ -6,7 +6,7 @@ import pytest
 
 from bt_arbrain.control import CartesianQPController, ControlError, LinearTrajectory, MotionExecutor, Tolerances
 from bt_arbrain.geometry import pose_from_xyzyaw
-from conftest import hold
+from control_helpers import hold
 
 
 def test_one_command_per_step_and_stop_holds(pick_place, kin, sim_ctrl):

@@ -12,7 +12,7 @@ from bt_arbrain.control import JointLimits, PandaKinematics
 from bt_arbrain.control.kinematics import wrist_friendly_yaw
 from bt_arbrain.control.limits import FER_LOWER, FER_UPPER
 from bt_arbrain.geometry import pose_from_xyzyaw, rotation_angle
-from conftest import URDF, random_q
+from control_helpers import URDF, random_q
 
 
 def test_fk_matches_pybullet(kin):
