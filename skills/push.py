@@ -1,10 +1,14 @@
-"""Push (a new atomic action): sweep the closed gripper along a horizontal path at a set
-height, e.g. to tip a vertical or side-oriented brick flat before grasping it.
+"""Push (a new atomic action): sweep the closed gripper along a horizontal path, e.g. to
+tip a vertical or side-oriented brick flat before grasping it. Two ways:
 
-Measured (docs/skills.md): pushing along the brick's thin axis, a vertical brick tips flat
-with the grasp frame at 6.5 cm, a side brick at 4.0-4.5 cm (it slides at 3.2 cm and is
-missed at 5 cm). The composer positions the hand at path[0] first (Move + Descend beside
-the brick); Push closes the gripper if it is open, then follows the path.
+- shove (no press_force): at a set height against the brick's face. A vertical brick tips
+  flat with the grasp frame at 6.5 cm; a side brick often slides instead (docs/skills.md);
+- press (kappa press_force): the path runs on the brick's top face in the controller's
+  contact mode, regulating that normal force, so friction rolls the brick over its far
+  edge while the press keeps its base from sliding.
+
+The composer positions the hand at path[0] first (Move + Descend); Push closes the
+gripper if it is open, then follows the path.
 """
 from __future__ import annotations
 
@@ -37,7 +41,9 @@ class Push(Skill):
         Param("path", "path", "xi", "m, rad",
               doc="waypoints [[x, y, z, yaw], ...] at one height; the hand starts at path[0]"),
         Param("speed", "float", "xi", "m/s", required=False, default=0.1, low=0.005, high=0.3,
-              doc="push speed (at 0.05 m/s a side brick slides instead of tipping)"),
+              doc="push speed (a shove at 0.05 m/s slides a side brick instead of tipping it)"),
+        Param("press_force", "float", "kappa", "N", required=False, default=None, low=1.0, high=30.0,
+              doc="follow the path pressing down on the object's top with this normal force"),
     )
     condition_names: ClassVar[tuple[str, ...]] = ("object_tipped_flat",)
     cost_doc: ClassVar[str] = "d = path length (m), theta = summed |yaw changes| (rad), g = 1 if the gripper was open"
@@ -74,5 +80,6 @@ class Push(Skill):
         return Steps(name or f"Push {action.target}".strip(), [
             GripperMotion("close fingers", cls, action, ctx, lambda robot: robot.gripper_grasp(0.0, 40.0)),
             ArmMotion("sweep", cls, action, ctx,
-                      MotionSpec(speed=float(cls.param(action, "speed")), max_force=PUSH_MAX_FORCE)),
+                      MotionSpec(speed=float(cls.param(action, "speed")), max_force=PUSH_MAX_FORCE,
+                                 contact_force=cls.param(action, "press_force"))),
         ])

@@ -180,10 +180,11 @@ class Replan(py_trees.behaviour.Behaviour):
             self.feedback_message = "moving out of view to re-observe"
             return Status.RUNNING
         if status == Status.FAILURE:
+            # Not fatal: the arm stopped safely somewhere; perceive from where it is and plan
+            # from the measured state (the next plan starts from the measured pose).
             why = next((n.feedback_message for n in self._recovery.iterate()
                         if n.status == Status.FAILURE and n.feedback_message), "")
-            self.feedback_message = f"recovery motion failed: {why}"
-            return Status.FAILURE
+            brain.note_failure(f"recovery motion incomplete: {why}")
         brain.record.replans += 1
         try:
             brain.perceive_scene()

@@ -29,7 +29,7 @@ from skills import HandState
 from skills.push import TIP_HEIGHT
 
 from .common import (RELEASE_GAP, CompositionError, act, approach, chain, closest_yaw, grasp_z, hand_state,
-                     pick_body, place_body, safe_height, symmetric_yaws)
+                     pick_body, place_body, safe_height, symmetric_yaws, top_z)
 from .problem import Option, Pickup, PlanProblem, Slot
 
 PUSH_BACKOFF = 0.03  # m: the push starts this far behind the brick's face
@@ -96,20 +96,30 @@ def _placed_bricks(scene: SceneState, verified: list[SlotSpec]) -> set[str]:
             if np.linalg.norm(b.position - np.asarray(s.pose[:3])) < PLACED_TOL}
 
 
+#: Reorientation strategies per brick state. "shove": push the face at TIP_HEIGHT; "roll":
+#: press on the top face and drag it over its far edge. Measured on pyramid-irregular
+#: seeds 0-29 (docs/reasoning.md): side bricks tipped flat 4/15 by shove, 14/15 by roll;
+#: vertical bricks 14/15 by either, so side bricks are only rolled.
+REORIENTATIONS = {"side": ("roll",), "vertical": ("shove", "roll")}
+
+
 def _pickups(brick: ObjectDescriptor, safe_z: float) -> list[Pickup]:
     """Every way to get `brick` into the hand, lying flat: grasp it (two yaws), or tip it
-    over first (two push directions x two hand yaws) and grasp it where it lands."""
-    if brick.state not in ("side", "vertical"):
+    over first (strategies x two directions x two hand yaws) and grasp it where it lands."""
+    if brick.state not in REORIENTATIONS:
         return [_grasp(brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}")
                 for yaw in symmetric_yaws(yaw_of(brick.pose), 2)]
     out = []
-    for sign in (1.0, -1.0):
-        push_dir, landed = _tipped(brick, sign)
-        for push_yaw in symmetric_yaws(math.atan2(push_dir[1], push_dir[0]), 2):
-            pre, entry = _push(brick, push_dir, push_yaw, safe_z)
-            yaw = closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw)
-            label = f"push {brick.id} {'+' if sign > 0 else '-'}thin axis at yaw {math.degrees(push_yaw):.0f}, grasp"
-            out.append(_grasp(landed, yaw, safe_z, label, pre, entry))
+    for strategy in REORIENTATIONS[brick.state]:
+        tip = _shove if strategy == "shove" else _roll
+        for sign in (1.0, -1.0):
+            push_dir, landed = _tipped(brick, sign)
+            for push_yaw in symmetric_yaws(math.atan2(push_dir[1], push_dir[0]), 2):
+                pre, entry = tip(brick, push_dir, push_yaw, safe_z)
+                yaw = closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw)
+                label = (f"{strategy} {brick.id} {'+' if sign > 0 else '-'}thin axis at yaw "
+                         f"{math.degrees(push_yaw):.0f}, grasp")
+                out.append(_grasp(landed, yaw, safe_z, label, pre, entry))
     return out
 
 
@@ -156,8 +166,8 @@ def _tipped(brick: ObjectDescriptor, sign: float) -> tuple[np.ndarray, ObjectDes
     return d, replace(brick, pose=pose, state="flat", extent=BRICK.extent)
 
 
-def _push(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float) -> tuple[list, HandState]:
-    """Descend beside the brick -> Push across it -> rise -> open (ready to grasp)."""
+def _shove(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float) -> tuple[list, HandState]:
+    """Descend beside the brick -> Push across it at TIP_HEIGHT -> rise -> open (ready to grasp)."""
     h = TIP_HEIGHT[brick.state]
     half_thin = BRICK.size[2] / 2.0
     a = brick.position[:2] - (half_thin + PUSH_BACKOFF) * d
@@ -167,6 +177,37 @@ def _push(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float) -> 
     actions = [
         act("descend", brick.id, {"z": h}, {"stop_on_contact": False, "pregrasp_width": 0.0}),
         act("push", brick.id, {"path": [[float(a[0]), float(a[1]), h, yaw], [float(b[0]), float(b[1]), h, yaw]]}),
+        act("move", brick.id, {"pose": [float(b[0]), float(b[1]), safe_z, yaw]}),
+        act("release"),
+    ]
+    return actions, entry
+
+
+#: Roll: the closed fingers land this far (m) past the brick's centre towards its far face,
+#: press on the top face with ROLL_FORCE (N) and drag ROLL_TRAVEL (m) along the thin axis at
+#: ROLL_SPEED (m/s): friction on the top tips it over its far bottom edge, while the press
+#: keeps its base from sliding.
+ROLL_OFFSET = 0.008
+ROLL_FORCE = 10.0
+ROLL_SPEED = 0.03
+ROLL_TRAVEL = {"side": 0.04, "vertical": 0.05}
+#: Expected grasp-frame height above the top face at first contact (m; the admittance
+#: loop finds the actual contact from there).
+ROLL_CONTACT_ABOVE = 0.006
+
+
+def _roll(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float) -> tuple[list, HandState]:
+    """Descend onto the brick's top (stop on contact) -> Push pressing on the top face
+    along the thin axis -> rise -> open (ready to grasp)."""
+    top = top_z(brick)
+    a = brick.position[:2] + ROLL_OFFSET * d
+    b = a + ROLL_TRAVEL[brick.state] * d
+    z = top + ROLL_CONTACT_ABOVE
+    entry = HandState((float(a[0]), float(a[1]), safe_z, yaw), "open", "")
+    actions = [
+        act("descend", brick.id, {"z": top - 0.005}, {"stop_on_contact": True, "pregrasp_width": 0.0}),
+        act("push", brick.id, {"path": [[float(a[0]), float(a[1]), z, yaw], [float(b[0]), float(b[1]), z, yaw]],
+                               "speed": ROLL_SPEED}, {"press_force": ROLL_FORCE}),
         act("move", brick.id, {"pose": [float(b[0]), float(b[1]), safe_z, yaw]}),
         act("release"),
     ]

@@ -6,6 +6,7 @@ import pytest
 
 import skills
 from bt_arbrain.composition import CompositionError, compose
+from bt_arbrain.composition.common import top_z
 from bt_arbrain.grounding import RulesGrounder
 from bt_arbrain.selection import plan
 
@@ -80,20 +81,30 @@ def test_flat_brick_goes_straight_to_grasp_and_place():
         assert kinds(option.body) == ["descend", "close", "lift", "move", "descend", "release"]
 
 
-@pytest.mark.parametrize("brick, height", [("brick_1", 0.0425), ("brick_2", 0.065)])
-def test_side_and_vertical_bricks_are_pushed_over_first(brick, height):
-    problem = problems("build a pyramid", scenes.pyramid("irregular"))[0]
+@pytest.mark.parametrize("brick, strategies", [("brick_1", {"roll"}), ("brick_2", {"shove", "roll"})])
+def test_side_and_vertical_bricks_are_tipped_over_first(brick, strategies):
+    scene = scenes.pyramid("irregular")
+    problem = problems("build a pyramid", scene)[0]
     options = _units(problem, brick)
-    assert len(options) == 6 * 4  # six slots x (two push directions x two hand yaws)
+    # six slots x strategies x (two directions x two hand yaws)
+    assert len(options) == 6 * len(strategies) * 4
+    assert {o.pickup.label.split()[0] for o in options} == strategies
+    obj = scene.objects[brick]
     for option in options:
         body = kinds(option.body)
         assert body[:4] == ["descend", "push", "move", "release"]
         assert body.index("push") < body.index("close")
-        push = option.body[1]
-        assert option.body[0].xi["z"] == pytest.approx(height)
+        descend, push = option.body[0], option.body[1]
+        assert descend.kappa["pregrasp_width"] == 0.0  # the fingers are shut for pushing
+        if option.pickup.label.startswith("roll"):
+            # Press on the top face: land on it (stop on contact), then drag in contact.
+            assert descend.kappa["stop_on_contact"] and push.kappa["press_force"] > 0
+            assert descend.xi["z"] < top_z(obj)
+        else:
+            assert descend.xi["z"] == pytest.approx(0.065) and "press_force" not in push.kappa
         (a, b) = push.xi["path"]
         direction = np.subtract(b[:2], a[:2])
-        thin = scenes.pyramid("irregular").objects[brick].pose[:2, 2]
+        thin = obj.pose[:2, 2]
         assert abs(np.dot(direction, thin)) == pytest.approx(np.linalg.norm(direction), rel=1e-6)  # along the thin axis
 
 
