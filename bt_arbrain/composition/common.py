@@ -12,6 +12,7 @@ import numpy as np
 
 import skills
 from bt_arbrain.catalog import GRIPPER_MAX_WIDTH
+from bt_arbrain.control.kinematics import WRIST_MAX, wrist_angle
 from bt_arbrain.geometry import wrap_angle, yaw_of
 from bt_arbrain.types import AtomicAction, Condition, ObjectDescriptor, SceneState
 from skills import HandState
@@ -81,8 +82,19 @@ def symmetric_yaws(yaw: float, order: int) -> list[float]:
     return sorted(wrap_angle(yaw + 2.0 * math.pi * k / order) for k in range(order))
 
 
-def closest_yaw(options: Iterable[float], current: float) -> float:
-    """The yaw among `options` needing the smallest rotation from `current`."""
+def wrist_fits(yaws: Iterable[float], at: Sequence[float]) -> list[float]:
+    """The yaws a top-down hand at `at` ([x, y]) can take without driving joint 7 near its
+    limit (all of them if none fits). The IK reaches either of a brick's two grasp yaws in
+    isolation, but the controller, turning the shortest way from where the hand is, can
+    run joint 7 (+-2.9 rad) into its stop for the wrong one."""
+    yaws = list(yaws)
+    return [y for y in yaws if abs(wrist_angle(at[0], at[1], y)) <= WRIST_MAX] or yaws
+
+
+def closest_yaw(options: Iterable[float], current: float, at: Sequence[float] | None = None) -> float:
+    """The yaw among `options` needing the smallest rotation from `current`; with `at`,
+    only among those that fit the wrist there (wrist_fits)."""
+    options = wrist_fits(options, at) if at is not None else list(options)
     return min(options, key=lambda y: (abs(wrap_angle(y - current)), y))
 
 

@@ -29,7 +29,7 @@ from skills import HandState
 from skills.push import TIP_HEIGHT
 
 from .common import (RELEASE_GAP, CompositionError, act, approach, chain, closest_yaw, grasp_z, hand_state,
-                     pick_body, place_body, safe_height, symmetric_yaws, top_z)
+                     pick_body, place_body, safe_height, symmetric_yaws, top_z, wrist_fits)
 from .problem import Option, Pickup, PlanProblem, Slot
 
 PUSH_BACKOFF = 0.03  # m: the push starts this far behind the brick's face
@@ -108,7 +108,7 @@ def _pickups(brick: ObjectDescriptor, safe_z: float) -> list[Pickup]:
     over first (strategies x two directions x two hand yaws) and grasp it where it lands."""
     if brick.state not in REORIENTATIONS:
         return [_grasp(brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}")
-                for yaw in symmetric_yaws(yaw_of(brick.pose), 2)]
+                for yaw in wrist_fits(symmetric_yaws(yaw_of(brick.pose), 2), brick.position[:2])]
     out = []
     for strategy in REORIENTATIONS[brick.state]:
         tip = _shove if strategy == "shove" else _roll
@@ -116,7 +116,7 @@ def _pickups(brick: ObjectDescriptor, safe_z: float) -> list[Pickup]:
             push_dir, landed = _tipped(brick, sign)
             for push_yaw in symmetric_yaws(math.atan2(push_dir[1], push_dir[0]), 2):
                 pre, entry = tip(brick, push_dir, push_yaw, safe_z)
-                yaw = closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw)
+                yaw = closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw, landed.position[:2])
                 label = (f"{strategy} {brick.id} {'+' if sign > 0 else '-'}thin axis at yaw "
                          f"{math.degrees(push_yaw):.0f}, grasp")
                 out.append(_grasp(landed, yaw, safe_z, label, pre, entry))
@@ -139,7 +139,7 @@ def _grasp(brick: ObjectDescriptor, yaw: float, safe_z: float, label: str, pre: 
 def _unit(goal: GroundedGoal, slot: SlotSpec, brick: str, pickup: Pickup) -> Option:
     """Pickup -> place at the slot, turned to the slot yaw or its flip (less rotation)."""
     safe_z = pickup.entry_state.pose[2]
-    place_yaw = closest_yaw(symmetric_yaws(slot.pose[3], 2), pickup.yaw)
+    place_yaw = closest_yaw(symmetric_yaws(slot.pose[3], 2), pickup.yaw, slot.pose[:2])
     x, y, z, _ = slot.pose
     checks = [Condition("object_released", {"object": brick, "place": [x, y, z], "pos_tol": goal.tolerance["pos"]})]
     if goal.verify is not None:
@@ -218,8 +218,8 @@ def _separate(top: ObjectDescriptor, objects: dict[str, ObjectDescriptor], scene
               slots: dict[str, SlotSpec], hand: HandState, safe_z: float) -> tuple[ObjectDescriptor, list]:
     """Take a stacked brick off its stack and lay it flat in a free spot (no goal yet)."""
     spot = _free_spot(top, objects, scene)
-    yaw = closest_yaw(symmetric_yaws(yaw_of(top.pose), 2), hand.pose[3])
-    place_yaw = closest_yaw(symmetric_yaws(next(iter(slots.values())).pose[3], 2), yaw)
+    yaw = closest_yaw(symmetric_yaws(yaw_of(top.pose), 2), hand.pose[3], top.position[:2])
+    place_yaw = closest_yaw(symmetric_yaws(next(iter(slots.values())).pose[3], 2), yaw, spot[:2])
     z = BRICK.size[2] / 2.0
     above = (float(top.position[0]), float(top.position[1]), safe_z, yaw)
     actions = [approach(hand, above, safe_z, top.id)]

@@ -29,6 +29,16 @@ def pose_error(T_target: np.ndarray, T: np.ndarray) -> np.ndarray:
     return e
 
 
+#: |q7| (rad) a planned top-down hand pose may need; the real FER's joint 7 stops at +-2.90.
+WRIST_MAX = 2.5
+
+
+def wrist_angle(x: float, y: float, yaw: float) -> float:
+    """Joint 7 (rad) a top-down hand at (x, y) with this yaw needs, approximately:
+    q7 = pi/4 + azimuth - yaw (see wrist_friendly_yaw)."""
+    return math.pi / 4 + math.atan2(y, x) - yaw
+
+
 def wrist_friendly_yaw(yaw: float, x: float, y: float, period: float = math.pi) -> float:
     """Of the yaws yaw + k * period (equivalent for a symmetric grasp), the one that keeps
     joint 7 nearest the middle of its range for a top-down hand at (x, y).
