@@ -5,9 +5,9 @@
 - reachability: an injected `reachable([x, y, z, yaw]) -> bool` (default none: workspace
   only; `ik_reachable(PandaKinematics(...))` uses the arm's IK), checked lazily on the plans
   selection is about to return, with results cached;
-- collisions: the grasp point, the fingertips and the bottom of what the hand holds are
-  swept along each straight segment of a unit and tested against the other objects'
-  boxes (shrunk by a few mm, so resting on a support is not a collision). Hitting a
+- collisions: the grasp point, the fingertips, the fingers (open or shut), the palm's
+  underside and the bottom of what the hand holds are swept along each straight segment
+  of a unit and tested against the other objects' boxes (shrunk by a few mm, so resting on a support is not a collision). Hitting a
   movable resource only means "after that one has been moved" (e.g. the lower brick of a
   stack); hitting anything else rejects the unit.
 """
@@ -32,6 +32,17 @@ Pose = Sequence[float]
 Reachable = Callable[[Pose], bool]
 
 FINGER_DEPTH = 0.01  # m: fingertips below the grasp frame
+
+#: Sample points of the Panda hand in the grasp frame's yaw-aligned axes (x along yaw, y
+#: the closing axis, z up; m), from its URDF collision shapes: the fingers at every opening
+#: from shut to the 64 mm pre-grasp, and the palm's underside (3.5 cm above the grasp
+#: frame, 7.2 x 21 cm), sampled finer than the smallest object (3 cm). A tall neighbour
+#: under the palm blocks a grasp as surely as one under a finger.
+_FINGER_Y = (-0.049, -0.034, 0.034, 0.049)
+_PALM_X, _PALM_Y, _PALM_Z = (-0.036, -0.012, 0.012, 0.036), tuple(np.linspace(-0.105, 0.105, 11)), 0.035
+HAND_POINTS = np.array(
+    [(0.0, y, z) for y in _FINGER_Y for z in (-0.008, 0.02)] + [(x, y, _PALM_Z) for x in _PALM_X for y in _PALM_Y]
+)
 SHRINK = 0.003  # m: penetration tolerated before a contact counts as a collision
 STEP = 0.01  # m between swept samples
 
@@ -97,11 +108,13 @@ class Feasibility:
 
 @dataclass(frozen=True)
 class Segment:
-    """A straight hand motion from a to b (xyz, m) holding `holding` ("" for none)."""
+    """A straight hand motion from a to b (xyz, m) holding `holding` ("" for none), the
+    hand turned to `yaw` (rad) at b."""
 
     a: tuple[float, float, float]
     b: tuple[float, float, float]
     holding: str
+    yaw: float = 0.0
 
 
 @dataclass
@@ -128,7 +141,7 @@ def trace(start: HandState, actions: Sequence[AtomicAction]) -> Trace:
         for wp in skill.waypoints(state, a):
             poses.append(wp)
             if math.dist(prev[:3], wp[:3]) > 1e-6:
-                segments.append(Segment(tuple(prev[:3]), tuple(wp[:3]), state.holding))  # type: ignore[arg-type]
+                segments.append(Segment(tuple(prev[:3]), tuple(wp[:3]), state.holding, float(wp[3])))  # type: ignore[arg-type]
             prev = wp
         state = skill.predict(state, a)
     return Trace(terms, poses, segments, state)
@@ -160,7 +173,9 @@ class Obstacles:
         a, b = np.asarray(segment.a), np.asarray(segment.b)
         n = max(2, int(math.ceil(np.linalg.norm(b - a) / STEP)) + 1)
         line = a + np.linspace(0.0, 1.0, n)[:, None] * (b - a)
-        offsets = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, -min(FINGER_DEPTH, below)], [0.0, 0.0, -below]])
+        c, s_ = math.cos(segment.yaw), math.sin(segment.yaw)
+        hand = HAND_POINTS @ np.array([[c, s_, 0.0], [-s_, c, 0.0], [0.0, 0.0, 1.0]])
+        offsets = np.vstack([[[0.0, 0.0, 0.0], [0.0, 0.0, -min(FINGER_DEPTH, below)], [0.0, 0.0, -below]], hand])
         points = (line[:, None, :] + offsets[None]).reshape(-1, 3)
         local = np.einsum("mji,mpj->mpi", self.R, points[None] - self.c[:, None, :])
         inside = np.all(np.abs(local) < self.half[:, None, :], axis=2).any(axis=1)
