@@ -163,7 +163,7 @@ class Obstacles:
         self._cache: dict[Segment, frozenset[str]] = {}
 
     def hits(self, segment: Segment) -> frozenset[str]:
-        """Ids of the boxes the swept hand (grasp point, fingertips, held object's bottom) enters."""
+        """Ids of the boxes the swept hand (grasp point, fingertips, fingers, palm, held object's bottom) enters."""
         cached = self._cache.get(segment)
         if cached is not None:
             return cached
@@ -177,6 +177,7 @@ class Obstacles:
         hand = HAND_POINTS @ np.array([[c, s_, 0.0], [-s_, c, 0.0], [0.0, 0.0, 1.0]])
         offsets = np.vstack([[[0.0, 0.0, 0.0], [0.0, 0.0, -min(FINGER_DEPTH, below)], [0.0, 0.0, -below]], hand])
         points = (line[:, None, :] + offsets[None]).reshape(-1, 3)
+        points = points[points[:, 2] < self.top]  # nothing stands higher than the tallest top
         local = np.einsum("mji,mpj->mpi", self.R, points[None] - self.c[:, None, :])
         inside = np.all(np.abs(local) < self.half[:, None, :], axis=2).any(axis=1)
         result = frozenset(i for i, hit in zip(self.ids, inside) if hit)
