@@ -83,13 +83,27 @@ def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path |
     for goal_id, group in itertools.groupby(sequence.actions, key=lambda a: a.goal):
         nodes = [n for a in group for n in guarded_action(a, next(counter))]
         if goal_id in goals:
-            blocks.append(_instantiate(template, nodes, _template_vars(goals[goal_id])))
+            blocks.append(_one_observation(_instantiate(template, nodes, _template_vars(goals[goal_id]))))
         else:
             blocks.append(NodeSpec("Sequence", "prepare", {"memory": True}, nodes))
     if not blocks:
         blocks.append(NodeSpec("TaskComplete", "nothing left to do"))
     plan = NodeSpec("Sequence", "Plan", {"memory": True}, blocks)
     return plan if verify else without_verification(plan)
+
+
+def _one_observation(block: NodeSpec) -> NodeSpec:
+    """Drop an Observe that follows another with no action in between: the scene the
+    first one perceived is still fresh (e.g. the template's goal check right after a
+    Release guard that already looked)."""
+    kept: list[NodeSpec] = []
+    fresh = False
+    for node in block.children:
+        if node.type == "Observe" and fresh:
+            continue
+        fresh = (fresh or node.type == "Observe") and node.type != "Skill"
+        kept.append(node)
+    return NodeSpec(block.type, block.name, block.params, kept, block.source)
 
 
 def _template_vars(goal: Any) -> dict[str, str]:
@@ -132,8 +146,17 @@ def _label(action: AtomicAction) -> str:
         return f"move{where} to ({x:.3f}, {y:.3f}, {z:.3f}, {wrap_angle(yaw):+.2f}){mode}"
     if "path" in xi:
         return f"{action.kind} {action.target} along {len(xi['path'])} waypoints".replace("  ", " ")
-    details = " ".join(f"{k}={v:.3f}" if isinstance(v, float) else f"{k}={v}" for k, v in {**xi, **action.kappa}.items())
+    details = " ".join(f"{k}={_short(v)}" for k, v in {**xi, **action.kappa}.items())
     return " ".join(p for p in (action.kind, action.target, details) if p)
+
+
+def _short(value: Any) -> str:
+    """A parameter value for a node name: floats to 3 decimals (mm / mrad)."""
+    if isinstance(value, float):
+        return f"{value:.3f}"
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_short(v) for v in value) + "]"
+    return str(value)
 
 
 def _plain(value: Any) -> Any:

@@ -8,30 +8,47 @@ status change (robot time, node, old -> new, feedback) for replay.
 from __future__ import annotations
 
 import json
-import re
 import sys
 from typing import IO, Any
 
 import py_trees
 from py_trees.common import Status
 
-_ANSI = re.compile(r"\x1b\[[0-9;]*m")
-
-
-def strip_colours(text: str) -> str:
-    """Text without ANSI colour codes (for golden tests and logs)."""
-    return _ANSI.sub("", text)
-
-
 def statuses(root: py_trees.behaviour.Behaviour) -> dict[str, tuple[str, str, str]]:
     """Every node's (name, status, feedback), keyed by its unique id."""
     return {str(n.id): (n.name, n.status.name, n.feedback_message) for n in root.iterate()}
 
 
-def render(root: py_trees.behaviour.Behaviour, unicode: bool) -> str:
-    """The tree with statuses, as py_trees draws it."""
-    draw = py_trees.display.unicode_tree if unicode else py_trees.display.ascii_tree
-    return draw(root, show_status=True)
+def _kind(node: py_trees.behaviour.Behaviour) -> str:
+    if isinstance(node, py_trees.composites.Parallel):
+        return "parallel"
+    if isinstance(node, py_trees.decorators.Decorator):
+        return "decorator"
+    if isinstance(node, py_trees.composites.Composite):
+        shape = "sequence" if isinstance(node, py_trees.composites.Sequence) else "selector"
+        return f"{shape}_with_memory" if getattr(node, "memory", False) else f"{shape}_without_memory"
+    return "behaviour"
+
+
+def render(root: py_trees.behaviour.Behaviour, unicode: bool, collapse_depth: int = 3) -> str:
+    """The tree with statuses in py_trees' notation. Composites deeper than
+    `collapse_depth` that are finished or not yet started fold to one line (with their
+    size), so a long plan stays readable; running and failed ones stay open."""
+    symbols = py_trees.display.unicode_symbols if unicode else py_trees.display.ascii_symbols
+    lines: list[str] = []
+
+    def visit(node: py_trees.behaviour.Behaviour, depth: int) -> None:
+        kids = list(node.children)
+        folded = bool(kids) and depth >= collapse_depth and node.status in (Status.SUCCESS, Status.INVALID)
+        extra = f" ({sum(1 for _ in node.iterate()) - 1} nodes)" if folded else ""
+        feedback = f" -- {node.feedback_message}" if node.feedback_message and node.status != Status.INVALID else ""
+        lines.append(f"{'    ' * depth}{symbols[_kind(node)]} {node.name}{extra} [{symbols[node.status]}]{feedback}")
+        if not folded:
+            for child in kids:
+                visit(child, depth + 1)
+
+    visit(root, 0)
+    return "\n".join(lines)
 
 
 def _terminal_unicode(stream: IO[str]) -> bool:
@@ -57,8 +74,6 @@ class TreeView:
         text = render(root, self.unicode)
         if self.tty:
             self.stream.write("\x1b[H\x1b[2J")  # home + clear: redraw in place
-        else:
-            text = strip_colours(text)
         self.stream.write((header + "\n" if header else "") + text + "\n")
         self.stream.flush()
         self.snapshots += 1
