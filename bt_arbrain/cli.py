@@ -97,6 +97,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     cal = sub.add_parser("calibrate", help="fit the cost coefficients from logged executions")
     cal.add_argument("files", nargs="+", help="trials.jsonl files from arbrain eval")
+    cal.add_argument("--intercept", action="store_true",
+                     help="also fit a constant time per action (the paper's model has none)")
     cal.add_argument("--json", action="store_true")
     return parser
 
@@ -209,7 +211,10 @@ def cmd_bench(args: argparse.Namespace) -> int:
 def cmd_calibrate(args: argparse.Namespace) -> int:
     from bt_arbrain.eval.calibrate import calibrate_from_files
 
-    result = calibrate_from_files(args.files)
+    try:
+        result = calibrate_from_files(args.files, fit_intercept=args.intercept)
+    except (OSError, ValueError) as exc:
+        raise CliError(str(exc)) from None
     print(json.dumps(result) if args.json else json.dumps(result, indent=2))
     return 0
 
