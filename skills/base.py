@@ -245,3 +245,15 @@ class Skill(ABC):
         lines.append(f"    cost: {cls.cost_doc}")
         lines.append(f"    verify: {', '.join(cls.condition_names) or '-'}")
         return "\n".join(lines)
+
+
+class VerticalSkill(Skill):
+    """A skill that moves the grasp frame straight up or down to xi.z (m), keeping x, y
+    and yaw (Descend, Lift)."""
+
+    cost_doc: ClassVar[str] = "d = |dz| (m), theta = 0, g = 0"
+
+    @classmethod
+    def predict(cls, start: HandState, action: AtomicAction) -> HandState:
+        x, y, _, yaw = start.pose
+        return start.moved_to((x, y, float(action.xi["z"]), yaw))

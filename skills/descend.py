@@ -8,7 +8,7 @@ import py_trees
 
 from bt_arbrain.types import AtomicAction, Condition
 
-from .base import HandState, Param, Skill
+from .base import Param, VerticalSkill
 from .registry import register
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -18,7 +18,7 @@ DEFAULT_CONTACT_FORCE = 5.0  # N: well above sensor noise, far below what damage
 
 
 @register
-class Descend(Skill):
+class Descend(VerticalSkill):
     name: ClassVar[str] = "descend"
     summary: ClassVar[str] = "lower the grasp frame vertically to a height, stopping on contact"
     params: ClassVar[tuple[Param, ...]] = (
@@ -34,13 +34,6 @@ class Descend(Skill):
                   "descent between close neighbours does not land a finger on them"),
     )
     condition_names: ClassVar[tuple[str, ...]] = ("depth_reached_or_contact",)
-    cost_doc: ClassVar[str] = "d = |dz| (m), theta = 0, g = 0"
-
-    @classmethod
-    def predict(cls, start: HandState, action: AtomicAction) -> HandState:
-        x, y, _, yaw = start.pose
-        return start.moved_to((x, y, float(action.xi["z"]), yaw))
-
     @classmethod
     def default_conditions(cls, action: AtomicAction) -> list[Condition]:
         return [Condition("depth_reached_or_contact",

@@ -7,7 +7,7 @@ import py_trees
 
 from bt_arbrain.types import AtomicAction, Condition
 
-from .base import HandState, Param, Skill
+from .base import Param, VerticalSkill
 from .registry import register
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -15,7 +15,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 
 @register
-class Lift(Skill):
+class Lift(VerticalSkill):
     name: ClassVar[str] = "lift"
     summary: ClassVar[str] = "raise the grasp frame vertically to a clearance or transport height"
     params: ClassVar[tuple[Param, ...]] = (
@@ -28,13 +28,6 @@ class Lift(Skill):
                   "a recovery rise from a jammed hand moves away from the contact"),
     )
     condition_names: ClassVar[tuple[str, ...]] = ("object_lifted",)
-    cost_doc: ClassVar[str] = "d = |dz| (m), theta = 0, g = 0"
-
-    @classmethod
-    def predict(cls, start: HandState, action: AtomicAction) -> HandState:
-        x, y, _, yaw = start.pose
-        return start.moved_to((x, y, float(action.xi["z"]), yaw))
-
     @classmethod
     def default_conditions(cls, action: AtomicAction) -> list[Condition]:
         args = {"z": float(action.xi["z"]), "object": action.target}
