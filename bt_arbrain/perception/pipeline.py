@@ -12,17 +12,22 @@ from ..types import RGBD, ObjectDescriptor, RobotState, SceneState
 from .backprojection import FrameGeometry, fit_footprint, frame_geometry, pixels
 from .board import board_region
 from .hidden import fit_hidden_box
+from .occlusion import SHORT_BY, Rect, complete_fragment, unsupported_part
 from .concepts import ConceptModel, PerceptionConfig, load_config
 from .regions import bowl_pose, bowl_region, pyramid_area_region
 from .relations import infer_relations, overlap_fraction, vertical_span
 from .segmentation import ColorDepthSegmenter, Segment, Segmenter, largest_component
-from .states import block_state, box_rotation, brick_state, classify_box
+from .states import block_state, box_rotation, brick_state, classify_box, face_for_height
 from .tracking import assign_ids
 
 #: Height band (m) of the points that show a hidden box's top (about the layer step).
 HIDDEN_BAND = 0.006
 #: Least top-face fill of its rectangle for a box (a disc fills pi/4 = 0.79).
 MIN_FILL = 0.88
+#: Tops closer than this (m) are one layer (less than a brick's 3 cm thickness).
+SAME_LAYER = 0.01
+#: Table points (a few pixels) tolerated inside a box inferred hidden.
+MAX_TABLE_SEEN = 10
 
 _DEFAULT_SEGMENTER: ColorDepthSegmenter | None = None
 
@@ -41,13 +46,37 @@ def _box_detection(seg: Segment, model: ConceptModel, geom: FrameGeometry) -> Ob
     if cv2.countNonZero(sel.view(np.uint8)) < 10:
         return None
     box = model.model
-    fp = fit_footprint(geom.points(sel), geom.height[sel], square=model.symmetry == 4)
+    pts, hgt = geom.points(sel), geom.height[sel]
+    fp = fit_footprint(pts, hgt, square=model.symmetry == 4)
     if fp.fill < MIN_FILL:  # a cylinder or a sphere of a block's colour, not a box
         return None
+    if fp.size[0] < face_for_height(box, fp.top)[0] - SHORT_BY:
+        # A fragment (the rest is covered) may be near square: PCA cannot see its axes.
+        fp = fit_footprint(pts, hgt, square=True)
     pose = np.eye(4)
     pose[:3, 3] = (fp.center[0], fp.center[1], fp.top)
     return ObjectDescriptor(id="", concept=model.name, pose=pose, extent=box.extent.copy(), mask=seg.mask,
                             score=seg.score, attrs={**seg.attrs, "top": fp.top, "face": fp.size, "yaw": fp.yaw})
+
+
+def _rect(obj: ObjectDescriptor) -> Rect:
+    """The measured top face of a box, seen from above (base xy, m)."""
+    return Rect(obj.pose[:2, 3].copy(), float(obj.attrs["yaw"]), tuple(obj.attrs["face"]))
+
+
+def _complete_covered(boxes: list[ObjectDescriptor], models: dict[str, ConceptModel]) -> None:
+    """Extend, in place, the top faces of boxes partly covered by higher boxes to their
+    known size (occlusion.complete_fragment). Highest first, so an occluder that is
+    itself covered (a level-1 brick under the top one) is complete when used."""
+    done: list[ObjectDescriptor] = []
+    for obj in sorted(boxes, key=lambda o: -o.attrs["top"]):
+        occluders = [_rect(o) for o in done if o.attrs["top"] > obj.attrs["top"] + SAME_LAYER]
+        face = face_for_height(models[obj.concept].model, obj.attrs["top"])
+        full = complete_fragment(_rect(obj), face, occluders) if occluders else None
+        if full is not None:
+            obj.pose[:2, 3] = full.center
+            obj.attrs.update(yaw=full.yaw, face=np.array(full.size), completed=True)
+        done.append(obj)
 
 
 def _view_around(obj: ObjectDescriptor, geom: FrameGeometry, claimed: np.ndarray, level: float,
@@ -67,21 +96,49 @@ def _view_around(obj: ObjectDescriptor, geom: FrameGeometry, claimed: np.ndarray
     return out[0], out[1]
 
 
+def _inferred(obj: ObjectDescriptor, xy: np.ndarray, yaw: float, z_table: float, top: float,
+              thickness: float) -> ObjectDescriptor:
+    """A flat copy of obj's model, inferred hidden with its top at `top` (m above the
+    table), flagged attrs["inferred"] and scored half as sure."""
+    pose = object_pose((xy[0], xy[1], z_table + top - thickness / 2.0), yaw)
+    state = "flat" if top < thickness + SAME_LAYER else "stacked"
+    return ObjectDescriptor("", obj.concept, pose, obj.extent.copy(), state, None, 0.5 * obj.score,
+                            {**obj.attrs, "inferred": True, "top": top, "yaw": yaw})
+
+
 def _hidden_stack(obj: ObjectDescriptor, support: float, thickness: float, z_table: float,
                   geom: FrameGeometry, claimed: np.ndarray) -> list[ObjectDescriptor]:
     """Boxes inferred under a box that rests on a stack of its own kind it hides: flat
-    copies of its model, flagged attrs["inferred"]. The one just below is fitted to what
-    sticks out around the top box (hidden.py); lower ones are put under it."""
+    copies of its model. The one just below is fitted to what sticks out around the top
+    box (hidden.py); lower ones are put under it."""
     n = int(round(support / thickness))
     frag, free = _view_around(obj, geom, claimed, support)
     face = tuple(sorted(obj.extent[:2], reverse=True))
     xy, yaw = fit_hidden_box(obj.pose[:2, 3], obj.attrs["yaw"], face, frag, free)
-    out = []
-    for k in range(n):
-        pose = object_pose((xy[0], xy[1], z_table + (k + 0.5) * thickness), yaw)
-        out.append(ObjectDescriptor("", obj.concept, pose, obj.extent.copy(), "flat" if k == 0 else "stacked",
-                                    None, 0.5 * obj.score, {**obj.attrs, "inferred": True, "top": (k + 1) * thickness}))
-    return out
+    return [_inferred(obj, xy, yaw, z_table, (k + 1) * thickness, thickness) for k in range(n)]
+
+
+def _hidden_support(obj: ObjectDescriptor, support: float, peers: list[ObjectDescriptor],
+                    placed: list[ObjectDescriptor], z_table: float, geom: FrameGeometry,
+                    claimed: np.ndarray) -> ObjectDescriptor | None:
+    """The box hidden under `obj` when the visible boxes at its support height cannot
+    hold it (its centre of mass is outside their contacts), else None.
+
+    Boxes of obj's layer (`peers`) within two box lengths that lack support too rest on
+    the same hidden box (a pyramid's middle brick under both level-1 bricks): it fills
+    the middle of their unsupported parts, at obj's yaw. Nothing is inferred where the
+    table is seen inside that rectangle."""
+    supports = [_rect(p) for p in placed if abs(p.attrs["top"] - support) < SAME_LAYER]
+    if unsupported_part(_rect(obj), supports) is None:
+        return None
+    near = [p for p in peers if np.linalg.norm(p.pose[:2, 3] - obj.pose[:2, 3]) < 2 * obj.extent[0]]
+    parts = [part for p in near if (part := unsupported_part(_rect(p), supports)) is not None]
+    face = tuple(sorted(obj.extent[:2], reverse=True))
+    guess = Rect(np.concatenate(parts).mean(0), float(obj.attrs["yaw"]), face)
+    _, table = _view_around(obj, geom, claimed, support)
+    if guess.contains(table, -HIDDEN_BAND).sum() > MAX_TABLE_SEEN:
+        return None
+    return _inferred(obj, guess.center, guess.yaw, z_table, support, obj.extent[2])
 
 
 def _place_boxes(boxes: list[ObjectDescriptor], models: dict[str, ConceptModel], base_supports: list[float],
@@ -113,6 +170,10 @@ def _place_boxes(boxes: list[ObjectDescriptor], models: dict[str, ConceptModel],
         obj.state = brick_state(st) if obj.concept == "brick" else st.orientation.name
         if st.support in stack:
             placed += _hidden_stack(obj, st.support, model.size[2], z_table, geom, claimed)
+        elif obj.state == "stacked":
+            peers = [b for b in boxes if b.concept == obj.concept and abs(b.attrs["top"] - top) < SAME_LAYER]
+            hidden = _hidden_support(obj, st.support, peers, placed, z_table, geom, claimed)
+            placed += [hidden] if hidden is not None else []
         placed.append(obj)
     return placed
 
@@ -172,6 +233,7 @@ def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequen
     supports = [0.0] + ([board_top] if board_top is not None else [])
     if "bowl" in regions:
         supports.append(catalog.BOWL.floor_thickness)
+    _complete_covered(boxes, config.concepts)
     boxes = _place_boxes(boxes, config.concepts, supports, geom)
     ee = robot_state.ee_pose[:3, 3] if robot_state is not None else None
     width = robot_state.gripper_width if robot_state is not None else None

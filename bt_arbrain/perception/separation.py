@@ -62,7 +62,7 @@ def layer_labels(grid: np.ndarray, step: float) -> np.ndarray:
     return np.where(occ > 0, lut[nearest], 0).astype(np.int32)
 
 
-def _rect_distance(xy: np.ndarray, center: np.ndarray, yaw: float, size: tuple[float, float]) -> np.ndarray:
+def rect_distance(xy: np.ndarray, center: np.ndarray, yaw: float, size: tuple[float, float]) -> np.ndarray:
     """Signed distance (m) of points to a rectangle's border in its own axes (< 0 inside)."""
     c, s = math.cos(yaw), math.sin(yaw)
     d = xy - center
@@ -88,7 +88,7 @@ def split_rectangles(xy: np.ndarray, n: int, size: tuple[float, float], iters: i
             part = xy[labels == k]
             if len(part) < 3:
                 return labels
-            dists.append(_rect_distance(xy, part.mean(0), principal_yaw(part, square), size))
+            dists.append(rect_distance(xy, part.mean(0), principal_yaw(part, square), size))
         new = np.argmin(np.stack(dists), axis=0)
         if np.array_equal(new, labels):
             break
