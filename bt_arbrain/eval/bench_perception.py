@@ -3,8 +3,11 @@
 Four scene kinds, taken in turn: irregular pyramids (side / vertical / stacked bricks),
 touching bricks (a pyramid-flat scene with one brick teleported against another, offset
 along the seam so the pair is not a perfect 8 x 8 cm square, which no top view can split),
-blocks in the bowl (some of a pick-place scene's blocks teleported into it) and partly
-wiped boards (a clean-board scene with eraser-sized strips of ink removed).
+blocks in the bowl (some of a pick-place scene's blocks teleported into it), partly
+wiped boards (a clean-board scene with eraser-sized strips of ink removed); then pyramids
+under construction (2-6 of a pyramid-flat scene's bricks in their slots, placed in a
+random order that respects support precedence; bricks end to end, partly covered and,
+from 5 bricks on, the fully hidden middle one).
 
 Scored objects: bricks, blocks, the bowl, the board and the eraser (distractors are not
 perception concepts). Detections are matched to ground truth per concept, nearest first
@@ -50,6 +53,32 @@ def _touching_bricks(scene: Any, rng: np.random.Generator) -> None:
     scene.world.settle(0.3)
 
 
+def slot_order(rng: np.random.Generator) -> list[str]:
+    """A random order of the pyramid's slots in which every slot comes after its supports."""
+    supports = catalog.PYRAMID.supports()
+    order: list[str] = []
+    while len(order) < len(supports):
+        ready = sorted(k for k, below in supports.items() if k not in order and set(below) <= set(order))
+        order.append(ready[int(rng.integers(len(ready)))])
+    return order
+
+
+def place_in_slots(scene: Any, slots: list[str]) -> None:
+    """Teleport the scene's bricks (by id order) into the given slots, one at a time and
+    settled, so each rests on the ones placed before it."""
+    poses = scene.regions()["pyramid_area"]["slots"]
+    bricks = sorted(k for k, v in scene.ground_truth().items() if v["concept"] == "brick")
+    for brick, slot in zip(bricks, slots):
+        x, y, z, yaw = poses[slot]
+        scene.world.set_pose(brick, object_pose((x, y, z + 0.001), yaw))  # 1 mm up: no interpenetration
+        scene.world.settle(0.3)
+
+
+def _pyramid_stage(scene: Any, rng: np.random.Generator) -> None:
+    """A pyramid under construction: 2-6 bricks in their slots, the rest loose on the table."""
+    place_in_slots(scene, slot_order(rng)[:int(rng.integers(2, 7))])
+
+
 def _blocks_in_bowl(scene: Any, rng: np.random.Generator) -> None:
     """Teleport one or more blocks into the bowl, apart from each other."""
     bowl = scene.regions()["bowl"]["center"]
@@ -80,6 +109,10 @@ KINDS: list[tuple[str, Callable[[int], dict[str, str]], Callable[[Any, np.random
     ("pick-place", lambda k: {"blocks": str(3 + k % 4), "distractors": str(k % 3)}, _blocks_in_bowl),
     ("clean-board", lambda k: {"strokes": str(2 + k % 5)}, _wipe_board),
 ]
+#: Pyramids under construction, benchmarked after the kinds above (their own seeds).
+STAGES = ("pyramid-flat", lambda k: {}, _pyramid_stage)
+#: First seed (past seed0) of the pyramid-stage scenes.
+STAGE_SEED = 1000
 
 
 def rotation_error(concept: str, R_est: np.ndarray, R_gt: np.ndarray) -> float:
@@ -115,15 +148,16 @@ def score_scene(state: SceneState, truth: dict[str, dict], regions: dict[str, di
     return out
 
 
-def run(n_scenes: int = 52, depth_noise: float = 0.0, seed0: int = 0) -> dict[str, Any]:
-    """Benchmark over n_scenes seeded scenes (kinds in turn); returns the summary dict."""
+def run(n_scenes: int = 52, depth_noise: float = 0.0, seed0: int = 0, n_stages: int = 20) -> dict[str, Any]:
+    """Benchmark over n_scenes seeded scenes (kinds in turn) and n_stages pyramids under
+    construction; returns the summary dict."""
     from sim import make_scene  # the benchmark, not the brain, may use the simulator
 
     totals = {"gt": 0, "det": 0, "matched": 0, "pos": [], "yaw": [], "states": [], "residual": []}
     times: list[float] = []
-    for k in range(n_scenes):
-        name, options, prepare = KINDS[k % len(KINDS)]
-        seed = seed0 + k
+    jobs = [(KINDS[k % len(KINDS)], seed0 + k, k) for k in range(n_scenes)]
+    jobs += [(STAGES, seed0 + STAGE_SEED + j, j) for j in range(n_stages)]
+    for (name, options, prepare), seed, k in jobs:
         scene = make_scene(name, seed, {**options(k), "depth_noise": str(depth_noise)})
         try:
             if prepare is not None:
@@ -141,6 +175,7 @@ def run(n_scenes: int = 52, depth_noise: float = 0.0, seed0: int = 0) -> dict[st
     yaw = np.degrees(totals["yaw"])
     return {
         "scenes": n_scenes,
+        "pyramid_stages": n_stages,
         "depth_noise_m": depth_noise,
         "recall": totals["matched"] / max(totals["gt"], 1),
         "precision": totals["matched"] / max(totals["det"], 1),

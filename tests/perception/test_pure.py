@@ -60,7 +60,23 @@ def test_bench_summary_keys():
     pytest.importorskip("sim")
     from bt_arbrain.eval.bench_perception import run
 
-    r = run(n_scenes=4)
+    r = run(n_scenes=4, n_stages=1)
     assert set(r) >= {"scenes", "recall", "precision", "pos_err_mm_median", "pos_err_mm_p95", "yaw_err_deg_median",
                       "state_accuracy", "residual_area_err_pts", "ms_per_frame"}
     assert r["recall"] == r["precision"] == 1.0
+
+
+def test_fragment_completed_under_its_occluder_and_support_test():
+    from bt_arbrain.perception.occlusion import Rect, complete_fragment, unsupported_part
+
+    face = (0.08, 0.04)
+    # The visible 4 x 4 cm end of a brick lying along x; a brick on top covers x > 0.
+    frag = Rect(np.array([-0.02, 0.0]), np.pi / 2, (0.04, 0.04))  # a square does not tell its long axis
+    top = Rect(np.array([0.04, 0.0]), 0.0, face)
+    full = complete_fragment(frag, face, [top])
+    assert full is not None and np.allclose(full.center, [0.0, 0.0], atol=1e-9)
+    assert complete_fragment(frag, face, []) is None
+    # Centre over the gap between two supports is held; over one support's end it is not.
+    left, right = Rect(np.array([-0.044, 0.0]), 0.0, face), Rect(np.array([0.044, 0.0]), 0.0, face)
+    assert unsupported_part(Rect(np.zeros(2), 0.0, face), [left, right]) is None
+    assert unsupported_part(Rect(np.zeros(2), 0.0, face), [left]) is not None
