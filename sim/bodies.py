@@ -73,6 +73,11 @@ def sphere(cid: int, radius: float, mass: float, rgba: Sequence[float], pos: Vec
     return _finish(cid, uid, friction)
 
 
+#: Width / length of the bowl's floor boxes: four such boxes at 45-degree steps cover a disk
+#: of their half-length (the worst direction, 22.5 degrees off, still reaches 1.08 r).
+FLOOR_BOX_ASPECT = 0.42
+
+
 def bowl(cid: int, model: BowlModel, mass: float, rgba: Sequence[float], pos: Vec3, segments: int = 20) -> int:
     """An open bowl as ONE rigid body: a disk floor plus a ring of wall boxes.
 
@@ -87,9 +92,14 @@ def bowl(cid: int, model: BowlModel, mass: float, rgba: Sequence[float], pos: Ve
     lift = 0.001
     wall_half = [model.wall_thickness / 2.0, chord / 2.0, (model.wall_height - lift) / 2.0]
     bottom = -model.wall_height / 2.0
-    types, halves, radii, lengths = [p.GEOM_CYLINDER], [[0.0, 0.0, 0.0]], [r_mid + model.wall_thickness / 2.0], \
-        [model.floor_thickness]
-    positions, quats = [[0.0, 0.0, bottom + model.floor_thickness / 2.0]], [list(IDENTITY)]
+    # The floor is four boxes turned by 45 degrees (their union covers the disk of radius
+    # r_mid): a block resting on a cylinder floor kept wobbling (about 0.2 rad/s) in bullet,
+    # so it never came to rest; box-on-box contact settles.
+    floor_half = [r_mid, FLOOR_BOX_ASPECT * r_mid, model.floor_thickness / 2.0]
+    floor_z = bottom + model.floor_thickness / 2.0
+    types, halves, radii, lengths = [p.GEOM_BOX] * 4, [floor_half] * 4, [0.0] * 4, [0.0] * 4
+    positions = [[0.0, 0.0, floor_z]] * 4
+    quats = [list(p.getQuaternionFromEuler((0.0, 0.0, k * math.pi / 4))) for k in range(4)]
     for k in range(segments):
         a = 2.0 * math.pi * k / segments
         types.append(p.GEOM_BOX)

@@ -21,6 +21,11 @@ DEFAULT_COMMANDS = {
 }
 
 
+#: Simulated seconds the world runs (arm holding) after the brain stops, before the referee
+#: judges: "at rest" is part of every placement criterion.
+REFEREE_SETTLE_S = 1.0
+
+
 class BadInput(ValueError):
     """The request cannot be run (unknown scene, bad option, ungroundable command, an
     invalid tree, an unreachable target): exit 2, nothing moved."""
@@ -106,6 +111,8 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
                 log_file.close()
             if recorder:
                 recorder.close()
+        sim_time_s = scene.robot.time() - t_start
+        scene.world.settle(REFEREE_SETTLE_S)  # the referee judges a world at rest, not mid-bounce
         report = scene.referee.report()
         record = {
             "command": command,
@@ -116,7 +123,7 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
             "fault": spec.fault,
             "success": bool(report["success"]),
             "task_progress": round(float(report["progress"]), 2),
-            "sim_time_s": round(scene.robot.time() - t_start, 3),
+            "sim_time_s": round(sim_time_s, 3),
             "wall_time_s": round(time.perf_counter() - wall0, 3),
             "replans": brain.record.replans,
             "actions_executed": len(brain.record.actions),
