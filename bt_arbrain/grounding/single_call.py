@@ -1,0 +1,217 @@
+"""The "Single LLM" ablation of the paper: ONE model call from the command straight to the
+whole action sequence, without the staged grounding -> composition -> selection.
+
+    from bt_arbrain.grounding.single_call import make_single_call_planner
+    sequence = make_single_call_planner("anthropic").plan("put the red block in the bowl", scene)
+
+The prompt states the conventions (base frame, m, rad, top-down grasp poses [x, y, z, yaw]
+of the grasp frame, table at z = 0), the action library (`skills.describe()`) and the
+compact scene (`describe_scene`, plus object sizes and the hand state). The reply is data,
+checked by `sequence_from_json` against schema, skills and scene; an invalid reply is fed
+back with the error, at most `max_attempts` calls in all (the grounders' policy). Timeouts,
+HTTP errors and replies cut off at the token limit are one clean GroundingError at once.
+
+Backends reuse the grounders' set-up (keys, models, endpoints and clients from the same
+constructor options and environment variables, SDK retries off); see
+`bt_arbrain.grounding.anthropic_grounder` / `openai_grounder`.
+"""
+from __future__ import annotations
+
+import json
+from abc import ABC, abstractmethod
+from typing import Any
+
+import anthropic
+import httpx
+
+import skills
+from bt_arbrain.composition.common import hand_state
+from bt_arbrain.types import ActionSequence, ExecutionRecord, SceneState
+
+from .anthropic_grounder import AnthropicGrounder
+from .base import GroundingError
+from .describe import _r, describe_scene
+from .openai_grounder import OpenAIGrounder
+from .sequence_schema import sequence_from_json, sequence_schema
+
+TOOL_NAME = "submit_action_sequence"
+#: Defaults that differ from the grounders': a whole sequence is a long reply.
+SEQUENCE_DEFAULTS: dict[str, dict[str, Any]] = {"anthropic": {"timeout_s": 120.0, "max_tokens": 8192},
+                                                "openai": {"timeout_s": 180.0}}
+
+PROMPT_HEAD = """You plan the motions of a Franka Panda arm for a table-top command in one step:
+reply only with {"actions": [...]}: the complete sequence of atomic actions, in execution order,
+that carries out the whole command from the current scene and hand state.
+Frames and units: the robot base frame (x forward, y left, z up; origin on the table surface below
+the robot base, so the table top is z = 0), metres, radians. Poses are [x, y, z, yaw] of the grasp
+frame (between the fingertips); the hand only works top-down, yaw is about the base z axis.
+Scene object positions are centres; sizes are full side lengths along the object's own axes.
+Each action is {"kind": <skill>, "target": <scene object id acted on, or "">, "xi": {...}, "kappa": {...}}
+with only the parameters its skill lists below, in the units given. Never invent object ids or regions.
+If the command is already achieved in the scene, reply with "actions": []."""
+
+
+def system_prompt() -> str:
+    """Conventions plus the action library of the skills registered now."""
+    return PROMPT_HEAD + "\n\n" + skills.describe()
+
+
+def _rounded(values: Any) -> list[float]:
+    """mm-rounded floats; adapter over describe._r (which should be made public)."""
+    return _r(values)
+
+
+def planning_scene(scene: SceneState) -> dict[str, Any]:
+    """`describe_scene` with each object's size (m) and the hand: pose [x, y, z, yaw] of the
+    grasp frame (m, rad), gripper "open" / "closed" and the id it holds ("" for none)."""
+    described = describe_scene(scene)
+    for obj in described["objects"]:
+        obj["size"] = _rounded(scene.objects[obj["id"]].extent)
+    hand = hand_state(scene)
+    described["hand"] = {"pose": _rounded(hand.pose), "gripper": hand.gripper, "holding": hand.holding}
+    return described
+
+
+def user_message(command: str, scene: SceneState, record: ExecutionRecord | None = None) -> str:
+    """The command, the planning scene and, when replanning, what the record has verified
+    and why execution last failed."""
+    message: dict[str, Any] = {"command": command, "scene": planning_scene(scene)}
+    if record is not None and record.verified_goals:
+        message["verified_goals"] = list(record.verified_goals)
+    if record is not None and record.failure_reason:
+        message["last_failure"] = record.failure_reason
+    return json.dumps(message, separators=(",", ":"))
+
+
+class Backend(ABC):
+    """One model endpoint on a grounder's set-up (key, model, client, timeout, max_attempts)
+    and reply handling; a subclass sends the single-call request."""
+
+    name: str
+
+    def __init__(self, config: AnthropicGrounder | OpenAIGrounder) -> None:
+        self._config = config
+        self.model: str = config.model
+        self.max_attempts = config.max_attempts
+
+    @abstractmethod
+    def ask(self, system: str, conversation: list[dict[str, Any]]) -> tuple[Any, Any]:
+        """Send the conversation; return the reply data (raw) and the assistant turn to echo
+        back on a retry. GroundingError on transport errors."""
+
+    # Adapters over the grounder's reply handling (LLMGrounder._parse / _feedback; to be made
+    # public there, see docs/single_call.md).
+    def parse(self, raw: Any) -> Any:
+        """The sequence data in a raw reply (GroundingError if unreadable)."""
+        return self._config._parse(raw)
+
+    def feedback(self, turn: Any, error: str) -> list[dict[str, Any]]:
+        """Messages that show the model its reply and why it was rejected."""
+        return self._config._feedback(turn, error)
+
+
+class SingleCallPlanner:
+    """Command -> ActionSequence in one model call (plus bounded retries of invalid replies)."""
+
+    def __init__(self, backend: Backend) -> None:
+        self.backend = backend
+        self.name = f"single-call-{backend.name}"
+
+    def plan(self, command: str, scene: SceneState, record: ExecutionRecord | None = None) -> ActionSequence:
+        """The validated sequence, every action's `verify` filled by its skill; GroundingError
+        when no reply passes within `max_attempts` or the transport fails."""
+        system = system_prompt()
+        conversation: list[dict[str, Any]] = [{"role": "user", "content": user_message(command, scene, record)}]
+        error = ""
+        for _ in range(self.backend.max_attempts):
+            raw, turn = self.backend.ask(system, conversation)
+            try:
+                sequence = sequence_from_json(self.backend.parse(raw), scene)
+            except GroundingError as exc:
+                error = str(exc)
+                conversation += self.backend.feedback(turn, error)
+                continue
+            sequence.label = f"{self.name} {self.backend.model}"
+            return sequence
+        raise GroundingError(f"{self.name}: no valid action sequence after {self.backend.max_attempts} attempts ({error})")
+
+
+class AnthropicBackend(Backend):
+    """Claude with forced tool use, `input_schema = sequence_schema()`. Options are
+    AnthropicGrounder's (client, model, api_key, timeout_s, max_attempts, max_tokens).
+    Forced tool use always yields the tool call, so a reply without it (or cut off at
+    max_tokens) is a failed request, not a reply to correct."""
+
+    name = "anthropic"
+
+    def __init__(self, **options: Any) -> None:
+        super().__init__(AnthropicGrounder(**{**SEQUENCE_DEFAULTS["anthropic"], **options}))
+
+    def ask(self, system: str, conversation: list[dict[str, Any]]) -> tuple[Any, Any]:
+        cfg = self._config
+        tool = {"name": TOOL_NAME, "description": "Submit the action sequence for the command.",
+                "input_schema": sequence_schema()}
+        try:
+            reply = cfg.client.messages.create(
+                model=self.model, max_tokens=cfg.max_tokens, system=system,
+                tools=[tool], tool_choice={"type": "tool", "name": TOOL_NAME}, messages=conversation)
+        except anthropic.APITimeoutError:
+            raise GroundingError(f"anthropic: request timed out (model {self.model})") from None
+        except anthropic.APIStatusError as exc:
+            raise GroundingError(f"anthropic: HTTP {exc.status_code} from the API: {exc.message}") from None
+        except anthropic.APIError as exc:
+            raise GroundingError(f"anthropic: request failed: {exc.message}") from None
+        if reply.stop_reason == "max_tokens":
+            raise GroundingError(f"anthropic: reply cut off at max_tokens={cfg.max_tokens}")
+        content = [block.model_dump(exclude_none=True) for block in reply.content]
+        call = next((b for b in content if b.get("type") == "tool_use" and b.get("name") == TOOL_NAME), None)
+        if call is None:
+            raise GroundingError(f"anthropic: reply has no {TOOL_NAME} call (stop reason {reply.stop_reason})")
+        return call.get("input"), content
+
+
+class OpenAIBackend(Backend):
+    """An OpenAI-compatible chat endpoint over httpx, `response_format: json_schema` with
+    `sequence_schema()`. Options are OpenAIGrounder's (base_url, model, api_key, client,
+    timeout_s, max_attempts); `<think>` blocks and code fences are stripped as there."""
+
+    name = "openai"
+
+    def __init__(self, **options: Any) -> None:
+        super().__init__(OpenAIGrounder(**{**SEQUENCE_DEFAULTS["openai"], **options}))
+
+    def ask(self, system: str, conversation: list[dict[str, Any]]) -> tuple[Any, Any]:
+        cfg = self._config
+        body = {
+            "model": self.model, "temperature": 0.0,
+            "messages": [{"role": "system", "content": system + "\nAnswer with the JSON object only."}, *conversation],
+            "response_format": {"type": "json_schema",
+                                "json_schema": {"name": "action_sequence", "schema": sequence_schema(), "strict": False}},
+        }
+        try:
+            response = cfg.client.post(cfg.url, json=body, headers=cfg.headers, timeout=cfg.timeout_s)
+            response.raise_for_status()
+            choice = response.json()["choices"][0]
+            text = choice["message"]["content"] or ""
+        except httpx.TimeoutException:
+            raise GroundingError(f"openai: request to {cfg.url} timed out after {cfg.timeout_s:.0f} s") from None
+        except httpx.HTTPStatusError as exc:
+            raise GroundingError(f"openai: HTTP {exc.response.status_code} from {cfg.url}") from None
+        except (httpx.HTTPError, ValueError, KeyError, IndexError, TypeError) as exc:
+            raise GroundingError(f"openai: bad response from {cfg.url}: {exc}") from None
+        if choice.get("finish_reason") == "length":
+            raise GroundingError(f"openai: reply cut off at the token limit (model {self.model})")
+        return text, text
+
+
+BACKENDS: dict[str, type[Backend]] = {"anthropic": AnthropicBackend, "openai": OpenAIBackend}
+
+
+def make_single_call_planner(name: str, **options: Any) -> SingleCallPlanner:
+    """The single-call planner on backend `name` ("anthropic" | "openai"); options go to the
+    backend (the grounder's constructor options). GroundingError for an unknown name or a
+    missing key / endpoint / model."""
+    backend = BACKENDS.get(name)
+    if backend is None:
+        raise GroundingError(f"unknown single-call backend {name!r} (known: {', '.join(BACKENDS)})")
+    return SingleCallPlanner(backend(**options))
