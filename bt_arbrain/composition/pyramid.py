@@ -62,10 +62,16 @@ def compose_pyramid(task: GroundedTask, scene: SceneState, record: ExecutionReco
     safe_z = safe_height(scene.objects.values(), BRICK.size[2], also=BRICK.size[2] * len(PYRAMID.levels))
     tops = [b for b in bricks if b.state == "stacked"]
     variants = [()] + [c for k in range(1, len(tops) + 1) for c in itertools.combinations(tops, k)]
-    problems = []
+    problems, skipped = [], []
     for separated in variants[:MAX_SEPARATION_VARIANTS]:
-        problems.append(_variant(scene, goals, slots, bricks, list(separated), start, safe_z))
+        try:
+            problems.append(_variant(scene, goals, slots, bricks, list(separated), start, safe_z))
+        except CompositionError as exc:  # e.g. no free spot to set a separated brick down
+            skipped.append(str(exc))
+    if not problems:
+        raise CompositionError("; ".join(skipped))
     for p in problems:
+        p.notes += [f"variant skipped: {why}" for why in skipped]
         p.notes += [f"{b} ignored: unknown state" for b in unknown]
     return problems
 
