@@ -5,7 +5,7 @@ every node stays a thin adapter. It sees the world only through `Robot` and `Cam
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from bt_arbrain.robot import Camera, Robot
@@ -25,6 +25,7 @@ class BrainConfig:
     steps_per_tick: int = 8
     time_limit_s: float = 900.0
     seed: int = 0  # for the seeded-random selection ablation
+    llm_options: dict[str, Any] = field(default_factory=dict)  # e.g. an injected client for tests
 
 
 class PlanningFailed(RuntimeError):
@@ -98,8 +99,11 @@ class Brain:
             raise PlanningFailed("no scene perceived yet")
         variant = "no-cost-selection" if self.config.variant == "no-cost-selection" else "full"
         try:
-            result = plan(self.command, self.scene, self.record, self.grounder, variant=variant,
-                          feasibility=self.feasibility, seed=self.config.seed)
+            if self.config.variant == "single-call":
+                result = self._single_call()
+            else:
+                result = plan(self.command, self.scene, self.record, self.grounder, variant=variant,
+                              feasibility=self.feasibility, seed=self.config.seed)
         except (GroundingError, CompositionError, SelectionError) as exc:
             raise PlanningFailed(str(exc)) from None
         self.task = self.task or result.task
@@ -107,6 +111,21 @@ class Brain:
         self.last_plan = result
         self.plan_cost_s += result.sequence.cost
         return result
+
+    def _single_call(self) -> Any:
+        """The single-call ablation: one LLM call from command and scene to the whole action
+        sequence, costed but neither grounded into goals nor composed and selected. With no
+        goals to verify, the run ends when the sequence does (the referee judges)."""
+        from bt_arbrain.grounding import make_single_call_planner
+        from bt_arbrain.selection.cost import CostModel, sequence_cost
+        from bt_arbrain.selection.planner import PlanResult
+        from bt_arbrain.selection.select import SelectionReport
+
+        planner = make_single_call_planner(self.config.planner, **self.config.llm_options)
+        sequence = planner.plan(self.command, self.scene, self.record)
+        sequence.cost, terms = sequence_cost(CostModel(), self.skill_ctx.hand, sequence.actions)
+        sequence.terms = {"d": terms.d, "theta": terms.theta, "g": terms.g}
+        return PlanResult(GroundedTask(self.command, "single-call", []), sequence, SelectionReport("single-call"))
 
     # ---- verification --------------------------------------------------------------
     def condition_context(self) -> Any:

@@ -76,13 +76,13 @@ def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path |
     """The plan subtree: a memory sequence of goal blocks in plan order (`verify=False`
     gives the open-loop ablation)."""
     folder = templates or trees_dir()
-    template = load_tree(folder / FAMILY_TEMPLATES[task.family])
     goals = {g.id: g for g in task.goals}
+    template = load_tree(folder / FAMILY_TEMPLATES[task.family]) if goals else None
     blocks: list[NodeSpec] = []
     counter = itertools.count(1)
     for goal_id, group in itertools.groupby(sequence.actions, key=lambda a: a.goal):
         nodes = [n for a in group for n in guarded_action(a, next(counter))]
-        if goal_id in goals:
+        if template is not None and goal_id in goals:
             blocks.append(_one_observation(_instantiate(template, nodes, _template_vars(goals[goal_id]))))
         else:
             blocks.append(NodeSpec("Sequence", "prepare", {"memory": True}, nodes))

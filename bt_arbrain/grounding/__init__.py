@@ -11,7 +11,10 @@ from .factory import GROUNDERS, make_grounder
 from .goals import SlotSpec, make_goal, pyramid_slots
 from .rules import RulesGrounder
 from .schema import TASK_SCHEMA, task_from_json, task_to_json
+from .sequence_schema import sequence_from_json, sequence_schema
+from .single_call import SingleCallPlanner, make_single_call_planner
 from .validate import validate_task
 
-__all__ = ["GROUNDERS", "TASK_SCHEMA", "Grounder", "GroundingError", "RulesGrounder", "SlotSpec", "make_goal", "make_grounder", "pyramid_slots",
-           "task_from_json", "task_to_json", "validate_task"]
+__all__ = ["GROUNDERS", "TASK_SCHEMA", "Grounder", "GroundingError", "RulesGrounder", "SingleCallPlanner", "SlotSpec",
+           "make_goal", "make_grounder", "make_single_call_planner", "pyramid_slots", "sequence_from_json",
+           "sequence_schema", "task_from_json", "task_to_json", "validate_task"]
