@@ -21,7 +21,8 @@ Bar = tuple[float, float, float]
 
 def sr_bar(s: ConditionStats) -> Bar:
     lo, hi = s.sr_ci95_pct
-    return s.sr_pct, s.sr_pct - lo, hi - s.sr_pct
+    # max(0, .): at 0 % or 100 % the Wilson bound meets the estimate up to rounding noise.
+    return s.sr_pct, max(0.0, s.sr_pct - lo), max(0.0, hi - s.sr_pct)
 
 
 def tp_bar(s: ConditionStats) -> Bar:
