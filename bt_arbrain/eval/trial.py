@@ -91,13 +91,13 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         brain = Brain(scene.robot, scene.camera, command, config, grounder)
         brain.perceive_scene()
         first = _plan_or_bad_input(brain)
+        root_file, plan_spec = _tree_file(options.tree_file, brain)
         _apply_referee_requirements(scene, first.task)
         t_start = scene.robot.time()
         log_file = open(options.log_path, "w") if options.log_path else None
         recorder = VideoRecorder(scene, options.record_path) if options.record_path else None
         try:
             view = TreeView(options.tree_stream) if options.show_tree else None
-            root_file, plan_spec = _tree_file(options.tree_file)
             runner = Runner(brain, first, root_file=root_file, view=view,
                             log=TransitionLog(log_file) if log_file else None,
                             on_tick=_chain(faults.tick, recorder.tick if recorder else None), plan_spec=plan_spec)
@@ -141,8 +141,9 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         scene.close()
 
 
-def _tree_file(path: str | None) -> tuple[Any, Any]:
-    """exec: a file with a PlanSlot is a root tree; any other tree is run as the plan."""
+def _tree_file(path: str | None, brain: Any) -> tuple[Any, Any]:
+    """exec: a file with a PlanSlot is a root tree; any other tree is run as the plan.
+    Its target poses are checked for reachability first (BadInput, nothing moved)."""
     if path is None:
         return None, None
     from pathlib import Path
@@ -150,9 +151,26 @@ def _tree_file(path: str | None) -> tuple[Any, Any]:
     from bt_arbrain.bt.yaml_io import load_tree
 
     spec = load_tree(path)
+    _check_reachable(spec, brain)
     if any(n.type == "PlanSlot" for n in spec.walk()):
         return Path(path), None
     return None, spec
+
+
+def _check_reachable(spec: Any, brain: Any) -> None:
+    """exec: every literal target pose of the file's skills must be reachable by IK before
+    the first tick, so an unreachable pose is bad input, not a half-executed plan."""
+    from bt_arbrain.bt.registry import is_port
+    from bt_arbrain.geometry import pose_from_xyzyaw
+
+    q0 = brain.robot.joint_positions()
+    for node in spec.walk():
+        xi = (node.params.get("xi") or {}) if node.type == "Skill" else {}
+        poses = [xi["pose"]] if "pose" in xi else list(xi.get("path", []))
+        for pose in poses:
+            if isinstance(pose, list) and not any(is_port(v) for v in pose) and \
+                    brain.kinematics.ik(pose_from_xyzyaw(pose), q0) is None:
+                raise BadInput(f"{node.source}: xi: unreachable target pose {pose}")
 
 
 def _grounder(make_grounder: Callable[[str], Any], name: str) -> Any:

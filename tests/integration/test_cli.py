@@ -95,6 +95,15 @@ def test_saved_plan_runs_with_exec(tmp_path: Path):
     assert json.loads(out.stdout.strip().splitlines()[-1])["success"] is True
 
 
+def test_exec_of_an_unreachable_pose_exits_2_before_moving(tmp_path: Path):
+    far = tmp_path / "far.yaml"
+    far.write_text("root:\n  type: Sequence\n  memory: true\n  children:\n    - type: Skill\n      kind: move\n"
+                   "      xi: {pose: [1.5, 0.0, 0.2, 0.0]}\n")
+    out = arbrain("exec", str(far), "--scene", "pick-place", "--command", "put all blocks in the bowl")
+    assert out.returncode == 2
+    assert out.stderr.strip().startswith(f"arbrain: {far}:5: xi: unreachable target pose")
+
+
 def test_help_teaches():
     out = arbrain("--help")
     assert out.returncode == 0 and "examples:" in out.stdout and "arbrain run" in out.stdout
