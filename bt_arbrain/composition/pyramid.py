@@ -88,7 +88,7 @@ def _variant(scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str,
         prefix += actions
         hand = chain(hand, actions)
     usable = [objects[b.id] for b in bricks]
-    pickups = {b.id: _pickups(b, safe_z) for b in usable}
+    pickups = {b.id: _pickups(b, safe_z, list(objects.values())) for b in usable}
     plan_slots = [Slot(name, frozenset(s for s in slots[name].supports if s in goals)) for name in goals]
     options = {(name, b.id): [_unit(goal, slots[name], b.id, p) for p in pickups[b.id]]
                for name, goal in goals.items() for b in usable if not goal.target or goal.target == b.id}
@@ -109,12 +109,27 @@ def _placed_bricks(scene: SceneState, verified: list[SlotSpec]) -> set[str]:
 REORIENTATIONS = {"side": ("roll",), "vertical": ("shove", "roll")}
 
 
-def _pickups(brick: ObjectDescriptor, safe_z: float) -> list[Pickup]:
-    """Every way to get `brick` into the hand, lying flat: grasp it (two yaws), or tip it
-    over first (strategies x two directions x two hand yaws) and grasp it where it lands."""
+#: A flat brick with a tall object (top above PALM_Z, m) under the reach of the palm
+#: (PALM_REACH, m: along the closing axis / along the brick, from the URDF hand plus the
+#: object's half size) may be ungraspable where it lies - e.g. a dropped brick beside the
+#: pyramid. It also gets "slide" pickups: shut fingers push it SLIDE_DISTANCE (m) straight
+#: away from that object, low enough (SLIDE_HEIGHT, grasp frame) that it slides rather
+#: than tips, and it is grasped where it lands; selection keeps them only when they pay.
+PALM_Z = 0.05
+PALM_REACH = (0.125, 0.08)
+STACK_PARTNER = 0.03  # m: a brick this close (xy) is its stack partner, not a neighbour
+SLIDE_DISTANCE = 0.07
+SLIDE_HEIGHT = 0.022
+
+
+def _pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor]) -> list[Pickup]:
+    """Every way to get `brick` into the hand, lying flat: grasp it (two yaws), slide it
+    away from a close neighbour first, or tip it over first (strategies x two directions
+    x two hand yaws) and grasp it where it lands."""
     if brick.state not in REORIENTATIONS:
-        return [_grasp(brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}")
-                for yaw in wrist_fits(symmetric_yaws(yaw_of(brick.pose), 2), brick.position[:2])]
+        grasps = [_grasp(brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}")
+                  for yaw in wrist_fits(symmetric_yaws(yaw_of(brick.pose), 2), brick.position[:2])]
+        return grasps + _slides(brick, safe_z, others)
     out = []
     for strategy in REORIENTATIONS[brick.state]:
         tip = _shove if strategy == "shove" else _roll
@@ -127,6 +142,50 @@ def _pickups(brick: ObjectDescriptor, safe_z: float) -> list[Pickup]:
                          f"{math.degrees(push_yaw):.0f}, grasp")
                 out.append(_grasp(landed, yaw, safe_z, label, pre, entry))
     return out
+
+
+def _slides(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor]) -> list[Pickup]:
+    """Slide pickups away from the nearest tall object under the palm's reach, if any."""
+    R = brick.pose[:2, :2]
+    blockers = [o for o in others if o.id != brick.id and top_z(o) > PALM_Z
+                and STACK_PARTNER < float(np.linalg.norm(o.position[:2] - brick.position[:2]))
+                and abs(float((R.T @ (o.position[:2] - brick.position[:2]))[1])) < PALM_REACH[0]
+                and abs(float((R.T @ (o.position[:2] - brick.position[:2]))[0])) < PALM_REACH[1]]
+    if not blockers:
+        return []
+    nearest = min(blockers, key=lambda o: float(np.linalg.norm(o.position[:2] - brick.position[:2])))
+    away = brick.position[:2] - nearest.position[:2]
+    d = away / float(np.linalg.norm(away))
+    landed = replace(brick, pose=object_pose((*(brick.position[:2] + SLIDE_DISTANCE * d), brick.position[2]),
+                                             yaw_of(brick.pose)))
+    out = []
+    for push_yaw in symmetric_yaws(math.atan2(d[1], d[0]), 2):
+        pre, entry = _slide(brick, d, push_yaw, safe_z)
+        yaw = closest_yaw(symmetric_yaws(yaw_of(brick.pose), 2), push_yaw, landed.position[:2])
+        label = f"slide {brick.id} away from {nearest.id} at yaw {math.degrees(push_yaw):.0f}, grasp"
+        out.append(_grasp(landed, yaw, safe_z, label, pre, entry))
+    return out
+
+
+def _slide(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float) -> tuple[list, HandState]:
+    """Descend behind the brick -> Push it SLIDE_DISTANCE along d, low -> rise -> open."""
+    half = float(np.abs(brick.pose[:2, :2].T @ d) @ (np.asarray(brick.extent[:2]) / 2.0))
+    a = brick.position[:2] - (half + PUSH_BACKOFF + FINGER_HALF_DEPTH) * d
+    b = brick.position[:2] - (half + FINGER_HALF_DEPTH) * d + SLIDE_DISTANCE * d
+    return _push_actions(brick, a, b, SLIDE_HEIGHT, yaw, safe_z), HandState((float(a[0]), float(a[1]), safe_z, yaw),
+                                                                            "open", "")
+
+
+def _push_actions(brick: ObjectDescriptor, a: np.ndarray, b: np.ndarray, h: float, yaw: float,
+                  safe_z: float) -> list:
+    """Descend at a with the fingers shut (open, they would land on a neighbour) -> Push to
+    b at height h -> rise -> open (ready to grasp)."""
+    return [
+        act("descend", brick.id, {"z": h}, {"stop_on_contact": False, "pregrasp_width": 0.0}),
+        act("push", brick.id, {"path": [[float(a[0]), float(a[1]), h, yaw], [float(b[0]), float(b[1]), h, yaw]]}),
+        act("move", brick.id, {"pose": [float(b[0]), float(b[1]), safe_z, yaw]}),
+        act("release"),
+    ]
 
 
 def _grasp(brick: ObjectDescriptor, yaw: float, safe_z: float, label: str, pre: list | None = None,
@@ -174,19 +233,11 @@ def _tipped(brick: ObjectDescriptor, sign: float) -> tuple[np.ndarray, ObjectDes
 
 def _shove(brick: ObjectDescriptor, d: np.ndarray, yaw: float, safe_z: float) -> tuple[list, HandState]:
     """Descend beside the brick -> Push across it at TIP_HEIGHT -> rise -> open (ready to grasp)."""
-    h = TIP_HEIGHT[brick.state]
     half_thin = BRICK.size[2] / 2.0
     a = brick.position[:2] - (half_thin + PUSH_BACKOFF) * d
     b = brick.position[:2] + (half_thin + PUSH_PAST_PIVOT - FINGER_HALF_DEPTH) * d
     entry = HandState((float(a[0]), float(a[1]), safe_z, yaw), "open", "")
-    # The fingers shut as the descent starts: open, they would land on a neighbouring brick.
-    actions = [
-        act("descend", brick.id, {"z": h}, {"stop_on_contact": False, "pregrasp_width": 0.0}),
-        act("push", brick.id, {"path": [[float(a[0]), float(a[1]), h, yaw], [float(b[0]), float(b[1]), h, yaw]]}),
-        act("move", brick.id, {"pose": [float(b[0]), float(b[1]), safe_z, yaw]}),
-        act("release"),
-    ]
-    return actions, entry
+    return _push_actions(brick, a, b, TIP_HEIGHT[brick.state], yaw, safe_z), entry
 
 
 #: Roll: the closed fingers land this far (m) past the brick's centre towards its far face,

@@ -171,3 +171,23 @@ def test_composition_refuses_what_it_cannot_build():
         scene.objects[b].state = "unknown"
     with pytest.raises(CompositionError, match="only 4 usable bricks.*unknown state"):
         problems("build a pyramid", scene)
+
+
+def test_a_brick_under_the_palm_of_a_tall_neighbour_gets_slide_pickups():
+    scene = scenes.pyramid("flat")
+    brick = scene.objects["brick_0"]
+    # A stacked brick 9 cm across brick_0's closing axis (its y): under the palm's reach.
+    y_axis = brick.pose[:2, 1]
+    tall = scenes.brick(6, *(brick.position[:2] + 0.09 * y_axis), 0.0, state="stacked", z_base=0.03)
+    scene.objects[tall.id] = tall
+    problem = problems("build a pyramid", scene)[0]
+    labels = {o.pickup.label for o in _units(problem, "brick_0")}
+    slides = [label for label in labels if label.startswith("slide brick_0 away from brick_6")]
+    assert len(slides) == 2  # two hand yaws, pushing straight away from brick_6
+    option = next(o for o in _units(problem, "brick_0") if o.pickup.label == slides[0])
+    descend, push = option.body[0], option.body[1]
+    assert descend.kappa["pregrasp_width"] == 0.0 and "press_force" not in push.kappa
+    (a, b) = push.xi["path"]
+    assert np.dot(np.subtract(b[:2], a[:2]), -y_axis) > 0.06  # away from the neighbour
+    # A lone flat brick gets no slide.
+    assert not any(o.pickup.label.startswith("slide") for o in _units(problem, "brick_5"))
