@@ -36,11 +36,14 @@ class AnthropicGrounder(LLMGrounder):
         self.model = model or os.environ.get("ARBRAIN_ANTHROPIC_MODEL", DEFAULT_MODEL)
         self.max_tokens = max_tokens
 
-    def _ask(self, conversation: list[dict[str, Any]]) -> tuple[Any, Any]:
+    def request(self, system: str, tool: dict[str, Any],
+                conversation: list[dict[str, Any]]) -> tuple[dict[str, Any] | None, list[dict[str, Any]], str]:
+        """One forced-tool-use call: (the tool call's block or None, the reply's content
+        blocks, stop reason). API failures become GroundingError."""
         try:
             reply = self.client.messages.create(
-                model=self.model, max_tokens=self.max_tokens, system=SYSTEM_PROMPT,
-                tools=[TOOL], tool_choice={"type": "tool", "name": TOOL_NAME}, messages=conversation)
+                model=self.model, max_tokens=self.max_tokens, system=system,
+                tools=[tool], tool_choice={"type": "tool", "name": tool["name"]}, messages=conversation)
         except anthropic.APITimeoutError:
             raise GroundingError(f"anthropic: request timed out (model {self.model})") from None
         except anthropic.APIStatusError as exc:
@@ -48,10 +51,14 @@ class AnthropicGrounder(LLMGrounder):
         except anthropic.APIError as exc:
             raise GroundingError(f"anthropic: request failed: {exc.message}") from None
         content = [block.model_dump(exclude_none=True) for block in reply.content]
-        call = next((b for b in content if b.get("type") == "tool_use" and b.get("name") == TOOL_NAME), None)
+        call = next((b for b in content if b.get("type") == "tool_use" and b.get("name") == tool["name"]), None)
+        return call, content, str(reply.stop_reason)
+
+    def _ask(self, conversation: list[dict[str, Any]]) -> tuple[Any, Any]:
+        call, content, _ = self.request(SYSTEM_PROMPT, TOOL, conversation)
         return (call or {}).get("input"), content
 
-    def _feedback(self, turn: Any, error: str) -> list[dict[str, Any]]:
+    def feedback(self, turn: Any, error: str) -> list[dict[str, Any]]:
         call = next((b for b in turn if b.get("type") == "tool_use"), None)
         if call is None:
             return [{"role": "assistant", "content": turn or [{"type": "text", "text": "(no reply)"}]},

@@ -14,7 +14,7 @@ from .goals import PYRAMID_REGION, pyramid_slots
 from .phrases import color_of
 
 
-def _r(values: Any, nd: int = 3) -> list[float]:
+def rounded(values: Any, nd: int = 3) -> list[float]:
     return [round(float(v), nd) for v in np.asarray(values, dtype=float).ravel()]
 
 
@@ -22,18 +22,18 @@ def describe_scene(scene: SceneState) -> dict[str, Any]:
     """Objects (id, concept, colour, state, centre m, yaw rad), regions (bowl, pyramid slots
     with poses and supports, board residual) and relations."""
     objects = [{"id": o.id, "concept": o.concept, **({"color": color_of(o)} if color_of(o) else {}),
-                "state": o.state, "position": _r(o.position), "yaw": round(yaw_of(o.pose), 2)}
+                "state": o.state, "position": rounded(o.position), "yaw": round(yaw_of(o.pose), 2)}
                for o in sorted(scene.objects.values(), key=lambda o: o.id)]
     regions: dict[str, Any] = {}
     for name, region in scene.regions.items():
         if "radius" in region:
-            regions[name] = {"center": _r(region["center"]), "radius": round(float(region["radius"]), 3)}
+            regions[name] = {"center": rounded(region["center"]), "radius": round(float(region["radius"]), 3)}
         elif name == PYRAMID_REGION:
-            regions[name] = {"slots": [{"slot": s.name, "pose": _r(s.pose), "supports": list(s.supports)}
+            regions[name] = {"slots": [{"slot": s.name, "pose": rounded(s.pose), "supports": list(s.supports)}
                                        for s in pyramid_slots(scene).values()]}
         elif "residual" in region:
             cells = np.argwhere(np.asarray(region["residual"], dtype=bool))
-            regions[name] = {"size": _r(region["size"]), "residual_area": round(float(region.get("residual_area", 0.0)), 4),
+            regions[name] = {"size": rounded(region["size"]), "residual_area": round(float(region.get("residual_area", 0.0)), 4),
                              "inked_cells": int(len(cells))}
         else:
             regions[name] = {k: v for k, v in region.items() if isinstance(v, (int, float, str)) and not

@@ -1,8 +1,8 @@
 """The shared part of the LLM grounders: prompt, bounded retry with the validation error
 fed back, and the conversion of the reply into a validated GroundedTask.
 
-A backend implements `_ask(conversation) -> (raw reply, assistant turn)`, `_parse(raw)`
-(the task data, GroundingError if unreadable) and `_feedback(turn, error) -> messages`
+A backend implements `_ask(conversation) -> (raw reply, assistant turn)`, `parse_reply(raw)`
+(the task data, GroundingError if unreadable) and `feedback(turn, error) -> messages`
 for its API's message format. Transport
 failures (timeouts, HTTP errors) become GroundingError at once; only a reply that breaks
 the schema or the scene is retried.
@@ -56,14 +56,14 @@ class LLMGrounder(ABC):
         for _ in range(self.max_attempts):
             raw, turn = self._ask(conversation)
             try:
-                task = task_from_json(self._parse(raw), command, scene)
+                task = task_from_json(self.parse_reply(raw), command, scene)
                 validate_task(task, scene)
                 return drop_verified(task, record)
             except Refusal:
                 raise
             except GroundingError as exc:
                 error = str(exc)
-                conversation += self._feedback(turn, error)
+                conversation += self.feedback(turn, error)
         raise GroundingError(f"{self.name}: no valid grounding after {self.max_attempts} attempts ({error})")
 
     @abstractmethod
@@ -71,10 +71,10 @@ class LLMGrounder(ABC):
         """Send the conversation; return the raw reply and the assistant turn to echo back
         on a retry. Raise GroundingError on transport errors."""
 
-    def _parse(self, raw: Any) -> Any:
+    def parse_reply(self, raw: Any) -> Any:
         """The task data in a raw reply (the schema check rejects anything malformed)."""
         return raw
 
     @abstractmethod
-    def _feedback(self, turn: Any, error: str) -> list[dict[str, Any]]:
+    def feedback(self, turn: Any, error: str) -> list[dict[str, Any]]:
         """Messages that show the model its reply and why it was rejected."""

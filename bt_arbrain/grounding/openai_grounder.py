@@ -42,33 +42,40 @@ class OpenAIGrounder(LLMGrounder):
         self.client = client or httpx.Client()
         self.timeout_s = timeout_s
 
-    def _ask(self, conversation: list[dict[str, Any]]) -> tuple[Any, Any]:
+    def request(self, system: str, schema_name: str, schema: dict[str, Any],
+                conversation: list[dict[str, Any]]) -> tuple[str, str]:
+        """One chat completion constrained to `schema`: (reply text, finish reason).
+        Transport and HTTP failures become GroundingError."""
         body = {
             "model": self.model, "temperature": 0.0,
-            "messages": [{"role": "system", "content": SYSTEM_PROMPT + "\nAnswer with the JSON object only."},
-                         *conversation],
+            "messages": [{"role": "system", "content": system + "\nAnswer with the JSON object only."}, *conversation],
             "response_format": {"type": "json_schema",
-                                "json_schema": {"name": "grounded_task", "schema": TASK_SCHEMA, "strict": False}},
+                                "json_schema": {"name": schema_name, "schema": schema, "strict": False}},
         }
         try:
             response = self.client.post(self.url, json=body, headers=self.headers, timeout=self.timeout_s)
             response.raise_for_status()
-            text = response.json()["choices"][0]["message"]["content"] or ""
+            choice = response.json()["choices"][0]
+            text = choice["message"]["content"] or ""
         except httpx.TimeoutException:
             raise GroundingError(f"openai: request to {self.url} timed out after {self.timeout_s:.0f} s") from None
         except httpx.HTTPStatusError as exc:
             raise GroundingError(f"openai: HTTP {exc.response.status_code} from {self.url}") from None
         except (httpx.HTTPError, ValueError, KeyError, IndexError, TypeError) as exc:
             raise GroundingError(f"openai: bad response from {self.url}: {exc}") from None
+        return text, str(choice.get("finish_reason"))
+
+    def _ask(self, conversation: list[dict[str, Any]]) -> tuple[Any, Any]:
+        text, _ = self.request(SYSTEM_PROMPT, "grounded_task", TASK_SCHEMA, conversation)
         return text, text
 
-    def _parse(self, raw: Any) -> Any:
+    def parse_reply(self, raw: Any) -> Any:
         cleaned = _FENCE.sub("", _THINK.sub("", raw).strip())
         try:
             return json.loads(cleaned)
         except json.JSONDecodeError as exc:
             raise GroundingError(f"reply is not JSON ({exc.msg} at char {exc.pos})") from None
 
-    def _feedback(self, turn: Any, error: str) -> list[dict[str, Any]]:
+    def feedback(self, turn: Any, error: str) -> list[dict[str, Any]]:
         return [{"role": "assistant", "content": turn},
                 {"role": "user", "content": f"Rejected: {error}. Reply with a corrected JSON object only."}]

@@ -21,16 +21,13 @@ import json
 from abc import ABC, abstractmethod
 from typing import Any
 
-import anthropic
-import httpx
-
 import skills
 from bt_arbrain.composition.common import hand_state
 from bt_arbrain.types import ActionSequence, ExecutionRecord, SceneState
 
 from .anthropic_grounder import AnthropicGrounder
 from .base import GroundingError
-from .describe import _r, describe_scene
+from .describe import describe_scene, rounded
 from .openai_grounder import OpenAIGrounder
 from .sequence_schema import sequence_from_json, sequence_schema
 
@@ -56,19 +53,14 @@ def system_prompt() -> str:
     return PROMPT_HEAD + "\n\n" + skills.describe()
 
 
-def _rounded(values: Any) -> list[float]:
-    """mm-rounded floats; adapter over describe._r (which should be made public)."""
-    return _r(values)
-
-
 def planning_scene(scene: SceneState) -> dict[str, Any]:
     """`describe_scene` with each object's size (m) and the hand: pose [x, y, z, yaw] of the
     grasp frame (m, rad), gripper "open" / "closed" and the id it holds ("" for none)."""
     described = describe_scene(scene)
     for obj in described["objects"]:
-        obj["size"] = _rounded(scene.objects[obj["id"]].extent)
+        obj["size"] = rounded(scene.objects[obj["id"]].extent)
     hand = hand_state(scene)
-    described["hand"] = {"pose": _rounded(hand.pose), "gripper": hand.gripper, "holding": hand.holding}
+    described["hand"] = {"pose": rounded(hand.pose), "gripper": hand.gripper, "holding": hand.holding}
     return described
 
 
@@ -99,15 +91,13 @@ class Backend(ABC):
         """Send the conversation; return the reply data (raw) and the assistant turn to echo
         back on a retry. GroundingError on transport errors."""
 
-    # Adapters over the grounder's reply handling (LLMGrounder._parse / _feedback; to be made
-    # public there, see docs/single_call.md).
     def parse(self, raw: Any) -> Any:
         """The sequence data in a raw reply (GroundingError if unreadable)."""
-        return self._config._parse(raw)
+        return self._config.parse_reply(raw)
 
     def feedback(self, turn: Any, error: str) -> list[dict[str, Any]]:
         """Messages that show the model its reply and why it was rejected."""
-        return self._config._feedback(turn, error)
+        return self._config.feedback(turn, error)
 
 
 class SingleCallPlanner:
@@ -151,22 +141,11 @@ class AnthropicBackend(Backend):
         cfg = self._config
         tool = {"name": TOOL_NAME, "description": "Submit the action sequence for the command.",
                 "input_schema": sequence_schema()}
-        try:
-            reply = cfg.client.messages.create(
-                model=self.model, max_tokens=cfg.max_tokens, system=system,
-                tools=[tool], tool_choice={"type": "tool", "name": TOOL_NAME}, messages=conversation)
-        except anthropic.APITimeoutError:
-            raise GroundingError(f"anthropic: request timed out (model {self.model})") from None
-        except anthropic.APIStatusError as exc:
-            raise GroundingError(f"anthropic: HTTP {exc.status_code} from the API: {exc.message}") from None
-        except anthropic.APIError as exc:
-            raise GroundingError(f"anthropic: request failed: {exc.message}") from None
-        if reply.stop_reason == "max_tokens":
+        call, content, stop = cfg.request(system, tool, conversation)
+        if stop == "max_tokens":
             raise GroundingError(f"anthropic: reply cut off at max_tokens={cfg.max_tokens}")
-        content = [block.model_dump(exclude_none=True) for block in reply.content]
-        call = next((b for b in content if b.get("type") == "tool_use" and b.get("name") == TOOL_NAME), None)
         if call is None:
-            raise GroundingError(f"anthropic: reply has no {TOOL_NAME} call (stop reason {reply.stop_reason})")
+            raise GroundingError(f"anthropic: reply has no {TOOL_NAME} call (stop reason {stop})")
         return call.get("input"), content
 
 
@@ -181,25 +160,8 @@ class OpenAIBackend(Backend):
         super().__init__(OpenAIGrounder(**{**SEQUENCE_DEFAULTS["openai"], **options}))
 
     def ask(self, system: str, conversation: list[dict[str, Any]]) -> tuple[Any, Any]:
-        cfg = self._config
-        body = {
-            "model": self.model, "temperature": 0.0,
-            "messages": [{"role": "system", "content": system + "\nAnswer with the JSON object only."}, *conversation],
-            "response_format": {"type": "json_schema",
-                                "json_schema": {"name": "action_sequence", "schema": sequence_schema(), "strict": False}},
-        }
-        try:
-            response = cfg.client.post(cfg.url, json=body, headers=cfg.headers, timeout=cfg.timeout_s)
-            response.raise_for_status()
-            choice = response.json()["choices"][0]
-            text = choice["message"]["content"] or ""
-        except httpx.TimeoutException:
-            raise GroundingError(f"openai: request to {cfg.url} timed out after {cfg.timeout_s:.0f} s") from None
-        except httpx.HTTPStatusError as exc:
-            raise GroundingError(f"openai: HTTP {exc.response.status_code} from {cfg.url}") from None
-        except (httpx.HTTPError, ValueError, KeyError, IndexError, TypeError) as exc:
-            raise GroundingError(f"openai: bad response from {cfg.url}: {exc}") from None
-        if choice.get("finish_reason") == "length":
+        text, finish = self._config.request(system, "action_sequence", sequence_schema(), conversation)
+        if finish == "length":
             raise GroundingError(f"openai: reply cut off at the token limit (model {self.model})")
         return text, text
 
