@@ -15,6 +15,7 @@ from .phrases import color_of
 
 
 def rounded(values: Any, nd: int = 3) -> list[float]:
+    """Values as a flat list of floats rounded to `nd` decimals (mm / mrad at 3)."""
     return [round(float(v), nd) for v in np.asarray(values, dtype=float).ravel()]
 
 
