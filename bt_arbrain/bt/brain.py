@@ -53,8 +53,6 @@ class Brain:
         self.task: GroundedTask | None = None  # G_t as first grounded: its goals define "complete"
         self.active_task: GroundedTask | None = None  # the latest grounding (unverified goals only)
         self.record = ExecutionRecord()
-        self.plan_cost_s = 0.0
-        self.last_plan: Any = None
         self.plan_failed = False  # latched by the runner when the guarded plan fails
         self.blackboard: dict[str, Any] = {}  # port values ("{key}" in tree files)
         self._last_failure = ""
@@ -108,8 +106,6 @@ class Brain:
             raise PlanningFailed(str(exc)) from None
         self.task = self.task or result.task
         self.active_task = result.task
-        self.last_plan = result
-        self.plan_cost_s += result.sequence.cost
         return result
 
     def _single_call(self) -> Any:
