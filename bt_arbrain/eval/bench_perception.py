@@ -5,9 +5,10 @@ touching bricks (a pyramid-flat scene with one brick teleported against another,
 along the seam so the pair is not a perfect 8 x 8 cm square, which no top view can split),
 blocks in the bowl (some of a pick-place scene's blocks teleported into it), partly
 wiped boards (a clean-board scene with eraser-sized strips of ink removed); then pyramids
-under construction (2-6 of a pyramid-flat scene's bricks in their slots, placed in a
-random order that respects support precedence; bricks end to end, partly covered and,
-from 5 bricks on, the fully hidden middle one).
+under construction (2-6 of a pyramid-flat scene's bricks in their slots with a few
+millimetres of placement error, placed in a random order that respects support
+precedence; bricks end to end, partly covered and, from 5 bricks on, the fully hidden
+middle one).
 
 Scored objects: bricks, blocks, the bowl, the board and the eraser (distractors are not
 perception concepts). Detections are matched to ground truth per concept, nearest first
@@ -63,20 +64,31 @@ def slot_order(rng: np.random.Generator) -> list[str]:
     return order
 
 
-def place_in_slots(scene: Any, slots: list[str]) -> None:
+#: Placement error of a staged brick, uniform within (along the row m, across it m, yaw
+#: rad): about what the arm leaves in real runs (the 8 mm gap between neighbours shrinks
+#: to a few millimetres), small enough that neighbours never interpenetrate.
+PLACEMENT_ERROR = (0.0025, 0.002, np.radians(1.5))
+
+
+def place_in_slots(scene: Any, slots: list[str], rng: np.random.Generator | None = None) -> None:
     """Teleport the scene's bricks (by id order) into the given slots, one at a time and
-    settled, so each rests on the ones placed before it."""
+    settled, so each rests on the ones placed before it; with rng, each off its slot by a
+    seeded PLACEMENT_ERROR."""
     poses = scene.regions()["pyramid_area"]["slots"]
     bricks = sorted(k for k, v in scene.ground_truth().items() if v["concept"] == "brick")
     for brick, slot in zip(bricks, slots):
         x, y, z, yaw = poses[slot]
-        scene.world.set_pose(brick, object_pose((x, y, z + 0.001), yaw))  # 1 mm up: no interpenetration
+        du, dv, dyaw = rng.uniform(-1.0, 1.0, 3) * PLACEMENT_ERROR if rng is not None else np.zeros(3)
+        c, s = math.cos(yaw), math.sin(yaw)
+        xyz = (x + c * du - s * dv, y + s * du + c * dv, z + 0.001)  # 1 mm up: no interpenetration
+        scene.world.set_pose(brick, object_pose(xyz, yaw + dyaw))
         scene.world.settle(0.3)
 
 
 def _pyramid_stage(scene: Any, rng: np.random.Generator) -> None:
-    """A pyramid under construction: 2-6 bricks in their slots, the rest loose on the table."""
-    place_in_slots(scene, slot_order(rng)[:int(rng.integers(2, 7))])
+    """A pyramid under construction: 2-6 bricks in their slots (placed with the arm's
+    error), the rest loose on the table."""
+    place_in_slots(scene, slot_order(rng)[:int(rng.integers(2, 7))], rng)
 
 
 def _blocks_in_bowl(scene: Any, rng: np.random.Generator) -> None:

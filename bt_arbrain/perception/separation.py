@@ -36,10 +36,13 @@ def rasterise(xy: np.ndarray, h: np.ndarray, cell: float) -> tuple[np.ndarray, n
 def layer_labels(grid: np.ndarray, step: float) -> np.ndarray:
     """Connected regions of occupied cells whose neighbours differ by less than `step` (m).
 
-    Holes between sparse samples are closed first; cells on a height jump are given to
-    the nearest region so no object loses its border. Returns int32 labels (0 = empty).
+    Regions grow from cells that hold points: closing (for the holes between sparse
+    samples) would bridge the few millimetres between bricks laid end to end. Cells on a
+    height jump and the closed holes are given to the nearest region so no object loses
+    its border. Returns int32 labels (0 = empty).
     """
-    occ = (grid > 0).astype(np.uint8)
+    seen = grid > 0
+    occ = seen.astype(np.uint8)
     filled = np.where(occ > 0, grid, cv2.dilate(grid, np.ones((3, 3), np.uint8)))
     occ = cv2.morphologyEx(occ, cv2.MORPH_CLOSE, np.ones((3, 3), np.uint8))
     smooth = cv2.medianBlur(filled.astype(np.float32), 5) * occ
@@ -51,7 +54,7 @@ def layer_labels(grid: np.ndarray, step: float) -> np.ndarray:
         lo[axis], hi[axis] = slice(0, -1), slice(1, None)
         jump[tuple(lo)] |= d
         jump[tuple(hi)] |= d
-    core = (occ > 0) & ~jump
+    core = seen & ~jump
     n, labels = cv2.connectedComponents(core.astype(np.uint8), connectivity=4)
     if n <= 1:
         return labels

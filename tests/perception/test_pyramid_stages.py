@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from bt_arbrain.eval.bench_perception import place_in_slots, score_scene
+from bt_arbrain.geometry import object_pose
 from bt_arbrain.perception import perceive
 
 sim = pytest.importorskip("sim")
@@ -33,3 +34,21 @@ def test_stages_found_with_stable_ids():
             previous = state
         inferred = [o for o in state.of_concept("brick") if o.attrs.get("inferred")]
         assert len(inferred) == 1 and inferred[0].state == "flat"  # L0_1 under both level-1 bricks
+
+
+def test_partly_covered_brick_kept_apart_from_a_close_neighbour():
+    """The exposed end of a bottom brick covered by a level-1 brick, and the next bottom
+    brick 4 mm from it (the 8 mm gap narrowed by placement error, as in real runs): the
+    side faces seen down the gap must not join them into one segment."""
+    with sim.make_scene("pyramid-flat", 16) as scene:
+        place_in_slots(scene, ["L0_0", "L0_1", "L1_0", "L0_2"])
+        x, y, z, yaw = scene.regions()["pyramid_area"]["slots"]["L0_2"]
+        last = sorted(k for k, v in scene.ground_truth().items() if v["concept"] == "brick")[3]
+        shift = 0.004  # m towards L0_1
+        scene.world.set_pose(last, object_pose((x - shift * np.cos(yaw), y - shift * np.sin(yaw), z + 0.001),
+                                               yaw + np.radians(1.7)))
+        scene.world.settle(0.3)
+        state = perceive(scene.camera.capture(), None, ["brick", "pyramid_area"])
+        r = score_scene(state, scene.ground_truth(), scene.regions())
+        assert r["matched"] == r["gt"] == r["det"] == 6, r
+        assert max(r["pos"]) < POS_TOL, r
