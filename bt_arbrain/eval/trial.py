@@ -10,6 +10,7 @@ import time
 from dataclasses import dataclass, field
 from typing import IO, Any, Callable
 
+from .fault_schedule import FaultSchedule
 from .protocol import FAULTS, PLANNERS, SCENES, VARIANTS
 
 #: The command each scene's family is run with when none is given.
@@ -204,99 +205,6 @@ def _chain(*fns: Callable[[], None] | None) -> Callable[[], None]:
             f()
 
     return run
-
-
-class FaultSchedule:
-    """Seeded disturbances injected from the simulator side (the brain is not told).
-
-    human-disturbance: once the first object has been placed, move another (not yet
-    handled) object to a new free spot; grasp-slip: open the gripper once, 0.4 s into the
-    first transport; perception-noise: depth sigma 2 mm and colour sigma 4 from the start;
-    actuation-noise: joint command noise sigma 2 mrad.
-    """
-
-    def __init__(self, spec: TrialSpec, scene: Any) -> None:
-        import numpy as np
-
-        self.spec = spec
-        self.scene = scene
-        self.rng = np.random.default_rng(10_000 + spec.seed)
-        self.injected: list[dict[str, Any]] = []
-        self._carry_since: float | None = None
-        self._start_progress = scene.referee.progress()
-        if spec.fault == "perception-noise":
-            scene.faults.set_camera_noise(0.002, 4.0)
-            self.injected.append({"fault": "perception-noise", "depth_sigma_m": 0.002, "color_sigma": 4.0})
-        elif spec.fault == "actuation-noise":
-            scene.faults.actuation_noise = 0.002
-            self.injected.append({"fault": "actuation-noise", "sigma_rad": 0.002})
-
-    def tick(self) -> None:
-        if self.injected and self.spec.fault in ("human-disturbance", "grasp-slip"):
-            return
-        if self.spec.fault == "grasp-slip":
-            self._maybe_slip()
-        elif self.spec.fault == "human-disturbance":
-            self._maybe_disturb()
-
-    def _held(self) -> str | None:
-        uid = self.scene.robot.held_body()
-        return next((k for k, o in self.scene.world.objects.items() if o.uid == uid), None) if uid is not None else None
-
-    def _maybe_slip(self) -> None:
-        robot = self.scene.robot
-        held = self._held()
-        now = robot.time()
-        if held is None:
-            self._carry_since = None
-            return
-        self._carry_since = self._carry_since if self._carry_since is not None else now
-        if now - self._carry_since > 0.4 and robot.ee_pose()[2, 3] > 0.08:
-            self.scene.faults.slip()
-            self.injected.append({"fault": "grasp-slip", "t": round(now, 3), "object": held})
-
-    def _maybe_disturb(self) -> None:
-        if self.scene.referee.progress() <= self._start_progress or self._held() is not None:
-            return
-        candidates = _unplaced_objects(self.scene)
-        if not candidates:
-            return
-        obj = candidates[int(self.rng.integers(len(candidates)))]
-        xyzyaw = _free_spot(self.scene, obj, self.rng)
-        if xyzyaw is None:
-            return
-        self.scene.faults.move_object(obj, xyzyaw)
-        self.injected.append({"fault": "human-disturbance", "t": round(self.scene.robot.time(), 3), "object": obj,
-                              "to": [round(v, 4) for v in xyzyaw]})
-
-
-def _unplaced_objects(scene: Any) -> list[str]:
-    """Objects the task still has to handle (ground truth): blocks on the table, bricks not
-    in any slot."""
-    import numpy as np
-
-    truth = scene.ground_truth()
-    if scene.family == "pick-place":
-        return sorted(k for k, v in truth.items() if v["concept"] == "block" and v["state"] == "on_table")
-    if scene.family == "pyramid":
-        slots = [np.asarray(T)[:3, 3] for T in scene.referee.area.slots().values()]
-        return sorted(k for k, v in truth.items() if v["concept"] == "brick"
-                      and min(np.linalg.norm(np.asarray(v["pose"])[:3, 3] - p) for p in slots) > 0.03)
-    return []
-
-
-def _free_spot(scene: Any, obj: str, rng: Any, clearance: float = 0.09) -> list[float] | None:
-    """A seeded table spot in the workspace at least `clearance` (m) from every other object."""
-    import numpy as np
-
-    truth = scene.ground_truth()
-    others = [np.asarray(v["pose"])[:2, 3] for k, v in truth.items() if k != obj and v["concept"] != "table"]
-    z = float(np.asarray(truth[obj]["pose"])[2, 3])
-    for _ in range(200):
-        xy = np.array([rng.uniform(0.38, 0.65), rng.uniform(-0.25, 0.25)])
-        if all(np.linalg.norm(xy - o) >= clearance for o in others):
-            return [float(xy[0]), float(xy[1]), z, float(rng.uniform(-np.pi, np.pi))]
-    return None
 
 
 class VideoRecorder:
