@@ -43,7 +43,8 @@ class HandState:
     holding: str = ""
 
     def moved_to(self, pose: Any) -> "HandState":
-        return replace(self, pose=tuple(float(v) for v in pose))
+        # Direct construction: planners call this ~10^4 times per plan, replace() is 5x slower.
+        return HandState(tuple(float(v) for v in pose), self.gripper, self.holding)  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
@@ -129,8 +130,8 @@ Pose = tuple[float, float, float, float]
 
 def as_pose(value: Any) -> Pose:
     """[x, y, z, yaw] as a tuple of floats."""
-    x, y, z, yaw = (float(v) for v in value)
-    return (x, y, z, yaw)
+    x, y, z, yaw = value
+    return (float(x), float(y), float(z), float(yaw))
 
 
 def segment_costs(start: Pose, waypoints: list[Pose]) -> tuple[float, float]:

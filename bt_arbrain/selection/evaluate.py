@@ -61,6 +61,7 @@ class EvaluatedProblem:
         for u in self.units:
             self.exits.setdefault(u.exit_key, u.option.exit)
         self._conn: dict[tuple[int, int], float] = {}
+        self._moves: dict[tuple[frozenset[str], frozenset[str]], list[int]] = {}
         self.banned: dict[int, str] = {}  # units removed from by_slot by the lazy IK check
 
     def key(self, state: HandState) -> ExitKey:
@@ -75,7 +76,7 @@ class EvaluatedProblem:
         unit = Unit(option, self.model.of(walk.terms), walk.terms, self.key(option.exit), poses=poses)
         unit.rejected = self.feasibility.outside_workspace(poses)
         if not unit.rejected:
-            hits = frozenset().union(*(obstacles.hits(s) for s in segments)) - {option.resource}
+            hits = obstacles.hits(segments) - {option.resource}
             fixed = hits - self.problem.movable
             if fixed:
                 unit.rejected = f"collides with {', '.join(sorted(fixed))}"
@@ -107,7 +108,11 @@ class EvaluatedProblem:
 
     def moves(self, done: frozenset[str], used: frozenset[str]) -> list[int]:
         """Units that may fill a next slot: its requirements done, its resource unused and
-        every movable object in its way already used."""
+        every movable object in its way already used. Cached: the DP asks once per exit
+        state of the same (done, used)."""
+        cached = self._moves.get((done, used))
+        if cached is not None:
+            return cached
         out = []
         for slot in self.slot_names:
             if slot in done or not self.requires[slot] <= done:
@@ -115,11 +120,13 @@ class EvaluatedProblem:
             out += [i for i in self.by_slot[slot]
                     if self.units[i].option.resource not in used
                     and self.units[i].needs_moved <= used]
+        self._moves[(done, used)] = out
         return out
 
     def ban(self, banned: dict[int, str]) -> None:
         """Remove units (index -> reason) from the search, e.g. after an IK failure."""
         self.banned.update(banned)
+        self._moves.clear()
         self.by_slot = {s: [i for i in ids if i not in self.banned] for s, ids in self.by_slot.items()}
         self.by_pair = {k: [i for i in ids if i not in self.banned] for k, ids in self.by_pair.items()}
 

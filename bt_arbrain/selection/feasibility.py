@@ -43,6 +43,8 @@ _PALM_X, _PALM_Y, _PALM_Z = (-0.036, -0.012, 0.012, 0.036), tuple(np.linspace(-0
 HAND_POINTS = np.array(
     [(0.0, y, z) for y in _FINGER_Y for z in (-0.008, 0.02)] + [(x, y, _PALM_Z) for x in _PALM_X for y in _PALM_Y]
 )
+#: Farthest hand sample from the grasp frame (m), for the broad phase.
+HAND_REACH = float(np.linalg.norm(HAND_POINTS, axis=1).max())
 SHRINK = 0.003  # m: penetration tolerated before a contact counts as a collision
 STEP = 0.01  # m between swept samples
 
@@ -156,30 +158,40 @@ class Obstacles:
         self.R = np.array([o.pose[:3, :3] for o in objs]).reshape(-1, 3, 3)
         self.c = np.array([o.pose[:3, 3] for o in objs]).reshape(-1, 3)
         self.half = np.array([np.asarray(o.extent) / 2.0 - SHRINK for o in objs]).reshape(-1, 3)
+        self.radius = np.linalg.norm(self.half, axis=1)
         # How far below the grasp frame a held object reaches: half its height (centre grasp).
         self.depth = {o.id: float((np.abs(o.pose[:3, :3]) @ np.asarray(o.extent))[2] / 2.0) for o in objects}
         tops = [o.pose[2, 3] + float((np.abs(o.pose[:3, :3]) @ np.asarray(o.extent))[2] / 2.0) for o in objs]
         self.top = max(tops, default=-np.inf)
         self._cache: dict[Segment, frozenset[str]] = {}
 
-    def hits(self, segment: Segment) -> frozenset[str]:
-        """Ids of the boxes the swept hand (grasp point, fingertips, fingers, palm, held object's bottom) enters."""
-        cached = self._cache.get(segment)
-        if cached is not None:
-            return cached
+    def hits(self, segments: Sequence[Segment]) -> frozenset[str]:
+        """Ids of the boxes the swept hand (grasp point, fingertips, fingers, palm, held
+        object's bottom) enters along any of the segments (each segment cached)."""
+        for seg in segments:
+            if seg not in self._cache:
+                self._cache[seg] = self._segment_hits(seg)
+        return frozenset().union(*(self._cache[seg] for seg in segments))
+
+    def _segment_hits(self, segment: Segment) -> frozenset[str]:
         below = self.depth.get(segment.holding, FINGER_DEPTH) if segment.holding else FINGER_DEPTH
-        if min(segment.a[2], segment.b[2]) - below > self.top:
+        if not self.ids or min(segment.a[2], segment.b[2]) - below > self.top:
             return frozenset()  # above everything (every transport at the safe height)
         a, b = np.asarray(segment.a), np.asarray(segment.b)
-        n = max(2, int(math.ceil(np.linalg.norm(b - a) / STEP)) + 1)
-        line = a + np.linspace(0.0, 1.0, n)[:, None] * (b - a)
+        # Broad phase: only boxes whose bounding sphere comes within the hand's reach of the segment.
+        ab = b - a
+        t = np.clip((self.c - a) @ ab / max(float(ab @ ab), 1e-12), 0.0, 1.0)
+        gap = np.linalg.norm(self.c - (a + t[:, None] * ab), axis=1) - self.radius
+        near = np.flatnonzero(gap < HAND_REACH + below)
+        if near.size == 0:
+            return frozenset()
+        n = max(2, int(math.ceil(np.linalg.norm(ab) / STEP)) + 1)
+        line = a + np.linspace(0.0, 1.0, n)[:, None] * ab
         c, s_ = math.cos(segment.yaw), math.sin(segment.yaw)
         hand = HAND_POINTS @ np.array([[c, s_, 0.0], [-s_, c, 0.0], [0.0, 0.0, 1.0]])
         offsets = np.vstack([[[0.0, 0.0, 0.0], [0.0, 0.0, -min(FINGER_DEPTH, below)], [0.0, 0.0, -below]], hand])
         points = (line[:, None, :] + offsets[None]).reshape(-1, 3)
-        points = points[points[:, 2] < self.top]  # nothing stands higher than the tallest top
-        local = np.einsum("mji,mpj->mpi", self.R, points[None] - self.c[:, None, :])
-        inside = np.all(np.abs(local) < self.half[:, None, :], axis=2).any(axis=1)
-        result = frozenset(i for i, hit in zip(self.ids, inside) if hit)
-        self._cache[segment] = result
-        return result
+        points = points[points[:, 2] < self.top]
+        local = (points[None] - self.c[near, None, :]) @ self.R[near]  # each near box's frame
+        inside = np.all(np.abs(local) < self.half[near, None, :], axis=2).any(axis=1)
+        return frozenset(self.ids[m] for m, hit in zip(near, inside) if hit)

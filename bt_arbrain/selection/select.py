@@ -242,7 +242,7 @@ def _rank_sequences(seqs: list[ActionSequence], start: HandState, obstacles: Seq
         walk = trace(start, seq.actions)
         poses, segments = walk.poses, walk.segments
         own = {a.target for a in seq.actions}
-        hits = set().union(*(boxes.hits(s) for s in segments)) - own
+        hits = boxes.hits(segments) - own
         why = (feasibility.outside_workspace(poses) or next(iter(feasibility.not_reachable(poses).values()), "")
                or (f"collides with {', '.join(sorted(hits))}" if hits else ""))
         label = seq.label or f"candidate {k}"
