@@ -3,15 +3,15 @@ fed back, and the conversion of the reply into a validated GroundedTask.
 
 A backend implements `_ask(conversation) -> (raw reply, assistant turn)`, `parse_reply(raw)`
 (the task data, GroundingError if unreadable) and `feedback(turn, error) -> messages`
-for its API's message format. Transport
-failures (timeouts, HTTP errors) become GroundingError at once; only a reply that breaks
-the schema or the scene is retried.
+for its API's message format. Transport failures (timeouts, HTTP errors) become
+GroundingError at once; only a reply that breaks the schema or the scene is retried
+(`ask_until_valid`, shared with the single-call planner).
 """
 from __future__ import annotations
 
 import json
 from abc import ABC, abstractmethod
-from typing import Any
+from typing import Any, Callable, TypeVar
 
 from bt_arbrain.types import ExecutionRecord, GroundedTask, SceneState
 
@@ -21,6 +21,28 @@ from .schema import Refusal, task_from_json
 from .validate import validate_task
 
 TOOL_NAME = "submit_grounded_task"
+
+T = TypeVar("T")
+Ask = Callable[[list[dict[str, Any]]], tuple[Any, Any]]
+
+
+def ask_until_valid(conversation: list[dict[str, Any]], ask: Ask, accept: Callable[[Any], T],
+                    feedback: Callable[[Any, str], list[dict[str, Any]]], max_attempts: int, failure: str) -> T:
+    """Ask, and feed each rejected reply back with its error, until `accept(raw)` returns
+    (at most max_attempts asks). accept raises GroundingError to reject a reply; a Refusal
+    and transport errors from `ask` end the exchange at once. `failure` begins the error
+    raised when no reply passes ("anthropic: no valid grounding")."""
+    error = ""
+    for _ in range(max_attempts):
+        raw, turn = ask(conversation)
+        try:
+            return accept(raw)
+        except Refusal:
+            raise
+        except GroundingError as exc:
+            error = str(exc)
+            conversation += feedback(turn, error)
+    raise GroundingError(f"{failure} after {max_attempts} attempts ({error})")
 
 SYSTEM_PROMPT = """You ground robot commands in a perceived table-top scene for a Franka Panda arm.
 Reply only by calling the tool with the grounded task (family + goals); never invent object ids.
@@ -51,20 +73,14 @@ class LLMGrounder(ABC):
         return json.dumps({"command": command, "scene": describe_scene(scene)}, separators=(",", ":"))
 
     def ground(self, command: str, scene: SceneState, record: ExecutionRecord | None = None) -> GroundedTask:
+        def accept(raw: Any) -> GroundedTask:
+            task = task_from_json(self.parse_reply(raw), command, scene)
+            validate_task(task, scene)
+            return drop_verified(task, record)
+
         conversation: list[dict[str, Any]] = [{"role": "user", "content": self.user_message(command, scene)}]
-        error = ""
-        for _ in range(self.max_attempts):
-            raw, turn = self._ask(conversation)
-            try:
-                task = task_from_json(self.parse_reply(raw), command, scene)
-                validate_task(task, scene)
-                return drop_verified(task, record)
-            except Refusal:
-                raise
-            except GroundingError as exc:
-                error = str(exc)
-                conversation += self.feedback(turn, error)
-        raise GroundingError(f"{self.name}: no valid grounding after {self.max_attempts} attempts ({error})")
+        return ask_until_valid(conversation, self._ask, accept, self.feedback, self.max_attempts,
+                               f"{self.name}: no valid grounding")
 
     @abstractmethod
     def _ask(self, conversation: list[dict[str, Any]]) -> tuple[Any, Any]:

@@ -28,6 +28,7 @@ from bt_arbrain.types import ActionSequence, ExecutionRecord, SceneState
 from .anthropic_grounder import AnthropicGrounder
 from .base import GroundingError
 from .describe import describe_scene, rounded
+from .llm import ask_until_valid
 from .openai_grounder import OpenAIGrounder
 from .sequence_schema import sequence_from_json, sequence_schema
 
@@ -110,20 +111,15 @@ class SingleCallPlanner:
     def plan(self, command: str, scene: SceneState, record: ExecutionRecord | None = None) -> ActionSequence:
         """The validated sequence, every action's `verify` filled by its skill; GroundingError
         when no reply passes within `max_attempts` or the transport fails."""
-        system = system_prompt()
-        conversation: list[dict[str, Any]] = [{"role": "user", "content": user_message(command, scene, record)}]
-        error = ""
-        for _ in range(self.backend.max_attempts):
-            raw, turn = self.backend.ask(system, conversation)
-            try:
-                sequence = sequence_from_json(self.backend.parse(raw), scene)
-            except GroundingError as exc:
-                error = str(exc)
-                conversation += self.backend.feedback(turn, error)
-                continue
+        def accept(raw: Any) -> ActionSequence:
+            sequence = sequence_from_json(self.backend.parse(raw), scene)
             sequence.label = f"{self.name} {self.backend.model}"
             return sequence
-        raise GroundingError(f"{self.name}: no valid action sequence after {self.backend.max_attempts} attempts ({error})")
+
+        system = system_prompt()
+        conversation: list[dict[str, Any]] = [{"role": "user", "content": user_message(command, scene, record)}]
+        return ask_until_valid(conversation, lambda turns: self.backend.ask(system, turns), accept,
+                               self.backend.feedback, self.backend.max_attempts, f"{self.name}: no valid action sequence")
 
 
 class AnthropicBackend(Backend):
