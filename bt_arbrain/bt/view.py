@@ -14,6 +14,7 @@ from typing import IO, Any
 import py_trees
 from py_trees.common import Status
 
+
 def statuses(root: py_trees.behaviour.Behaviour) -> dict[str, tuple[str, str, str]]:
     """Every node's (name, status, feedback), keyed by its unique id."""
     return {str(n.id): (n.name, n.status.name, n.feedback_message) for n in root.iterate()}
