@@ -88,6 +88,8 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--fault", action="append", default=[], help="fault (repeatable; default none)")
     ev.add_argument("--planner", default="rules")
     ev.add_argument("--trials", type=int, default=None, help="trials per condition (default: the paper's 10 / 5)")
+    ev.add_argument("--first-seed", type=int, default=0,
+                    help="seeds run from here (default 0); e.g. 20 with --trials 20 for held-out scenes 20-39")
     ev.add_argument("--workers", type=int, default=1, help="parallel worker processes")
     ev.add_argument("--out", required=True, help="output folder (trials.jsonl, summary.md/csv/json, plots)")
 
@@ -189,7 +191,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     try:
         result = run_campaign(scenes=args.scene or list(SCENES), variants=args.variant or ["full"],
                               faults=args.fault or ["none"], planner=args.planner, trials=args.trials,
-                              out_dir=args.out, workers=args.workers)
+                              out_dir=args.out, workers=args.workers, first_seed=args.first_seed)
     except ValueError as exc:
         raise CliError(str(exc)) from None
     paths = write_reports(args.out)

@@ -43,9 +43,10 @@ def trials_for(scene: str, trials: int | None) -> int:
 
 
 def plan_trials(scenes: Iterable[str], variants: Iterable[str], trials: int | None,
-                faults: Iterable[str] = ("none",), planner: str = "rules") -> list[TrialKey]:
-    """The campaign's trials. Seeds 0..N-1 per condition: every variant and fault of a scene
-    sees the same N initial scenes, so their differences are paired comparisons."""
+                faults: Iterable[str] = ("none",), planner: str = "rules", first_seed: int = 0) -> list[TrialKey]:
+    """The campaign's trials. Seeds first_seed..first_seed+N-1 per condition: every variant
+    and fault of a scene sees the same N initial scenes, so their differences are paired
+    comparisons (a later first_seed gives held-out scenes)."""
     scenes, variants, faults = list(scenes), list(variants), list(faults)
     check_names("scene", scenes, SCENES)
     check_names("variant", variants, VARIANTS)
@@ -53,9 +54,11 @@ def plan_trials(scenes: Iterable[str], variants: Iterable[str], trials: int | No
     check_names("planner", [planner], PLANNERS)
     if trials is not None and trials < 1:
         raise ValueError(f"trials must be at least 1, got {trials}")
+    if first_seed < 0:
+        raise ValueError(f"first seed must be >= 0, got {first_seed}")
     return [TrialKey(scene, variant, planner, fault, seed)
             for scene in scenes for variant in variants for fault in faults
-            for seed in range(trials_for(scene, trials))]
+            for seed in range(first_seed, first_seed + trials_for(scene, trials))]
 
 
 def failure_record(key: TrialKey, reason: str, wall_time_s: float) -> dict[str, Any]:
@@ -139,10 +142,11 @@ def _run_in_processes(keys: list[TrialKey], run_trial: TrialFn, workers: int,
 def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | None, out_dir: str | Path,
                  workers: int = 1, faults: Iterable[str] = ("none",),
                  planner: str = "rules", run_trial: TrialFn | None = None,
-                 progress: bool = True) -> CampaignResult:
+                 progress: bool = True, first_seed: int = 0) -> CampaignResult:
     """Run (or resume) a campaign into out_dir and return its records.
 
-    scenes/variants/faults: names from `protocol`; trials: N per condition (None: the paper's);
+    scenes/variants/faults: names from `protocol`; trials: N per condition (None: the paper's),
+    seeds from first_seed;
     workers: trials run at once, each in a fresh process (0: sequentially in this process);
     run_trial: the trial function (default: `bt_arbrain.eval.trial.run_trial`); with workers > 0
     it must be picklable (a module-level function); progress: show progress on stderr.
@@ -152,7 +156,7 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
     """
     if workers < 0:
         raise ValueError(f"workers must be >= 0, got {workers}")
-    keys = plan_trials(scenes, variants, trials, faults, planner)
+    keys = plan_trials(scenes, variants, trials, faults, planner, first_seed)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     path = out / TRIALS_FILE

@@ -31,6 +31,13 @@ def test_plan_crosses_variants_and_faults_with_shared_seeds():
     assert {k.seed for k in keys if k.variant == "open-loop" and k.fault == "grasp-slip"} == {0, 1, 2}
 
 
+def test_first_seed_shifts_every_condition_to_held_out_scenes():
+    keys = plan_trials(["pick-place", "pyramid-flat"], ["full"], 3, first_seed=20)
+    assert sorted({k.seed for k in keys}) == [20, 21, 22]
+    with pytest.raises(ValueError, match="first seed"):
+        plan_trials(["pick-place"], ["full"], 3, first_seed=-1)
+
+
 @pytest.mark.parametrize("kwargs", [dict(scenes=["moon"], variants=["full"]),
                                     dict(scenes=["pick-place"], variants=["half"]),
                                     dict(scenes=["pick-place"], variants=["full"], faults=("meteor",)),
