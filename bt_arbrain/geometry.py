@@ -68,3 +68,57 @@ def rotation_angle(R_a: np.ndarray, R_b: np.ndarray) -> float:
     """Angle (rad) of the relative rotation between two 3x3 rotations."""
     c = (np.trace(R_a.T @ R_b) - 1.0) / 2.0
     return math.acos(max(-1.0, min(1.0, c)))
+
+
+def footprint(pose: np.ndarray, extent: Sequence[float]) -> np.ndarray:
+    """Top-down outline of a box (size `extent`, m, at `pose`, 4x4 centre): the convex hull
+    of its corners projected on base xy, (K, 2) counter-clockwise."""
+    R, half = np.asarray(pose)[:3, :3], np.asarray(extent, dtype=float) / 2.0
+    centre = np.asarray(pose)[:2, 3]
+    up = int(np.argmax(np.abs(R[2])))
+    if abs(R[2, up]) > 1.0 - 1e-6:  # an axis is vertical (every resting box): a rectangle
+        u, v = (R[:2, k] * half[k] for k in range(3) if k != up)
+        if u[0] * v[1] - u[1] * v[0] < 0.0:
+            u, v = v, u
+        return centre + np.array([-u - v, u - v, u + v, v - u])
+    signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
+    return convex_hull((signs * half) @ R[:2].T + centre)
+
+
+def convex_hull(points: np.ndarray) -> np.ndarray:
+    """Counter-clockwise convex hull of 2-D points (monotone chain)."""
+    pts = sorted(set(map(tuple, np.round(points, 9))))
+    if len(pts) <= 2:
+        return np.array(pts, dtype=float)
+
+    def half(seq: list) -> list:
+        out: list = []
+        for p in seq:
+            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (p[1] - out[-2][1])
+                                     - (out[-1][1] - out[-2][1]) * (p[0] - out[-2][0])) <= 0:
+                out.pop()
+            out.append(p)
+        return out[:-1]
+
+    return np.array(half(pts) + half(pts[::-1]), dtype=float)
+
+
+def _edges(P: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Start points and vectors (K, 2) of a closed polygon's edges."""
+    return P, np.roll(P, -1, axis=0) - P
+
+
+def _vertex_edge_distance(X: np.ndarray, Y: np.ndarray) -> float:
+    """Least distance from the vertices of X to the edges of polygon Y."""
+    a, ab = _edges(Y)
+    t = np.clip(np.einsum("pkd,kd->pk", X[:, None, :] - a[None], ab) / np.maximum((ab * ab).sum(1), 1e-18), 0.0, 1.0)
+    return float(np.linalg.norm(X[:, None, :] - (a[None] + t[..., None] * ab[None]), axis=2).min())
+
+
+def footprint_gap(P: np.ndarray, Q: np.ndarray) -> float:
+    """Distance (m) between two convex outlines (K, 2); 0 when they touch or overlap."""
+    normals = np.vstack([_edges(P)[1], _edges(Q)[1]]) @ np.array([[0.0, -1.0], [1.0, 0.0]])
+    p, q = P @ normals.T, Q @ normals.T
+    if not np.any((p.max(0) < q.min(0)) | (q.max(0) < p.min(0))):  # no separating axis
+        return 0.0
+    return min(_vertex_edge_distance(P, Q), _vertex_edge_distance(Q, P))

@@ -24,12 +24,16 @@ Pose = tuple[float, float, float, float]
 @dataclass(frozen=True)
 class Pickup:
     """The start of a unit, shared by every slot the object may go to: from `entry` the
-    actions that end with the object held above its old place (reorientation included)."""
+    actions that end with the object held above its old place (reorientation included).
+    lands_near: what a reorientation or slide would set the object down against (object
+    ids, or a region such as the pyramid): the movable ones must be used first, any other
+    rules the pickup out."""
 
     label: str
     entry_state: HandState
     actions: tuple[AtomicAction, ...]
     yaw: float  # rad, the hand's yaw while holding the object
+    lands_near: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)

@@ -22,7 +22,7 @@ from dataclasses import replace
 import numpy as np
 
 from bt_arbrain.catalog import BRICK, PYRAMID
-from bt_arbrain.geometry import object_pose, yaw_of
+from bt_arbrain.geometry import convex_hull, footprint, footprint_gap, object_pose, yaw_of
 from bt_arbrain.grounding.goals import SlotSpec, pyramid_slots
 from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
 from skills import HandState
@@ -88,7 +88,9 @@ def _variant(scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str,
         prefix += actions
         hand = chain(hand, actions)
     usable = [objects[b.id] for b in bricks]
-    pickups = {b.id: _pickups(b, safe_z, list(objects.values())) for b in usable}
+    base_row = [footprint(object_pose(s.pose[:3], s.pose[3]), BRICK.extent) for s in slots.values() if not s.supports]
+    outlines = outlines_of(list(objects.values()), base_row)
+    pickups = {b.id: _pickups(b, safe_z, list(objects.values()), outlines) for b in usable}
     plan_slots = [Slot(name, frozenset(s for s in slots[name].supports if s in goals)) for name in goals]
     options = {(name, b.id): [_unit(goal, slots[name], b.id, p) for p in pickups[b.id]]
                for name, goal in goals.items() for b in usable if not goal.target or goal.target == b.id}
@@ -120,31 +122,70 @@ PALM_REACH = (0.125, 0.08)
 STACK_PARTNER = 0.03  # m: a brick this close (xy) is its stack partner, not a neighbour
 SLIDE_DISTANCE = 0.07
 SLIDE_HEIGHT = 0.022
+#: A brick tipped or slid must land this far (m) from every other object: a roll lands
+#: within about a centimetre of its prediction, and one landing against a neighbour ends
+#: up leaning on it, in no state any strategy can pick up.
+LANDING_CLEARANCE = 0.015
+#: Every point of a brick's (or smaller box's) outline is this close (m) to one of its corners.
+OUTLINE_HALF_EDGE = 0.045
+#: What a landing next to the pyramid's base row conflicts with (never movable).
+PYRAMID_ID = "the pyramid"
 
 
-def _pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor]) -> list[Pickup]:
+Outlines = list[tuple[str, np.ndarray]]
+
+
+def outlines_of(objects: list[ObjectDescriptor], pyramid: list[np.ndarray]) -> Outlines:
+    """(id, footprint) of each object, and (PYRAMID_ID, outline) of each of the pyramid's
+    level-0 slots (built or not)."""
+    return [(o.id, footprint(o.pose, o.extent)) for o in objects] + [(PYRAMID_ID, p) for p in pyramid]
+
+
+def landing_conflicts(brick: ObjectDescriptor, landed: ObjectDescriptor, outlines: Outlines) -> frozenset[str]:
+    """What `brick`, moved to `landed`, would come too close to (keys of `outlines`): what
+    it lands within LANDING_CLEARANCE of or runs into on the way (the hull of its
+    footprints before and after; what it touches already does not count)."""
+    before, after = footprint(brick.pose, brick.extent), footprint(landed.pose, landed.extent)
+    swept = convex_hull(np.vstack([before, after]))
+    centre = swept.mean(0)
+    reach = float(np.linalg.norm(swept - centre, axis=1).max()) + LANDING_CLEARANCE
+    out = set()
+    for key, outline in outlines:
+        if key == brick.id or np.linalg.norm(outline - centre, axis=1).min() > reach + OUTLINE_HALF_EDGE:
+            continue  # no point of its outline can be within reach
+        if (footprint_gap(after, outline) < LANDING_CLEARANCE
+                or footprint_gap(swept, outline) <= 0.0 < footprint_gap(before, outline)):
+            out.add(key)
+    return frozenset(out)
+
+
+def _pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor],
+             outlines: Outlines) -> list[Pickup]:
     """Every way to get `brick` into the hand, lying flat: grasp it (two yaws), slide it
     away from a close neighbour first, or tip it over first (strategies x two directions
-    x two hand yaws) and grasp it where it lands."""
+    x two hand yaws) and grasp it where it lands. A tip or slide records what its landing
+    comes close to (landing_conflicts), for selection to clear first or reject."""
     if brick.state not in REORIENTATIONS:
         grasps = [_grasp(brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}")
                   for yaw in wrist_fits(symmetric_yaws(yaw_of(brick.pose), 2), brick.position[:2])]
-        return grasps + _slides(brick, safe_z, others)
+        return grasps + _slides(brick, safe_z, others, outlines)
     out = []
     for strategy in REORIENTATIONS[brick.state]:
         tip = _shove if strategy == "shove" else _roll
         for sign in (1.0, -1.0):
             push_dir, landed = _tipped(brick, sign)
+            near = landing_conflicts(brick, landed, outlines)
             for push_yaw in symmetric_yaws(math.atan2(push_dir[1], push_dir[0]), 2):
                 pre, entry = tip(brick, push_dir, push_yaw, safe_z)
                 yaw = closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw, landed.position[:2])
                 label = (f"{strategy} {brick.id} {'+' if sign > 0 else '-'}thin axis at yaw "
                          f"{math.degrees(push_yaw):.0f}, grasp")
-                out.append(_grasp(landed, yaw, safe_z, label, pre, entry))
+                out.append(_grasp(landed, yaw, safe_z, label, pre, entry, near))
     return out
 
 
-def _slides(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor]) -> list[Pickup]:
+def _slides(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor],
+            outlines: Outlines) -> list[Pickup]:
     """Slide pickups away from the nearest tall object under the palm's reach, if any."""
     R = brick.pose[:2, :2]
     blockers = [o for o in others if o.id != brick.id and top_z(o) > PALM_Z
@@ -158,12 +199,13 @@ def _slides(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescripto
     d = away / float(np.linalg.norm(away))
     landed = replace(brick, pose=object_pose((*(brick.position[:2] + SLIDE_DISTANCE * d), brick.position[2]),
                                              yaw_of(brick.pose)))
+    near = landing_conflicts(brick, landed, outlines) - {nearest.id}
     out = []
     for push_yaw in symmetric_yaws(math.atan2(d[1], d[0]), 2):
         pre, entry = _slide(brick, d, push_yaw, safe_z)
         yaw = closest_yaw(symmetric_yaws(yaw_of(brick.pose), 2), push_yaw, landed.position[:2])
         label = f"slide {brick.id} away from {nearest.id} at yaw {math.degrees(push_yaw):.0f}, grasp"
-        out.append(_grasp(landed, yaw, safe_z, label, pre, entry))
+        out.append(_grasp(landed, yaw, safe_z, label, pre, entry, near))
     return out
 
 
@@ -189,7 +231,7 @@ def _push_actions(brick: ObjectDescriptor, a: np.ndarray, b: np.ndarray, h: floa
 
 
 def _grasp(brick: ObjectDescriptor, yaw: float, safe_z: float, label: str, pre: list | None = None,
-           entry: HandState | None = None) -> Pickup:
+           entry: HandState | None = None, lands_near: frozenset[str] = frozenset()) -> Pickup:
     """[pre from entry -> approach the brick] -> pick; without `pre` it starts above the brick."""
     above = (float(brick.position[0]), float(brick.position[1]), safe_z, yaw)
     actions = list(pre or [])
@@ -198,7 +240,7 @@ def _grasp(brick: ObjectDescriptor, yaw: float, safe_z: float, label: str, pre: 
     else:
         entry = HandState(above, "open", "")
     actions += pick_body(brick.id, grasp_z(brick), BRICK.size[1], safe_z)
-    return Pickup(label, entry, tuple(actions), yaw)
+    return Pickup(label, entry, tuple(actions), yaw, lands_near)
 
 
 def _unit(goal: GroundedGoal, slot: SlotSpec, brick: str, pickup: Pickup) -> Option:

@@ -7,10 +7,9 @@ from __future__ import annotations
 
 from typing import Any
 
-import cv2
 import numpy as np
 
-from ..geometry import rot_z, yaw_of
+from ..geometry import footprint, footprint_gap, rot_z, yaw_of
 
 #: Table area (m, base frame) a disturbed object may be put in: x range, y range.
 SPOT_X = (0.38, 0.65)
@@ -18,8 +17,6 @@ SPOT_Y = (-0.25, 0.25)
 #: Least gap (m) between a disturbed object's footprint and any other footprint or the
 #: task's target region: a person puts it down where it is clear, not against the build.
 SPOT_CLEARANCE = 0.04
-#: Sample spacing (m) of a footprint.
-FOOTPRINT_STEP = 0.005
 
 
 class FaultSchedule:
@@ -97,28 +94,6 @@ def unplaced_objects(scene: Any) -> list[str]:
     return []
 
 
-def box_footprint(pose: np.ndarray, extent: np.ndarray) -> np.ndarray:
-    """Top-down outline (convex hull, (K, 2) float32, base xy m) of a box of size `extent`
-    (m) at `pose` (4x4, centre)."""
-    corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * np.asarray(extent) / 2
-    xy = (corners @ pose[:3, :3].T + pose[:3, 3])[:, :2]
-    return cv2.convexHull(xy.astype(np.float32)).reshape(-1, 2)
-
-
-def fill(hull: np.ndarray, step: float = FOOTPRINT_STEP) -> np.ndarray:
-    """Points (N, 2) covering a convex outline at `step` spacing (its vertices included)."""
-    lo, hi = hull.min(0), hull.max(0)
-    gx, gy = np.meshgrid(np.arange(lo[0], hi[0] + step, step), np.arange(lo[1], hi[1] + step, step))
-    grid = np.stack([gx.ravel(), gy.ravel()], 1)
-    inside = [cv2.pointPolygonTest(hull, (float(x), float(y)), False) >= 0 for x, y in grid]
-    return np.concatenate([grid[np.asarray(inside, bool)], hull])
-
-
-def clear_of(points: np.ndarray, hull: np.ndarray, clearance: float) -> bool:
-    """Every point at least `clearance` (m) outside the convex outline."""
-    return all(cv2.pointPolygonTest(hull, (float(x), float(y)), True) <= -clearance for x, y in points)
-
-
 def free_spot(scene: Any, obj: str, rng: np.random.Generator,
               clearance: float = SPOT_CLEARANCE) -> list[float] | None:
     """A seeded table spot (x, y, z, yaw) for `obj`, keeping how it rests, whose footprint
@@ -127,17 +102,17 @@ def free_spot(scene: Any, obj: str, rng: np.random.Generator,
     truth = scene.ground_truth()
     pose = np.asarray(truth[obj]["pose"])
     extent = np.asarray(truth[obj]["extent"])
-    keep_out = [box_footprint(np.asarray(v["pose"]), np.asarray(v["extent"]))
-                for k, v in truth.items() if k != obj and v["concept"] != "table"]
+    keep_out = [footprint(np.asarray(v["pose"]), v["extent"]) for k, v in truth.items()
+                if k != obj and v["concept"] != "table"]
     area = scene.regions().get("pyramid_area")
     if area is not None:
-        keep_out.append(box_footprint(np.asarray(area["pose"]), np.array([*area["size"], 0.0])))
+        keep_out.append(footprint(np.asarray(area["pose"]), [*area["size"], 0.0]))
     for _ in range(400):
         x, y, yaw = rng.uniform(SPOT_X[0], SPOT_X[1]), rng.uniform(SPOT_Y[0], SPOT_Y[1]), rng.uniform(-np.pi, np.pi)
         moved = pose.copy()  # as SimWorld.set_xyzyaw will put it
         moved[:3, :3] = rot_z(yaw - yaw_of(pose)) @ pose[:3, :3]
         moved[:2, 3] = (x, y)
-        points = fill(box_footprint(moved, extent))
-        if all(clear_of(points, hull, clearance) for hull in keep_out):
+        outline = footprint(moved, extent)
+        if all(footprint_gap(outline, other) >= clearance for other in keep_out):
             return [float(x), float(y), float(pose[2, 3]), float(yaw)]
     return None

@@ -75,12 +75,15 @@ class EvaluatedProblem:
         poses = [option.entry, *walk.poses, (*option.exit.pose[:2], self.problem.safe_z, option.exit.pose[3])]
         unit = Unit(option, self.model.of(walk.terms), walk.terms, self.key(option.exit), poses=poses)
         unit.rejected = self.feasibility.outside_workspace(poses)
+        landing = option.pickup.lands_near if option.pickup is not None else frozenset()
+        if not unit.rejected and landing - self.problem.movable:
+            unit.rejected = f"would set {option.resource} down against {', '.join(sorted(landing - self.problem.movable))}"
         if not unit.rejected:
             hits = obstacles.hits(segments) - {option.resource}
             fixed = hits - self.problem.movable
             if fixed:
                 unit.rejected = f"collides with {', '.join(sorted(fixed))}"
-            unit.needs_moved = hits & self.problem.movable
+            unit.needs_moved = (hits | landing) & self.problem.movable
         return unit
 
     def _trace(self, option: Option) -> Trace:

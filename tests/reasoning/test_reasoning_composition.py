@@ -8,7 +8,8 @@ import skills
 from bt_arbrain.composition import CompositionError, compose
 from bt_arbrain.composition.common import top_z
 from bt_arbrain.grounding import RulesGrounder
-from bt_arbrain.selection import plan
+from bt_arbrain.selection import CostModel, Feasibility, plan
+from bt_arbrain.selection.evaluate import EvaluatedProblem
 
 import reasoning_scenes as scenes
 
@@ -191,3 +192,28 @@ def test_a_brick_under_the_palm_of_a_tall_neighbour_gets_slide_pickups():
     assert np.dot(np.subtract(b[:2], a[:2]), -y_axis) > 0.06  # away from the neighbour
     # A lone flat brick gets no slide.
     assert not any(o.pickup.label.startswith("slide") for o in _units(problem, "brick_5"))
+
+
+def test_a_tip_that_lands_against_a_brick_waits_for_it_to_be_used():
+    problem = problems("build a pyramid", scenes.pyramid("irregular"))[0]
+    # The vertical brick_2 falls onto brick_1 one way and within 1.5 cm of brick_5 the other.
+    near = {o.pickup.label.split(" at ")[0]: o.pickup.lands_near for o in _units(problem, "brick_2")}
+    assert near["shove brick_2 +thin axis"] == near["roll brick_2 +thin axis"] == {"brick_1"}
+    assert near["shove brick_2 -thin axis"] == {"brick_5"}
+    ev = EvaluatedProblem(problem, CostModel(), Feasibility())
+    units = [u for u in ev.units if u.option.resource == "brick_2" and u.option.pickup.lands_near]
+    assert units and all(u.option.pickup.lands_near <= u.needs_moved for u in units)
+
+
+def test_a_tip_that_lands_against_the_pyramid_is_rejected():
+    scene = scenes.pyramid("flat")
+    x, y = scenes.PYRAMID_XY
+    # A side brick 3 cm from the base row: rolled towards it, it would land on the L0_1 slot.
+    scene.objects["brick_6"] = scenes.brick(6, x, y + 0.065, 0.0, state="side")
+    problem = problems("build a pyramid", scene)[0]
+    ev = EvaluatedProblem(problem, CostModel(), Feasibility())
+    towards = [u for u in ev.units if u.option.resource == "brick_6" and "the pyramid" in u.option.pickup.lands_near]
+    away = [u for u in ev.units if u.option.resource == "brick_6" and not u.option.pickup.lands_near]
+    assert towards and away
+    assert all(u.rejected == "would set brick_6 down against the pyramid" for u in towards)
+    assert not any(u.rejected for u in away)
