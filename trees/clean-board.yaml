@@ -5,6 +5,9 @@ root:
   name: "clean ${target}"
   memory: true
   children:
+    - type: Guard
+      name: scene as planned?
+      condition: scene_as_planned
     - type: GoalActions
     - type: Observe
       name: observe ${target}

@@ -6,6 +6,9 @@ root:
   name: "${target} in ${region}"
   memory: true
   children:
+    - type: Guard
+      name: scene as planned?
+      condition: scene_as_planned
     - type: GoalActions
     - type: Observe
       name: observe ${target}

@@ -8,6 +8,9 @@ root:
       name: supports of ${slot} verified?
       condition: supports_verified
       args: {goal: "${goal}"}
+    - type: Guard
+      name: scene as planned?
+      condition: scene_as_planned
     - type: GoalActions
     - type: Observe
       name: observe ${slot}

@@ -54,6 +54,8 @@ class Brain:
         self.active_task: GroundedTask | None = None  # the latest grounding (unverified goals only)
         self.record = ExecutionRecord()
         self.plan_failed = False  # latched by the runner when the guarded plan fails
+        self.planned_scene: SceneState | None = None  # S_t the installed plan was made from
+        self.touched: set[str] = set()  # objects the installed plan's actions have acted on
         self.blackboard: dict[str, Any] = {}  # port values ("{key}" in tree files)
         self._last_failure = ""
 
@@ -122,6 +124,11 @@ class Brain:
         sequence.cost, terms = sequence_cost(CostModel(), self.skill_ctx.hand, sequence.actions)
         sequence.terms = {"d": terms.d, "theta": terms.theta, "g": terms.g}
         return PlanResult(GroundedTask(self.command, "single-call", []), sequence, SelectionReport("single-call"))
+
+    def plan_installed(self) -> None:
+        """A new plan starts: it was made from the latest scene and has touched nothing."""
+        self.planned_scene = self.scene
+        self.touched = set()
 
     # ---- verification --------------------------------------------------------------
     def condition_context(self) -> Any:

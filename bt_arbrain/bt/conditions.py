@@ -4,11 +4,16 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Callable
 
+import numpy as np
+
 if TYPE_CHECKING:  # pragma: no cover
     from .brain import Brain
 
 #: Below this opening (m) the fingers have closed on nothing.
 EMPTY_GRIPPER_WIDTH = 0.004
+#: An object the plan has not acted on that moved more than this (m) makes the plan stale
+#: (perception repeats a resting object's position to about 2 mm).
+SCENE_DRIFT = 0.02
 
 Result = tuple[bool, str]
 
@@ -38,6 +43,29 @@ def supports_verified(brain: "Brain", goal: str) -> Result:
     return True, "supports verified"
 
 
+def scene_as_planned(brain: "Brain") -> Result:
+    """Every object the plan has not acted on yet is, in the latest observation, where and
+    as the plan found it. A person who moved one, or a neighbour knocked over, makes the
+    rest of the plan stale: replanning from the verified record is cheaper than failing
+    at the grasp (or rolling a brick onto the newcomer). Objects the plan saw only by
+    inference (hidden, occluded) are not judged."""
+    planned, now = brain.planned_scene, brain.scene
+    if planned is None or now is None or now is planned:
+        return True, "scene as planned"
+    for oid, before in sorted(planned.objects.items()):
+        if oid in brain.touched or before.attrs.get("inferred") or before.attrs.get("occluded"):
+            continue
+        after = now.objects.get(oid)
+        if after is None:
+            return False, f"{oid} is no longer seen"
+        moved = float(np.linalg.norm(after.position - before.position))
+        if moved > SCENE_DRIFT:
+            return False, f"{oid} moved {moved * 100:.1f} cm since the plan was made"
+        if after.state != before.state:
+            return False, f"{oid} is {after.state}, the plan found it {before.state}"
+    return True, "scene as planned"
+
+
 def plan_intact(brain: "Brain") -> Result:
     """The installed plan has not failed. A failed plan stays failed until Replan swaps in
     a new one; without this latch the memoryless root would restart the old plan and
@@ -51,4 +79,5 @@ BRAIN_CONDITIONS: dict[str, Callable[..., Result]] = {
     "plan_intact": plan_intact,
     "holding_consistent": holding_consistent,
     "supports_verified": supports_verified,
+    "scene_as_planned": scene_as_planned,
 }

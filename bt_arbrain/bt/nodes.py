@@ -60,6 +60,8 @@ class SkillNode(py_trees.behaviour.Behaviour):
         )
         if self.adapt is not None:
             action = self.adapt(action, self.brain)
+        if action.target:
+            self.brain.touched.add(action.target)
         skill = skills.get(action.kind)
         terms = skill.cost_terms(self.brain.skill_ctx.hand, action)
         self._terms = {"d": terms.d, "theta": terms.theta, "g": terms.g}

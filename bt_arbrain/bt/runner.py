@@ -59,6 +59,7 @@ class Runner:
         subtree = builder.build(spec, self.brain)
         self.tree.replace_subtree(self.slot.id, subtree)
         self.slot = subtree
+        self.brain.plan_installed()
         return spec
 
     def _swap_pending(self, _tree: py_trees.trees.BehaviourTree) -> None:

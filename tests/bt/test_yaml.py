@@ -85,6 +85,7 @@ def test_compiled_plan_round_trip(small_plan, tmp_path: Path) -> None:
 GOLDEN = """\
 Sequence "Plan" [memory=True]
 `-- Sequence "red_block in bowl" [memory=True]
+    +-- Guard "scene as planned?" [condition=scene_as_planned]
     +-- Skill "01 move red_block to (0.500, 0.100, 0.120, +0.00)" [kind=move target=red_block goal=red_block_in_bowl]
     +-- Guard "ee_at_pose?" [condition=ee_at_pose]
     +-- Skill "02 descend red_block z=0.020" [kind=descend target=red_block goal=red_block_in_bowl]
