@@ -213,3 +213,8 @@ class ExecutionRecord:
     def mark_verified(self, goal_id: str) -> None:
         if goal_id not in self.verified_goals:
             self.verified_goals.append(goal_id)
+
+    def unmark_verified(self, goal_id: str) -> None:
+        """A verified goal undone since (e.g. a block knocked back out of the bowl)."""
+        if goal_id in self.verified_goals:
+            self.verified_goals.remove(goal_id)

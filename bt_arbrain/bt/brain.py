@@ -97,6 +97,7 @@ class Brain:
 
         if self.scene is None:
             raise PlanningFailed("no scene perceived yet")
+        self.recheck_verified()
         variant = "no-cost-selection" if self.config.variant == "no-cost-selection" else "full"
         try:
             if self.config.variant == "single-call":
@@ -165,6 +166,28 @@ class Brain:
         else:
             self.note_failure(f"goal {goal_id} not verified: {reason}")
         return ok, reason
+
+    def recheck_verified(self) -> list[str]:
+        """Un-verify, and return, the verified goals the latest scene plainly contradicts:
+        their object is seen (not inferred or occluded) and the goal's check fails, e.g. a
+        block knocked back out of the bowl. Goals without a named object (a pyramid slot,
+        whose brick may be hidden under the next level) are kept."""
+        from skills import conditions
+
+        undone = []
+        goals = {g.id: g for g in [*(self.task.goals if self.task else []),
+                                   *(self.active_task.goals if self.active_task else [])]}
+        for goal_id in list(self.record.verified_goals):
+            goal = goals.get(goal_id)
+            obj = self.scene.objects.get(goal.target) if goal is not None and self.scene is not None else None
+            if obj is None or goal.verify is None or obj.attrs.get("inferred") or obj.attrs.get("occluded"):
+                continue
+            ok, reason = conditions.evaluate(goal.verify, self.condition_context())
+            if not ok:
+                self.record.unmark_verified(goal_id)
+                self.note_failure(f"goal {goal_id} undone: {reason}")
+                undone.append(goal_id)
+        return undone
 
     def note_failure(self, message: str) -> None:
         self._last_failure = message

@@ -6,6 +6,8 @@ from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
+from bt_arbrain.grounding.validate import NOT_GRASPABLE
+
 if TYPE_CHECKING:  # pragma: no cover
     from .brain import Brain
 
@@ -48,13 +50,14 @@ def scene_as_planned(brain: "Brain") -> Result:
     as the plan found it. A person who moved one, or a neighbour knocked over, makes the
     rest of the plan stale: replanning from the verified record is cheaper than failing
     at the grasp (or rolling a brick onto the newcomer). Objects the plan saw only by
-    inference (hidden, occluded) are not judged."""
+    inference (hidden, occluded), and the bowl and board, are not judged."""
     planned, now = brain.planned_scene, brain.scene
     if planned is None or now is None or now is planned:
         return True, "scene as planned"
     for oid, before in sorted(planned.objects.items()):
-        if oid in brain.touched or before.attrs.get("inferred") or before.attrs.get("occluded"):
-            continue
+        if (oid in brain.touched or before.concept in NOT_GRASPABLE
+                or before.attrs.get("inferred") or before.attrs.get("occluded")):
+            continue  # the bowl's and board's fitted poses shift as objects cover them
         after = now.objects.get(oid)
         if after is None:
             return False, f"{oid} is no longer seen"

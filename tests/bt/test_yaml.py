@@ -9,6 +9,7 @@ import pytest
 from bt_arbrain.bt.compiler import compile_plan, trees_dir
 from bt_arbrain.bt.registry import TreeError
 from bt_arbrain.bt.yaml_io import dump_tree, load_tree, outline, read_command, save_tree
+from bt_arbrain.types import Condition, GroundedGoal, GroundedTask
 
 
 @pytest.mark.parametrize("path", sorted(trees_dir().glob("*.yaml")), ids=lambda p: p.name)
@@ -115,3 +116,14 @@ def test_open_loop_plan_has_no_guards(small_plan) -> None:
     spec = compile_plan(sequence, task, verify=False)
     types = {n.type for n in spec.walk()}
     assert "Skill" in types and not types & {"Guard", "Observe", "VerifyGoal"}
+
+
+def test_a_goal_that_needs_no_action_is_still_verified(small_plan) -> None:
+    sequence, task = small_plan
+    done = GroundedGoal("blue_block_in_bowl", "blue_block", "in", {"region": "bowl"}, {"pos": 0.02},
+                        Condition("in_region", {"object": "blue_block", "region": "bowl"}))
+    task = GroundedTask(task.command, task.family, [*task.goals, done])
+    blocks = compile_plan(sequence, task).children
+    assert [b.name for b in blocks] == ["red_block in bowl", "blue_block_in_bowl already?"]
+    assert [(n.type, n.params.get("goal")) for n in blocks[1].children] == [
+        ("Observe", None), ("VerifyGoal", "blue_block_in_bowl")]

@@ -39,6 +39,23 @@ def test_grasp_slip_is_caught_mid_transport_and_recovered():
     assert rec["success"] and rec["task_progress"] == 100.0
 
 
+def test_a_verified_goal_the_scene_contradicts_is_planned_again():
+    """A block verified in the bowl and later seen on the table (knocked back out) is not
+    left to the record: the next plan un-verifies it and picks it again."""
+    scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
+    try:
+        brain = Brain(scene.robot, scene.camera, "put the red block in the bowl", BrainConfig(), make_grounder("rules"))
+        brain.perceive_scene()
+        goal = brain.make_plan().task.goals[0]
+        brain.record.mark_verified(goal.id)  # as if verified, but the block never moved
+        result = brain.make_plan()
+        assert not brain.record.is_verified(goal.id)
+        assert brain.last_failure().startswith(f"goal {goal.id} undone")
+        assert [a.kind for a in result.sequence.actions][:3] == ["move", "descend", "close"]
+    finally:
+        scene.close()
+
+
 def test_preempting_the_tree_stops_the_arm():
     scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
     try:
