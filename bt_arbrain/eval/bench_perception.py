@@ -10,8 +10,10 @@ millimetres of placement error, placed in a random order that respects support
 precedence; bricks end to end, partly covered and, from 5 bricks on, the fully hidden
 middle one).
 
-Scored objects: bricks, blocks, the bowl, the board and the eraser (distractors are not
-perception concepts). Detections are matched to ground truth per concept, nearest first
+Perception runs with every concept, as the brain calls it, so a false detection of one
+family's concept in another family's scene (the bowl's white floor as a board) counts
+against precision. Scored objects: bricks, blocks, the bowl, the board and the eraser
+(distractors are not perception concepts). Detections are matched to ground truth per concept, nearest first
 within MATCH_GATE. Timed: `perceive` alone, not rendering.
 
     python -m bt_arbrain.eval.bench_perception        # prints the JSON of run()
@@ -34,8 +36,6 @@ from bt_arbrain.types import SceneState
 #: Largest centre distance (m) at which a detection counts as the ground-truth object.
 MATCH_GATE = 0.03
 SCORED = ("brick", "block", "bowl", "board", "eraser")
-CONCEPTS = {"pyramid": ["brick", "pyramid_area"], "pick-place": ["block", "bowl"],
-            "clean-board": ["board", "ink", "eraser"]}
 #: The rotations that map a box with three distinct sides onto itself.
 BOX_SYMMETRIES = [np.diag(d) for d in ((1, 1, 1), (1, -1, -1), (-1, 1, -1), (-1, -1, 1))]
 
@@ -176,7 +176,7 @@ def run(n_scenes: int = 52, depth_noise: float = 0.0, seed0: int = 0, n_stages: 
                 prepare(scene, np.random.default_rng(seed))
             frame = scene.camera.capture()
             t0 = time.perf_counter()
-            state = perceive(frame, None, CONCEPTS[scene.family])
+            state = perceive(frame)  # every concept, as the brain perceives
             times.append(time.perf_counter() - t0)
             result = score_scene(state, scene.ground_truth(), scene.regions())
         finally:

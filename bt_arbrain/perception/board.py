@@ -16,6 +16,17 @@ from .regions import rectangle_pose
 
 #: A cell is inked when more than this share of its observed pixels is ink.
 INK_SHARE = 0.5
+#: The white surface is the board only when its outline's sides (long, short) are within
+#: these fractions of the catalog board's: a board partly covered by the eraser still spans
+#: its outline, while the bowl's white floor (17 cm across) does not.
+SIZE_RANGE = (0.8, 1.15)
+
+
+def looks_like_board(surface_xyz: np.ndarray, model: catalog.BoardModel = catalog.BOARD) -> bool:
+    """Whether white surface points (N, 3) outline a board of the catalog size."""
+    _, size = rectangle_pose(surface_xyz[:, :2])
+    ratio = size / np.asarray(model.size[:2])
+    return bool(np.all((ratio > SIZE_RANGE[0]) & (ratio < SIZE_RANGE[1])))
 
 
 def board_pose(surface_xyz: np.ndarray, previous_yaw: float | None = None) -> np.ndarray:

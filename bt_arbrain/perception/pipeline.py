@@ -10,7 +10,7 @@ from .. import catalog
 from ..geometry import object_pose
 from ..types import RGBD, ObjectDescriptor, RobotState, SceneState
 from .backprojection import FrameGeometry, fit_footprint, frame_geometry, pixels
-from .board import board_region
+from .board import board_region, looks_like_board
 from .hidden import fit_hidden_box
 from .occlusion import SHORT_BY, Rect, complete_fragment, unsupported_part
 from .concepts import ConceptModel, PerceptionConfig, load_config
@@ -219,7 +219,7 @@ def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequen
         for i, _ in by_kind.get("ink", []):
             ink |= i.mask
         surface = largest_component(s.mask | ink) & geom.valid
-        if surface.sum() < 100:
+        if surface.sum() < 100 or not looks_like_board(geom.points(surface)):
             continue
         region = board_region(geom.points(surface), ink[surface], prev_regions.get("board"))
         regions["board"] = region

@@ -85,6 +85,15 @@ def test_blocks_in_the_bowl_found():
         assert np.linalg.norm(np.subtract(state.regions["bowl"]["center"], bowl["center"])) < POS_TOL
 
 
+def test_the_bowls_white_floor_is_no_board():
+    """All concepts at once, as the brain perceives: the bowl's floor is white like the
+    board but not board-sized."""
+    with sim.make_scene("pick-place", 0) as scene:
+        state = perceive(scene.camera.capture())
+    assert "board" not in state.objects and "board" not in state.regions
+    assert "bowl" in state.objects
+
+
 def test_residual_region_shrinks_as_ink_is_wiped():
     with sim.make_scene("clean-board", 4, {"strokes": "5"}) as scene:
         before = perceive(scene.camera.capture(), None, ["board", "ink", "eraser"])
