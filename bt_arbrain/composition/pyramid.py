@@ -9,6 +9,10 @@
   passes through the top one until it has been moved) or separate it first (a prefix puts
   it flat in a free spot): two plan variants.
 
+A tip or slide carries what its predicted landing comes close to (`Pickup.lands_near`):
+selection waits until a brick there has been used, and rejects a landing against the
+pyramid or a fixed object.
+
 Options per (slot, brick): push direction x hand yaw (180 deg symmetry); placement yaw is
 the slot yaw or its flip, whichever is closer to the grasp yaw. A slot's supports are its
 `requires`, so selection places a brick only after both supports.
