@@ -173,12 +173,14 @@ def _pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescript
         grasps = [_grasp(brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}")
                   for yaw in wrist_fits(symmetric_yaws(yaw_of(brick.pose), 2), brick.position[:2])]
         return grasps + _slides(brick, safe_z, others, outlines)
+    # Where it lands depends on the direction only, not on the strategy.
+    landings = {sign: _tipped(brick, sign) for sign in (1.0, -1.0)}
+    near_by_sign = {sign: landing_conflicts(brick, landed, outlines) for sign, (_, landed) in landings.items()}
     out = []
     for strategy in REORIENTATIONS[brick.state]:
         tip = _shove if strategy == "shove" else _roll
         for sign in (1.0, -1.0):
-            push_dir, landed = _tipped(brick, sign)
-            near = landing_conflicts(brick, landed, outlines)
+            (push_dir, landed), near = landings[sign], near_by_sign[sign]
             for push_yaw in symmetric_yaws(math.atan2(push_dir[1], push_dir[0]), 2):
                 pre, entry = tip(brick, push_dir, push_yaw, safe_z)
                 yaw = closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw, landed.position[:2])
