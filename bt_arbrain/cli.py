@@ -177,7 +177,7 @@ def cmd_tree(args: argparse.Namespace) -> int:
 
 
 def cmd_skills(_args: argparse.Namespace) -> int:
-    import skills
+    from bt_arbrain import skills
 
     print(skills.describe())
     return 0

@@ -1,6 +1,6 @@
 """The atomic action library A_atom (paper, Methodology): one module per action.
 
-    import skills
+    from bt_arbrain import skills
     Move = skills.get("move")               # UnknownSkillError (a KeyError) lists known names
     Move.validate(action)                   # SkillParameterError on bad xi / kappa
     Move.cost_terms(hand, action)           # CostTerms(d m, theta rad, g count)

@@ -38,7 +38,7 @@ class Brain:
     def __init__(self, robot: Robot, camera: Camera, command: str, config: BrainConfig, grounder: Any) -> None:
         from bt_arbrain.control import PandaKinematics
         from bt_arbrain.selection import Feasibility, ik_reachable
-        from skills.context import SkillContext
+        from bt_arbrain.skills.context import SkillContext
 
         self.robot = robot
         self.camera = camera
@@ -133,14 +133,14 @@ class Brain:
 
     # ---- verification --------------------------------------------------------------
     def condition_context(self) -> Any:
-        from skills.conditions import ConditionContext
+        from bt_arbrain.skills.conditions import ConditionContext
 
         return ConditionContext(robot=self.robot_state(), scene=self.scene, hand=self.skill_ctx.hand,
                                 task=self.active_task, outcome=self.skill_ctx.outcome)
 
     def check(self, name: str, args: dict[str, Any]) -> tuple[bool, str]:
         """Evaluate a verification predicate now (run-level guards first, then skills')."""
-        from skills import conditions
+        from bt_arbrain.skills import conditions
 
         from .conditions import BRAIN_CONDITIONS
 
@@ -154,7 +154,7 @@ class Brain:
 
     def verify_goal(self, goal_id: str) -> tuple[bool, str]:
         """Decide a grounded goal from the refreshed scene; record it when verified."""
-        from skills import conditions
+        from bt_arbrain.skills import conditions
 
         goals = [*(self.active_task.goals if self.active_task else []), *(self.task.goals if self.task else [])]
         goal = next((g for g in goals if g.id == goal_id), None)
@@ -172,7 +172,7 @@ class Brain:
         their object is seen (not inferred or occluded) and the goal's check fails, e.g. a
         block knocked back out of the bowl. Goals without a named object (a pyramid slot,
         whose brick may be hidden under the next level) are kept."""
-        from skills import conditions
+        from bt_arbrain.skills import conditions
 
         undone = []
         goals = {g.id: g for g in [*(self.task.goals if self.task else []),

@@ -12,6 +12,7 @@ import os
 from pathlib import Path
 from typing import Any
 
+from bt_arbrain import trees
 from bt_arbrain.geometry import wrap_angle
 from bt_arbrain.types import ActionSequence, AtomicAction, GroundedTask
 
@@ -24,7 +25,7 @@ FAMILY_TEMPLATES = {"pick-place": "pick-place.yaml", "pyramid": "pyramid.yaml", 
 def trees_dir() -> Path:
     """The folder of shipped tree files (ARBRAIN_TREES overrides)."""
     override = os.environ.get("ARBRAIN_TREES")
-    return Path(override) if override else Path(__file__).resolve().parents[2] / "trees"
+    return Path(override) if override else Path(trees.__file__).resolve().parent
 
 
 def action_spec(action: AtomicAction, index: int) -> NodeSpec:
@@ -44,8 +45,8 @@ def action_spec(action: AtomicAction, index: int) -> NodeSpec:
 def guarded_action(action: AtomicAction, index: int) -> list[NodeSpec]:
     """Skill node, then one Guard per verification condition (Observe before the first
     condition that needs a refreshed scene)."""
-    import skills
-    from skills import conditions
+    from bt_arbrain import skills
+    from bt_arbrain.skills import conditions
 
     out = [action_spec(action, index)]
     observed = False

@@ -48,7 +48,7 @@ class SkillNode(py_trees.behaviour.Behaviour):
         self._terms: dict[str, float] = {}
 
     def initialise(self) -> None:
-        import skills
+        from bt_arbrain import skills
 
         action = AtomicAction(
             self.action.kind,

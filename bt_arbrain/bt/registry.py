@@ -169,7 +169,7 @@ def _validate_node(node: NodeSpec) -> None:
 
 
 def _validate_skill(node: NodeSpec) -> None:
-    import skills
+    from bt_arbrain import skills
     from bt_arbrain.types import AtomicAction
 
     kind = node.params["kind"]
@@ -188,7 +188,7 @@ def _validate_skill(node: NodeSpec) -> None:
 
 
 def _validate_guard(node: NodeSpec) -> None:
-    from skills import conditions
+    from bt_arbrain.skills import conditions
 
     from .conditions import BRAIN_CONDITIONS
 

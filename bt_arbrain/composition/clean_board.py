@@ -21,7 +21,7 @@ import numpy as np
 from bt_arbrain.catalog import ERASER
 from bt_arbrain.geometry import yaw_of
 from bt_arbrain.types import ExecutionRecord, GroundedGoal, GroundedTask, SceneState
-from skills import HandState
+from bt_arbrain.skills import HandState
 
 from .common import (CompositionError, act, chain, closest_yaw, grasp_z, hand_state, pick_body, safe_height,
                      symmetric_yaws)

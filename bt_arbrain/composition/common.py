@@ -10,12 +10,12 @@ from typing import Any, Iterable, Sequence
 
 import numpy as np
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.catalog import GRIPPER_MAX_WIDTH
 from bt_arbrain.control.kinematics import WRIST_MAX, wrist_angle
 from bt_arbrain.geometry import wrap_angle, yaw_of
 from bt_arbrain.types import AtomicAction, Condition, ObjectDescriptor, SceneState
-from skills import HandState
+from bt_arbrain.skills import HandState
 
 Pose = tuple[float, float, float, float]
 

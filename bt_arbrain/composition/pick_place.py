@@ -16,8 +16,8 @@ import numpy as np
 from bt_arbrain.catalog import BLOCK, BOWL
 from bt_arbrain.geometry import yaw_of
 from bt_arbrain.types import ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
-from skills import HandState
-from skills.conditions import in_region
+from bt_arbrain.skills import HandState
+from bt_arbrain.skills.conditions import in_region
 
 from .common import CompositionError, chain, grasp_z, hand_state, pick_body, place_body, safe_height, symmetric_yaws
 from .problem import Option, Pickup, PlanProblem, Slot

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from bt_arbrain.types import AtomicAction, ObjectDescriptor
 
-from skills import HandState
+from bt_arbrain.skills import HandState
 
 from .common import approach
 

@@ -29,8 +29,8 @@ from bt_arbrain.catalog import BRICK, PYRAMID
 from bt_arbrain.geometry import convex_hull, footprint, footprint_gap, object_pose, yaw_of
 from bt_arbrain.grounding.goals import SlotSpec, pyramid_slots
 from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
-from skills import HandState
-from skills.push import TIP_HEIGHT
+from bt_arbrain.skills import HandState
+from bt_arbrain.skills.push import TIP_HEIGHT
 
 from .common import (RELEASE_GAP, CompositionError, act, approach, chain, closest_yaw, grasp_z, hand_state,
                      pick_body, place_body, safe_height, symmetric_yaws, top_z, wrist_fits)

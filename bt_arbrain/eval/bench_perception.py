@@ -163,7 +163,7 @@ def score_scene(state: SceneState, truth: dict[str, dict], regions: dict[str, di
 def run(n_scenes: int = 52, depth_noise: float = 0.0, seed0: int = 0, n_stages: int = 20) -> dict[str, Any]:
     """Benchmark over n_scenes seeded scenes (kinds in turn) and n_stages pyramids under
     construction; returns the summary dict."""
-    from sim import make_scene  # the benchmark, not the brain, may use the simulator
+    from bt_arbrain.sim import make_scene  # the benchmark, not the brain, may use the simulator
 
     totals = {"gt": 0, "det": 0, "matched": 0, "pos": [], "yaw": [], "states": [], "residual": []}
     times: list[float] = []

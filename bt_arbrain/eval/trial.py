@@ -73,7 +73,7 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
     from bt_arbrain.bt.view import TransitionLog, TreeView
     from bt_arbrain.grounding import make_grounder
 
-    import sim
+    from bt_arbrain import sim
 
     options = options or RunOptions()
     validate_spec(spec)

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from typing import Any
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.types import ActionSequence, AtomicAction, SceneState
 
 from .base import GroundingError

@@ -21,7 +21,7 @@ import json
 from abc import ABC, abstractmethod
 from typing import Any
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.composition.common import hand_state
 from bt_arbrain.types import ActionSequence, ExecutionRecord, SceneState
 

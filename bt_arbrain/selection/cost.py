@@ -8,9 +8,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Iterable
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.types import AtomicAction
-from skills import CostTerms, HandState
+from bt_arbrain.skills import CostTerms, HandState
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from typing import Any, Sequence
 
 from bt_arbrain.composition import PlanProblem
 from bt_arbrain.types import ActionSequence, ObjectDescriptor
-from skills import HandState
+from bt_arbrain.skills import HandState
 
 from . import search
 from .cost import CostModel, sequence_cost

@@ -5,7 +5,7 @@ import pytest
 
 from bt_arbrain.control import CartesianQPController, PandaKinematics
 from control_helpers import URDF
-from sim import SimRobot, make_scene
+from bt_arbrain.sim import SimRobot, make_scene
 
 
 @pytest.fixture(scope="session")

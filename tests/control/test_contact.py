@@ -17,7 +17,7 @@ from bt_arbrain.control import (
 from bt_arbrain.control.kinematics import wrist_friendly_yaw
 from bt_arbrain.geometry import pose_from_xyzyaw, yaw_of
 from control_helpers import hold
-from sim import make_scene
+from bt_arbrain.sim import make_scene
 
 
 @pytest.fixture

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-import sim
+from bt_arbrain import sim
 from bt_arbrain.eval.trial import BadInput, TrialSpec, run_trial
 
 pytestmark = pytest.mark.slow

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-import sim
+from bt_arbrain import sim
 from bt_arbrain.bt.brain import Brain, BrainConfig
 from bt_arbrain.bt.nodes import SkillNode
 from bt_arbrain.bt.runner import Runner

@@ -9,7 +9,7 @@ import anthropic
 import httpx2
 import pytest
 
-import sim
+from bt_arbrain import sim
 from bt_arbrain.bt.brain import Brain, BrainConfig
 from bt_arbrain.bt.runner import Runner
 

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.composition import CompositionError, compose
 from bt_arbrain.composition.common import top_z
 from bt_arbrain.grounding import RulesGrounder

@@ -13,7 +13,7 @@ from bt_arbrain.selection import search
 from bt_arbrain.selection.evaluate import EvaluatedProblem
 from bt_arbrain.types import ActionSequence, AtomicAction, ExecutionRecord, ObjectDescriptor
 from bt_arbrain.geometry import object_pose
-from skills import HandState
+from bt_arbrain.skills import HandState
 
 import reasoning_scenes as scenes
 

@@ -9,7 +9,7 @@ import httpx
 import httpx2
 import pytest
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.grounding import GroundingError
 from bt_arbrain.grounding.sequence_schema import sequence_from_json, sequence_schema
 from bt_arbrain.grounding.single_call import SingleCallPlanner, make_single_call_planner

@@ -5,7 +5,7 @@ from typing import Iterator
 
 import pytest
 
-from sim import Scene, make_scene
+from bt_arbrain.sim import Scene, make_scene
 
 
 @pytest.fixture

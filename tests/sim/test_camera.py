@@ -6,8 +6,8 @@ import pytest
 
 from bt_arbrain.catalog import BLOCK
 from bt_arbrain.robot import Camera
-from sim import move_hand
-from sim.camera import TABLE_M_PER_PX
+from bt_arbrain.sim import move_hand
+from bt_arbrain.sim.camera import TABLE_M_PER_PX
 
 
 def _project(frame, point) -> tuple[np.ndarray, float]:

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from bt_arbrain.geometry import yaw_of
-from sim import HOME_Q, move_hand
+from bt_arbrain.sim import HOME_Q, move_hand
 
 
 def test_move_object_teleports_and_settles_keeping_its_state(scene_factory):

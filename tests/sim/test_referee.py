@@ -9,7 +9,7 @@ import pytest
 
 from bt_arbrain.catalog import BLOCK, BOWL
 from bt_arbrain.geometry import object_pose, rot_z
-from sim import move_hand
+from bt_arbrain.sim import move_hand
 
 
 def _build_pyramid(scene) -> None:

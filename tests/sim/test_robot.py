@@ -7,8 +7,8 @@ import pytest
 from bt_arbrain.catalog import BLOCK, BRICK
 from bt_arbrain.geometry import yaw_of
 from bt_arbrain.robot import Robot
-from sim import HOME_Q, move_hand
-from sim.robot import URDF
+from bt_arbrain.sim import HOME_Q, move_hand
+from bt_arbrain.sim.robot import URDF
 
 
 def _pick(robot, world, obj_id: str, grasp_z: float, width: float, lift_z: float = 0.25) -> None:

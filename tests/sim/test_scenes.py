@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from bt_arbrain.catalog import BRICK
-from sim import SCENES, SceneOptionError, make_scene, scene_options
-from sim.scenes import layout
+from bt_arbrain.sim import SCENES, SceneOptionError, make_scene, scene_options
+from bt_arbrain.sim.scenes import layout
 
 
 def _poses(scene) -> dict[str, np.ndarray]:

@@ -19,10 +19,10 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.types import AtomicAction, Condition, ObjectDescriptor, RobotState, SceneState
-from skills import conditions
-from skills.context import SkillContext
+from bt_arbrain.skills import conditions
+from bt_arbrain.skills.context import SkillContext
 
 #: Enough ticks for the slowest single action here (about 10 s of robot time at 8 periods/tick).
 MAX_TICKS = 400
@@ -106,7 +106,7 @@ class SkillBench:
 def skill_bench() -> Iterator[Callable[..., SkillBench]]:
     """Factory: skill_bench(scene_name="pick-place", seed=0, **options) -> SkillBench;
     every scene it builds is closed after the test."""
-    from sim import make_scene
+    from bt_arbrain.sim import make_scene
 
     built = []
 

@@ -5,8 +5,8 @@ import numpy as np
 
 from bt_arbrain.geometry import pose_from_xyzyaw
 from bt_arbrain.types import AtomicAction, ObjectDescriptor, RobotState, SceneState
-from skills.base import HandState
-from skills.conditions import ConditionContext
+from bt_arbrain.skills.base import HandState
+from bt_arbrain.skills.conditions import ConditionContext
 
 HOME = HandState((0.45, 0.0, 0.30, 0.0))
 

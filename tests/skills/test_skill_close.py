@@ -3,9 +3,9 @@ from __future__ import annotations
 
 from py_trees.common import Status
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.catalog import BLOCK, BRICK
-from skills.base import HandState
+from bt_arbrain.skills.base import HandState
 from skill_helpers import HOME, act, pick
 
 Close = skills.get("close")

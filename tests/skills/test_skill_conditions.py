@@ -8,7 +8,7 @@ import pytest
 
 from bt_arbrain.geometry import rot_z
 from bt_arbrain.types import Condition
-from skills import conditions
+from bt_arbrain.skills import conditions
 from skill_helpers import ctx_of, scene_with
 
 BOWL = {"bowl": {"center": [0.5, -0.2, 0.045], "radius": 0.085}}

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-import skills
+from bt_arbrain import skills
 from skill_helpers import HOME, act, grasp_yaw
 
 Descend = skills.get("descend")

@@ -4,9 +4,9 @@ from __future__ import annotations
 import pytest
 from py_trees.common import Status
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.types import Condition
-from skills.base import HandState
+from bt_arbrain.skills.base import HandState
 from skill_helpers import act, pick
 
 Lift = skills.get("lift")

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.geometry import wrap_angle, yaw_of
 from bt_arbrain.types import Condition
-from skills.base import HandState
+from bt_arbrain.skills.base import HandState
 from skill_helpers import HOME, act
 
 Move = skills.get("move")

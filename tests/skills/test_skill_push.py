@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-import skills
-from skills.base import HandState
-from skills.push import TIP_HEIGHT
+from bt_arbrain import skills
+from bt_arbrain.skills.base import HandState
+from bt_arbrain.skills.push import TIP_HEIGHT
 from skill_helpers import HOME, act
 
 Push = skills.get("push")

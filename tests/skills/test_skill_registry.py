@@ -3,10 +3,10 @@ from __future__ import annotations
 
 import pytest
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.types import CORE_ACTION_KINDS, AtomicAction, Condition
-from skills import conditions
-from skills.base import HandState, Skill
+from bt_arbrain.skills import conditions
+from bt_arbrain.skills.base import HandState, Skill
 from skill_helpers import HOME, act
 
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 from py_trees.common import Status
 
-import skills
-from skills.base import HandState
+from bt_arbrain import skills
+from bt_arbrain.skills.base import HandState
 from skill_helpers import act, pick
 
 Release = skills.get("release")

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.geometry import wrap_angle, yaw_of
 from skill_helpers import HOME, act
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from py_trees.common import Status
 
-import skills
+from bt_arbrain import skills
 from bt_arbrain.catalog import BLOCK
 from skill_helpers import HOVER, act, pick
 
