@@ -21,6 +21,9 @@ COLORS: dict[str, tuple[float, float, float, float]] = {
     "orange": (1.00, 0.50, 0.05, 1.0),
     "purple": (0.55, 0.15, 0.75, 1.0),
     "cyan": (0.10, 0.80, 0.85, 1.0),
+    "pink": (0.98, 0.45, 0.70, 1.0),
+    "brown": (0.42, 0.22, 0.08, 1.0),
+    "gray": (0.38, 0.38, 0.40, 1.0),  # darker than the table; height tells it from the table
     "tan": (0.72, 0.50, 0.28, 1.0),  # bricks
     "dark": (0.12, 0.12, 0.14, 1.0),  # eraser
     "white": (0.96, 0.96, 0.96, 1.0),  # board, bowl
