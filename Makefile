@@ -18,6 +18,7 @@ demo: $(STAMP)
 	$(BIN)/arbrain run "build a pyramid" --scene pyramid-irregular --seed 0 --show-tree
 
 test: $(STAMP)
+	$(BIN)/ruff check .
 	$(BIN)/python -m pytest -n 2 tests
 
 clean:

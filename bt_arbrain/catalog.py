@@ -97,3 +97,8 @@ PYRAMID = PyramidModel()
 
 #: Gripper: maximum opening between the fingers (m), Franka hand.
 GRIPPER_MAX_WIDTH = 0.08
+#: Below this opening (m) the fingers have closed on nothing (fully closed).
+GRIPPER_FULLY_CLOSED = 0.004
+
+#: Concepts that are places or surfaces, not things to carry.
+NOT_GRASPABLE = ("bowl", "board", "table")

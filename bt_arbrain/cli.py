@@ -11,6 +11,8 @@ import json
 import sys
 from typing import Any, Sequence
 
+from bt_arbrain.errors import ArbrainError
+
 EXAMPLES = """\
 examples:
   arbrain run "put all blocks in the bowl" --scene pick-place --seed 3 --json
@@ -20,13 +22,14 @@ examples:
   arbrain run "build a pyramid" --scene pyramid-flat --save-tree plan.yaml
   arbrain exec plan.yaml --scene pyramid-flat
   arbrain tree show trees/root.yaml
+  arbrain tree nodes
   arbrain skills
   arbrain eval --scene pick-place --trials 10 --workers 2 --out runs/pp
   arbrain bench controller --json
 """
 
 
-class CliError(Exception):
+class CliError(ArbrainError):
     """Bad input at the command line: one line on stderr, exit 2."""
 
 
@@ -76,9 +79,12 @@ def build_parser() -> argparse.ArgumentParser:
     ex.add_argument("--command", dest="command_text", default="", help="command to ground (default: the file's)")
     _trial_args(ex)
 
-    tree = sub.add_parser("tree", help="show or validate a tree file")
-    tree.add_argument("action", choices=("show", "validate"))
-    tree.add_argument("file")
+    tree = sub.add_parser("tree", help="show or validate a tree file, or list the node types",
+                          description="show FILE: the tree as an outline; validate FILE: every node against its "
+                                      "type's manifest and the blackboard data flow, errors as file:line: key: reason; "
+                                      "nodes: every node type with its parameters and ports.")
+    tree.add_argument("action", choices=("show", "validate", "nodes"))
+    tree.add_argument("file", nargs="?", help="tree YAML file (show, validate)")
 
     sub.add_parser("skills", help="list the atomic action library")
 
@@ -146,11 +152,14 @@ def _run_trial(args: argparse.Namespace, command: str, tree_file: str | None = N
 
 
 def cmd_run(args: argparse.Namespace) -> int:
+    if not args.command.strip():
+        raise CliError('the command is empty: say what to do, e.g. "put all blocks in the bowl"')
     return _run_trial(args, args.command)
 
 
 def cmd_exec(args: argparse.Namespace) -> int:
-    from bt_arbrain.bt.yaml_io import TreeError, load_tree, read_command
+    from bt_arbrain.bt import TreeError, load_tree
+    from bt_arbrain.bt.yaml_io import read_command
 
     try:
         load_tree(args.tree)
@@ -163,8 +172,13 @@ def cmd_exec(args: argparse.Namespace) -> int:
 
 
 def cmd_tree(args: argparse.Namespace) -> int:
-    from bt_arbrain.bt.yaml_io import TreeError, load_tree, outline
+    from bt_arbrain.bt import TreeError, load_tree, node_types, outline
 
+    if args.action == "nodes":
+        print("\n\n".join(cls.manifest.describe() for cls in sorted(node_types(), key=lambda c: c.manifest.name)))
+        return 0
+    if not args.file:
+        raise CliError(f"tree {args.action}: name the tree file, e.g. arbrain tree {args.action} trees/root.yaml")
     try:
         spec = load_tree(args.file)
     except TreeError as exc:
@@ -172,7 +186,8 @@ def cmd_tree(args: argparse.Namespace) -> int:
     if args.action == "show":
         print(outline(spec))
     else:
-        print(f"{args.file}: valid ({sum(1 for _ in spec.walk())} nodes)")
+        inputs = f"; input ports: {', '.join(spec.ports)}" if spec.ports else ""
+        print(f"{args.file}: valid ({sum(1 for _ in spec.walk())} nodes{inputs})")
     return 0
 
 

@@ -218,3 +218,33 @@ class ExecutionRecord:
         """A verified goal undone since (e.g. a block knocked back out of the bowl)."""
         if goal_id in self.verified_goals:
             self.verified_goals.remove(goal_id)
+
+
+@dataclass
+class RunState:
+    """What one run knows of itself, shared by the tree's nodes and read by the run-level
+    guards: the latest scene S_t, the task G_t as first grounded (its goals define
+    "complete") and as last grounded (unverified goals only), the record M_t, and the
+    installed plan's bookkeeping: the scene it was made from, the objects its actions have
+    acted on, and whether it failed (latched until a new plan is installed)."""
+
+    record: ExecutionRecord = field(default_factory=ExecutionRecord)
+    scene: SceneState | None = None
+    task: GroundedTask | None = None
+    active_task: GroundedTask | None = None
+    planned_scene: SceneState | None = None
+    touched: set[str] = field(default_factory=set)
+    plan_failed: bool = False
+
+    def goal(self, goal_id: str) -> GroundedGoal | None:
+        """A goal of the latest or the first grounding by id (None when unknown)."""
+        for task in (self.active_task, self.task):
+            for goal in task.goals if task else []:
+                if goal.id == goal_id:
+                    return goal
+        return None
+
+    def complete(self) -> bool:
+        """Every goal of the task as first grounded is verified."""
+        return self.task is not None and bool(self.task.goals) and all(
+            self.record.is_verified(g.id) for g in self.task.goals)

@@ -12,39 +12,22 @@ from __future__ import annotations
 
 import math
 from abc import ABC, abstractmethod
-from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING, Any, ClassVar
+from dataclasses import dataclass
+from typing import Any, ClassVar
 
-import numpy as np
+import py_trees
 
+from bt_arbrain.errors import ArbrainError
 from bt_arbrain.geometry import wrap_angle
+from bt_arbrain.hand import HandState, Pose
+from bt_arbrain.params import Param
 from bt_arbrain.types import AtomicAction, Condition
 
-if TYPE_CHECKING:  # pragma: no cover
-    import py_trees
-
-    from .context import SkillContext
+from .context import SkillContext
 
 
-class SkillParameterError(ValueError):
+class SkillParameterError(ArbrainError, ValueError):
     """An atomic action's parameters do not fit its skill (raised before any motion)."""
-
-
-@dataclass(frozen=True)
-class HandState:
-    """The planner's model of the hand between actions.
-
-    pose: [x, y, z, yaw] of the grasp frame (m, rad, base frame);
-    gripper: "open" or "closed"; holding: id of the held object or "".
-    """
-
-    pose: tuple[float, float, float, float]
-    gripper: str = "open"
-    holding: str = ""
-
-    def moved_to(self, pose: Any) -> "HandState":
-        # Direct construction: planners call this ~10^4 times per plan, replace() is 5x slower.
-        return HandState(tuple(float(v) for v in pose), self.gripper, self.holding)  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)
@@ -58,80 +41,6 @@ class CostTerms:
 
     def __add__(self, other: "CostTerms") -> "CostTerms":
         return CostTerms(self.d + other.d, self.theta + other.theta, self.g + other.g)
-
-
-@dataclass(frozen=True)
-class Param:
-    """One typed parameter of a skill.
-
-    kind: "float" | "pose" (4 floats [x, y, z, yaw]) | "point" (3 floats [x, y, z]) |
-          "path" (list of poses) | "str" | "bool";
-    group: "xi" (geometric) or "kappa" (gripper / contact); unit: for docs and `arbrain skills`.
-    """
-
-    name: str
-    kind: str
-    group: str
-    unit: str = ""
-    required: bool = True
-    default: Any = None
-    doc: str = ""
-    low: float | None = None
-    high: float | None = None
-    choices: tuple[str, ...] = ()  # allowed values of a "str" parameter (empty: any)
-
-    def describe(self) -> str:
-        """One line for `arbrain skills`: name, type, unit, default and meaning."""
-        unit = f" [{self.unit}]" if self.unit else ""
-        bounds = f" in [{self.low}, {self.high}]" if self.low is not None or self.high is not None else ""
-        choice = f" one of {'/'.join(self.choices)}" if self.choices else ""
-        default = "required" if self.required else "optional" if self.default is None else f"default {self.default!r}"
-        return f"{self.group}.{self.name}: {self.kind}{unit}{bounds}{choice}, {default} - {self.doc}"
-
-
-def _check_param(skill: str, p: Param, value: Any) -> None:
-    where = f"{skill}.{p.group}.{p.name}"
-    if p.kind == "float":
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-            raise SkillParameterError(f"{where} must be a finite number ({p.unit}), got {value!r}")
-        if p.low is not None and value < p.low or p.high is not None and value > p.high:
-            raise SkillParameterError(f"{where}={value} is outside [{p.low}, {p.high}] {p.unit}")
-    elif p.kind == "pose":
-        arr = np.asarray(value, dtype=float) if _is_seq(value) else None
-        if arr is None or arr.shape != (4,) or not np.all(np.isfinite(arr)):
-            raise SkillParameterError(f"{where} must be [x, y, z, yaw] (m, rad), got {value!r}")
-    elif p.kind == "point":
-        arr = np.asarray(value, dtype=float) if _is_seq(value) else None
-        if arr is None or arr.shape != (3,) or not np.all(np.isfinite(arr)):
-            raise SkillParameterError(f"{where} must be [x, y, z] (m), got {value!r}")
-    elif p.kind == "path":
-        if not _is_seq(value) or len(value) < 1:
-            raise SkillParameterError(f"{where} must be a non-empty list of [x, y, z, yaw] poses")
-        for i, pose in enumerate(value):
-            _check_param(skill, replace(p, kind="pose", name=f"{p.name}[{i}]"), pose)
-    elif p.kind == "str":
-        if not isinstance(value, str):
-            raise SkillParameterError(f"{where} must be a string, got {value!r}")
-        if p.choices and value not in p.choices:
-            raise SkillParameterError(f"{where}={value!r} must be one of {', '.join(p.choices)}")
-    elif p.kind == "bool":
-        if not isinstance(value, bool):
-            raise SkillParameterError(f"{where} must be true or false, got {value!r}")
-    else:  # pragma: no cover - a programming error in a skill's declaration
-        raise TypeError(f"unknown parameter kind {p.kind!r}")
-
-
-def _is_seq(value: Any) -> bool:
-    return isinstance(value, (list, tuple, np.ndarray))
-
-
-Pose = tuple[float, float, float, float]
-
-
-def as_pose(value: Any) -> Pose:
-    """[x, y, z, yaw] as a tuple of floats."""
-    x, y, z, yaw = value
-    return (float(x), float(y), float(z), float(yaw))
 
 
 def segment_costs(start: Pose, waypoints: list[Pose]) -> tuple[float, float]:
@@ -152,7 +61,7 @@ class Skill(ABC):
     name: ClassVar[str]
     summary: ClassVar[str]
     params: ClassVar[tuple[Param, ...]] = ()
-    #: Names of the verification predicates (in `skills.conditions`) this skill can emit.
+    #: Names of the verification predicates (`bt_arbrain.verification`) this skill can emit.
     condition_names: ClassVar[tuple[str, ...]] = ()
     #: How this skill's cost terms arise, for `describe`.
     cost_doc: ClassVar[str] = "d = EE translation (m), theta = |yaw change| (rad), g = 0"
@@ -174,7 +83,9 @@ class Skill(ABC):
         for p in cls.params:
             group = action.xi if p.group == "xi" else action.kappa
             if p.name in group:
-                _check_param(cls.name, p, group[p.name])
+                problem = p.problem(group[p.name])
+                if problem:
+                    raise SkillParameterError(f"{cls.name}.{problem}")
             elif p.required:
                 raise SkillParameterError(f"{cls.name}: missing parameter {p.group}.{p.name} ({p.unit})")
         cls.check(action)
@@ -235,7 +146,7 @@ class Skill(ABC):
     # ---- execution ----------------------------------------------------------------
     @classmethod
     @abstractmethod
-    def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> "py_trees.behaviour.Behaviour":
+    def behaviour(cls, action: AtomicAction, ctx: SkillContext, name: str = "") -> py_trees.behaviour.Behaviour:
         """A py_trees Behaviour executing `action` on `ctx.robot` (validated first)."""
 
     @classmethod

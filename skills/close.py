@@ -2,17 +2,18 @@
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
 import py_trees
 
+from bt_arbrain.hand import HandState
+from bt_arbrain.params import Param
 from bt_arbrain.types import AtomicAction, Condition
 
-from .base import HandState, Param, Skill
+from .base import Skill
+from .context import SkillContext
+from .execution import GripperMotion
 from .registry import register
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .context import SkillContext
 
 
 @register
@@ -41,8 +42,7 @@ class Close(Skill):
         return [Condition("object_held", {"width": float(action.kappa["width"]), "object": action.target})]
 
     @classmethod
-    def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> py_trees.behaviour.Behaviour:
-        from .execution import GripperMotion
+    def behaviour(cls, action: AtomicAction, ctx: SkillContext, name: str = "") -> py_trees.behaviour.Behaviour:
 
         cls.validate(action)
         force = float(cls.param(action, "force"))

@@ -9,14 +9,14 @@ from typing import Any, Callable
 
 import numpy as np
 
+from bt_arbrain.catalog import GRIPPER_FULLY_CLOSED
 from bt_arbrain.control import CartesianQPController, PandaKinematics
 from bt_arbrain.control.contact import ContactParams
 from bt_arbrain.geometry import xyzyaw_of
+from bt_arbrain.hand import HandState, as_pose
 from bt_arbrain.robot import Robot
 from bt_arbrain.types import RobotState, SceneState
-
-from .base import HandState, as_pose
-from .conditions import FULLY_CLOSED, ConditionContext
+from bt_arbrain.verification import ConditionContext
 
 STALE_COMMAND = 0.02  # rad: a remembered command this far from the joints is not ours any more
 
@@ -53,12 +53,12 @@ class SkillContext:
     @classmethod
     def create(
         cls, robot: Robot, kinematics: PandaKinematics | None = None, **settings: Any
-    ) -> "SkillContext":
+    ) -> SkillContext:
         """A context for `robot`; the hand state starts from what the robot measures."""
         kin = kinematics or PandaKinematics(robot.urdf_path(), ee_frame=robot.ee_frame)
         ctrl = CartesianQPController(kin, dt=robot.control_period)
         pose = as_pose(xyzyaw_of(kin.fk(robot.joint_positions())))
-        gripper = "open" if robot.gripper_width() > FULLY_CLOSED else "closed"
+        gripper = "open" if robot.gripper_width() > GRIPPER_FULLY_CLOSED else "closed"
         return cls(robot, kin, ctrl, HandState(pose, gripper), **settings)
 
     def ee_pose(self) -> np.ndarray:

@@ -2,17 +2,17 @@
 stopping early when the hand touches something."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
 import py_trees
 
+from bt_arbrain.params import Param
 from bt_arbrain.types import AtomicAction, Condition
 
-from .base import Param, VerticalSkill
+from .base import VerticalSkill
+from .context import SkillContext
+from .execution import ArmMotion, MotionSpec
 from .registry import register
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .context import SkillContext
 
 DEFAULT_CONTACT_FORCE = 5.0  # N: well above sensor noise, far below what damages a brick
 
@@ -40,8 +40,7 @@ class Descend(VerticalSkill):
                           {"z": float(action.xi["z"]), "contact_force": float(cls.param(action, "contact_force"))})]
 
     @classmethod
-    def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> py_trees.behaviour.Behaviour:
-        from .execution import ArmMotion, MotionSpec
+    def behaviour(cls, action: AtomicAction, ctx: SkillContext, name: str = "") -> py_trees.behaviour.Behaviour:
 
         cls.validate(action)
         stop = float(cls.param(action, "contact_force")) if cls.param(action, "stop_on_contact") else None

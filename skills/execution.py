@@ -7,6 +7,7 @@ last commanded. Timeouts run on the robot clock (simulated seconds in simulation
 """
 from __future__ import annotations
 
+import abc
 import math
 from dataclasses import dataclass, replace
 from typing import Callable, Iterator
@@ -52,7 +53,7 @@ class MotionSpec:
     gripper_width: float | None = None
 
 
-class SkillBehaviour(py_trees.behaviour.Behaviour):
+class SkillBehaviour(py_trees.behaviour.Behaviour, metaclass=abc.ABCMeta):
     """Common life cycle: start, advance a few control periods per tick, finish with the
     hand state updated, fail with a clear message, halt when preempted."""
 
@@ -63,19 +64,20 @@ class SkillBehaviour(py_trees.behaviour.Behaviour):
         self._start_error = ""
 
     # -- what subclasses define -----------------------------------------------------
+    @abc.abstractmethod
     def start(self) -> float:
         """Begin the action; return its expected duration (s)."""
-        raise NotImplementedError
 
+    @abc.abstractmethod
     def advance(self) -> Status:
         """One control period: RUNNING, or the action's end status."""
-        raise NotImplementedError
 
     def halt(self) -> None:
         """Stop moving now and hold the arm."""
 
     # -- py_trees life cycle --------------------------------------------------------
     def initialise(self) -> None:
+        """Start the action and set its deadline (expected duration + margin, robot clock)."""
         self.feedback_message = ""
         self.ctx.outcome = {"skill": self.skill.name}
         try:
@@ -86,6 +88,8 @@ class SkillBehaviour(py_trees.behaviour.Behaviour):
         self._deadline = self.ctx.robot.time() + expected + self.ctx.timeout_margin
 
     def update(self) -> Status:
+        """Advance `steps_per_tick` control periods: SUCCESS / FAILURE when the action ends
+        (or its deadline passes, or the controller refuses), RUNNING otherwise."""
         if self._start_error:
             return self._fail(self._start_error)
         try:
@@ -105,6 +109,7 @@ class SkillBehaviour(py_trees.behaviour.Behaviour):
         return Status.RUNNING
 
     def terminate(self, new_status: Status) -> None:
+        """Preempted while running: halt and hold the arm, and forget the predicted end state."""
         if new_status == Status.INVALID and self.status == Status.RUNNING:
             self.halt()
             self.ctx.outcome["preempted"] = True
@@ -136,6 +141,7 @@ class ArmMotion(SkillBehaviour):
         self.executor: MotionExecutor | None = None
 
     def start(self) -> float:
+        """Plan the path from the last joint command's pose and start the executor."""
         ctx, spec = self.ctx, self.spec
         # Continue the previous command exactly (no step in the joint targets); the path
         # starts where that command puts the hand.
@@ -156,6 +162,7 @@ class ArmMotion(SkillBehaviour):
         return traj.duration + MOTION_TOLERANCES.settle_timeout
 
     def advance(self) -> Status:
+        """One control period; stop early on contact when asked; judge convergence at the end."""
         ex = self.executor
         done = ex.step()
         self.ctx.q_command = ex.q_command
@@ -176,6 +183,7 @@ class ArmMotion(SkillBehaviour):
         return Status.FAILURE
 
     def halt(self) -> None:
+        """Stop the executor where it is and keep its last command."""
         if self.executor is not None and not self.executor.done:
             self.executor.stop()
             self.ctx.q_command = self.executor.q_command
@@ -194,6 +202,7 @@ class GripperMotion(SkillBehaviour):
         self._ref_time = 0.0
 
     def start(self) -> float:
+        """Send the gripper command, holding the arm at its current command."""
         robot = self.ctx.robot
         self._q_hold = self.ctx.hold_command()
         self.ctx.q_command = self._q_hold
@@ -202,6 +211,7 @@ class GripperMotion(SkillBehaviour):
         return GRIPPER_TIMEOUT_S
 
     def advance(self) -> Status:
+        """Hold the arm; SUCCESS once the opening has not changed for GRIPPER_SETTLE_S."""
         robot = self.ctx.robot
         robot.command(self._q_hold)
         width, now = robot.gripper_width(), robot.time()
@@ -222,6 +232,7 @@ class Steps(py_trees.composites.Sequence):
         super().__init__(name, memory=True, children=children)
 
     def tick(self) -> Iterator[py_trees.behaviour.Behaviour]:
+        """py_trees' memory sequence, then the current step's feedback as this node's."""
         yield from super().tick()
         if self.current_child is not None:
             self.feedback_message = self.current_child.feedback_message

@@ -1,17 +1,17 @@
 """Lift: raise the end effector (and what it holds) straight up to a clearance height."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
 import py_trees
 
+from bt_arbrain.params import Param
 from bt_arbrain.types import AtomicAction, Condition
 
-from .base import Param, VerticalSkill
+from .base import VerticalSkill
+from .context import SkillContext
+from .execution import ArmMotion, MotionSpec
 from .registry import register
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .context import SkillContext
 
 
 @register
@@ -36,8 +36,7 @@ class Lift(VerticalSkill):
         return [Condition("object_lifted", args)]
 
     @classmethod
-    def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> py_trees.behaviour.Behaviour:
-        from .execution import ArmMotion, MotionSpec
+    def behaviour(cls, action: AtomicAction, ctx: SkillContext, name: str = "") -> py_trees.behaviour.Behaviour:
 
         cls.validate(action)
         spec = MotionSpec(speed=float(cls.param(action, "speed")), max_force=cls.param(action, "max_force"))

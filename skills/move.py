@@ -5,17 +5,18 @@ kappa mode="contact", which keeps a normal force on the surface while following 
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
 import py_trees
 
+from bt_arbrain.hand import HandState, Pose, as_pose
+from bt_arbrain.params import Param
 from bt_arbrain.types import AtomicAction, Condition
 
-from .base import HandState, Param, Pose, Skill, SkillParameterError, as_pose
+from .base import Skill, SkillParameterError
+from .context import SkillContext
+from .execution import ArmMotion, MotionSpec
 from .registry import register
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .context import SkillContext
 
 
 @register
@@ -69,8 +70,7 @@ class Move(Skill):
         return [Condition("ee_at_pose", {"pose": end})]
 
     @classmethod
-    def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> py_trees.behaviour.Behaviour:
-        from .execution import ArmMotion, MotionSpec
+    def behaviour(cls, action: AtomicAction, ctx: SkillContext, name: str = "") -> py_trees.behaviour.Behaviour:
 
         cls.validate(action)
         contact = float(cls.param(action, "force")) if cls.param(action, "mode") == "contact" else None

@@ -13,17 +13,18 @@ gripper if it is open, then follows the path.
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
 import py_trees
 
+from bt_arbrain.hand import HandState, Pose, as_pose
+from bt_arbrain.params import Param
 from bt_arbrain.types import AtomicAction, Condition
 
-from .base import HandState, Param, Pose, Skill, SkillParameterError, as_pose
+from .base import Skill, SkillParameterError
+from .context import SkillContext
+from .execution import ArmMotion, GripperMotion, MotionSpec, Steps
 from .registry import register
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .context import SkillContext
 
 #: Push heights (grasp frame z, m) that tipped a brick flat in the measurements.
 TIP_HEIGHT = {"vertical": 0.065, "side": 0.0425}
@@ -73,8 +74,7 @@ class Push(Skill):
         return [Condition("object_tipped_flat", {"object": action.target})] if action.target else []
 
     @classmethod
-    def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> py_trees.behaviour.Behaviour:
-        from .execution import ArmMotion, GripperMotion, MotionSpec, Steps
+    def behaviour(cls, action: AtomicAction, ctx: SkillContext, name: str = "") -> py_trees.behaviour.Behaviour:
 
         cls.validate(action)
         return Steps(name or f"Push {action.target}".strip(), [

@@ -3,10 +3,13 @@ from __future__ import annotations
 
 from typing import Iterator, TypeVar
 
+from bt_arbrain import verification
+from bt_arbrain.errors import ArbrainError
+
 from .base import Skill
 
 
-class UnknownSkillError(KeyError):
+class UnknownSkillError(ArbrainError, KeyError):
     """No skill of that name is registered; the message lists the known ones."""
 
     def __str__(self) -> str:  # KeyError would print the message with quotes
@@ -53,12 +56,10 @@ def names() -> tuple[str, ...]:
 def describe() -> str:
     """The library as text for `arbrain skills`: each skill with its parameters (units,
     defaults), cost terms and verification conditions."""
-    from . import conditions  # late: conditions is a sibling registry, not a dependency
-
     header = (
         "Atomic action library (poses [x, y, z, yaw] of the grasp frame, base frame, m / rad;\n"
         "cost terms: d = end-effector translation m, theta = yaw rotation rad, g = gripper operations)"
     )
     cards = [skill.describe() for skill in all_skills()]
-    preds = "\n".join(f"    {p.signature()}" for p in conditions.all_predicates())
+    preds = "\n".join(f"    {p.signature()}" for p in verification.all_predicates())
     return "\n\n".join([header, *cards, "Verification predicates:\n" + preds])

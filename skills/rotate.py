@@ -1,17 +1,18 @@
 """Rotate: turn the end effector in place about the vertical axis to an absolute yaw."""
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, ClassVar
+from typing import ClassVar
 
 import py_trees
 
+from bt_arbrain.hand import HandState
+from bt_arbrain.params import Param
 from bt_arbrain.types import AtomicAction, Condition
 
-from .base import HandState, Param, Skill
+from .base import Skill
+from .context import SkillContext
+from .execution import ArmMotion, MotionSpec
 from .registry import register
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .context import SkillContext
 
 
 @register
@@ -36,8 +37,7 @@ class Rotate(Skill):
         return [Condition("ee_yaw_at", {"yaw": float(action.xi["yaw"])})]
 
     @classmethod
-    def behaviour(cls, action: AtomicAction, ctx: "SkillContext", name: str = "") -> py_trees.behaviour.Behaviour:
-        from .execution import ArmMotion, MotionSpec
+    def behaviour(cls, action: AtomicAction, ctx: SkillContext, name: str = "") -> py_trees.behaviour.Behaviour:
 
         cls.validate(action)
         return ArmMotion(name or "Rotate", cls, action, ctx, MotionSpec(yaw_speed=cls.param(action, "speed")))

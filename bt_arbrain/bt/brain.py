@@ -1,4 +1,4 @@
-"""The Brain: the run-time state the tree's nodes share (robot, camera, S_t, G_t, M_t).
+"""The Brain: what the tree's nodes share in one run (robot, camera, S_t, G_t, M_t).
 
 It is the only place that wires perception, reasoning, control and skills together, so
 every node stays a thin adapter. It sees the world only through `Robot` and `Camera`.
@@ -8,38 +8,51 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from bt_arbrain import verification
+from bt_arbrain.composition import CompositionError
+from bt_arbrain.control import PandaKinematics
+from bt_arbrain.errors import ArbrainError
+from bt_arbrain.grounding import Grounder, GroundingError, make_single_call_planner
+from bt_arbrain.perception import perceive
 from bt_arbrain.robot import Camera, Robot
-from bt_arbrain.types import ExecutionRecord, GroundedTask, RobotState, SceneState
+from bt_arbrain.selection import Feasibility, PlanResult, SelectionError, SelectionReport, ik_reachable, plan
+from bt_arbrain.selection.cost import CostModel, sequence_cost
+from bt_arbrain.skills.context import SkillContext
+from bt_arbrain.types import Condition, ExecutionRecord, GroundedTask, RobotState, RunState, SceneState
+
+#: The ablations a run may be asked for (`arbrain run --variant`).
+ABLATIONS = ("full", "no-state-inference", "no-cost-selection", "open-loop", "single-call")
 
 
 @dataclass
 class BrainConfig:
-    """Run settings. observe_pose: [x, y, z, yaw] (m, rad, base frame) where the arm is out
-    of the camera's view; steps_per_tick: control periods a running skill advances per tick."""
+    """Run settings. ablation: one of ABLATIONS (the paper's component ablations);
+    observe_pose: [x, y, z, yaw] (m, rad, base frame) where the arm is out of the camera's
+    view; clear_height (m): rise to this height before crossing the workspace;
+    steps_per_tick: control periods a running skill advances per tick; time_limit_s:
+    robot-clock seconds a run may take; seed: for the seeded-random selection ablation;
+    llm_options: given to an LLM backend (e.g. an injected client in tests)."""
 
     planner: str = "rules"
-    variant: str = "full"
-    max_replans: int = 8
+    ablation: str = "full"
     observe_pose: tuple[float, float, float, float] = (0.25, 0.0, 0.45, 0.0)
-    clear_height: float = 0.22  # m: rise to this height before crossing the workspace
+    clear_height: float = 0.22
     steps_per_tick: int = 8
     time_limit_s: float = 900.0
-    seed: int = 0  # for the seeded-random selection ablation
-    llm_options: dict[str, Any] = field(default_factory=dict)  # e.g. an injected client for tests
+    seed: int = 0
+    llm_options: dict[str, Any] = field(default_factory=dict)
 
 
-class PlanningFailed(RuntimeError):
+class PlanningFailed(ArbrainError, RuntimeError):
     """Grounding, composition or selection found no plan; the message says why."""
 
 
 class Brain:
-    """Shared state of one run: the latest scene S_t, the task G_t and the record M_t."""
+    """Shared state of one run: `state` holds S_t, G_t and M_t (a RunState the run-level
+    guards read); the methods perceive, plan and verify."""
 
-    def __init__(self, robot: Robot, camera: Camera, command: str, config: BrainConfig, grounder: Any) -> None:
-        from bt_arbrain.control import PandaKinematics
-        from bt_arbrain.selection import Feasibility, ik_reachable
-        from bt_arbrain.skills.context import SkillContext
-
+    def __init__(self, robot: Robot, camera: Camera, command: str, config: BrainConfig,
+                 grounder: Grounder | None) -> None:
         self.robot = robot
         self.camera = camera
         self.command = command
@@ -49,33 +62,43 @@ class Brain:
         self.feasibility = Feasibility(ik_reachable(self.kinematics))  # caches IK across replans
         self.skill_ctx = SkillContext.create(robot, self.kinematics, steps_per_tick=config.steps_per_tick,
                                              perceive=self.perceive_scene)
-        self.scene: SceneState | None = None
-        self.task: GroundedTask | None = None  # G_t as first grounded: its goals define "complete"
-        self.active_task: GroundedTask | None = None  # the latest grounding (unverified goals only)
-        self.record = ExecutionRecord()
-        self.plan_failed = False  # latched by the runner when the guarded plan fails
-        self.planned_scene: SceneState | None = None  # S_t the installed plan was made from
-        self.touched: set[str] = set()  # objects the installed plan's actions have acted on
-        self.blackboard: dict[str, Any] = {}  # port values ("{key}" in tree files)
+        self.state = RunState()
         self._last_failure = ""
+
+    # ---- the run state, by name --------------------------------------------------------
+    @property
+    def scene(self) -> SceneState | None:
+        """S_t: the latest perceived scene."""
+        return self.state.scene
+
+    @property
+    def task(self) -> GroundedTask | None:
+        """G_t as first grounded: its goals define "complete"."""
+        return self.state.task
+
+    @property
+    def active_task(self) -> GroundedTask | None:
+        """The latest grounding (unverified goals only)."""
+        return self.state.active_task
+
+    @property
+    def record(self) -> ExecutionRecord:
+        """M_t: the verified goals, the actions run, the replans."""
+        return self.state.record
 
     # ---- sensing -----------------------------------------------------------------
     def robot_state(self) -> RobotState:
-        q = self.robot.joint_positions()
-        return RobotState(q=q, gripper_width=self.robot.gripper_width(), ee_pose=self.kinematics.fk(q),
-                          force=self.robot.contact_force(), stamp=self.robot.time())
+        """Proprioception now (joints, gripper, end-effector pose by FK, force, clock)."""
+        return self.skill_ctx.robot_state()
 
     def perceive_scene(self) -> SceneState:
         """Capture a frame and refresh S_t, keeping object identities from the last one."""
-        from bt_arbrain.perception import perceive
-
-        rgbd = self.camera.capture()
-        scene = perceive(rgbd, self.robot_state(), previous=self.scene)
-        if self.config.variant == "no-state-inference":
+        scene = perceive(self.camera.capture(), self.robot_state(), previous=self.state.scene)
+        if self.config.ablation == "no-state-inference":
             for obj in scene.objects.values():  # the ablation: every brick believed flat
                 if obj.concept == "brick":
                     obj.state = "flat"
-        self.scene = scene
+        self.state.scene = scene
         return scene
 
     def yield_arm(self) -> None:
@@ -87,82 +110,65 @@ class Brain:
         self.robot.command(q)
 
     # ---- reasoning ---------------------------------------------------------------
-    def make_plan(self) -> Any:
+    def make_plan(self) -> PlanResult:
         """Ground, compose and select from the current scene and record (no motion).
 
         Raises PlanningFailed with the grounding / composition / selection reason."""
-        from bt_arbrain.composition import CompositionError
-        from bt_arbrain.grounding import GroundingError
-        from bt_arbrain.selection import SelectionError, plan
-
-        if self.scene is None:
+        if self.state.scene is None:
             raise PlanningFailed("no scene perceived yet")
         self.recheck_verified()
-        variant = "no-cost-selection" if self.config.variant == "no-cost-selection" else "full"
+        mode = "first" if self.config.ablation == "no-cost-selection" else "cost"
         try:
-            if self.config.variant == "single-call":
+            if self.config.ablation == "single-call":
                 result = self._single_call()
             else:
-                result = plan(self.command, self.scene, self.record, self.grounder, variant=variant,
+                result = plan(self.command, self.state.scene, self.state.record, self.grounder, mode=mode,
                               feasibility=self.feasibility, seed=self.config.seed)
         except (GroundingError, CompositionError, SelectionError) as exc:
             raise PlanningFailed(str(exc)) from None
-        self.task = self.task or result.task
-        self.active_task = result.task
+        self.state.task = self.state.task or result.task
+        self.state.active_task = result.task
         return result
 
-    def _single_call(self) -> Any:
+    def _single_call(self) -> PlanResult:
         """The single-call ablation: one LLM call from command and scene to the whole action
         sequence, costed but neither grounded into goals nor composed and selected. With no
         goals to verify, the run ends when the sequence does (the referee judges)."""
-        from bt_arbrain.grounding import make_single_call_planner
-        from bt_arbrain.selection.cost import CostModel, sequence_cost
-        from bt_arbrain.selection.planner import PlanResult
-        from bt_arbrain.selection.select import SelectionReport
-
         planner = make_single_call_planner(self.config.planner, **self.config.llm_options)
-        sequence = planner.plan(self.command, self.scene, self.record)
+        sequence = planner.plan(self.command, self.state.scene, self.state.record)
         sequence.cost, terms = sequence_cost(CostModel(), self.skill_ctx.hand, sequence.actions)
         sequence.terms = {"d": terms.d, "theta": terms.theta, "g": terms.g}
         return PlanResult(GroundedTask(self.command, "single-call", []), sequence, SelectionReport("single-call"))
 
     def plan_installed(self) -> None:
-        """A new plan starts: it was made from the latest scene and has touched nothing."""
-        self.planned_scene = self.scene
-        self.touched = set()
+        """A new plan starts: it was made from the latest scene, has touched nothing and
+        has not failed."""
+        self.state.planned_scene = self.state.scene
+        self.state.touched = set()
+        self.state.plan_failed = False
 
     # ---- verification --------------------------------------------------------------
-    def condition_context(self) -> Any:
-        from bt_arbrain.skills.conditions import ConditionContext
-
-        return ConditionContext(robot=self.robot_state(), scene=self.scene, hand=self.skill_ctx.hand,
-                                task=self.active_task, outcome=self.skill_ctx.outcome)
+    def condition_context(self) -> verification.ConditionContext:
+        """What a predicate sees now (the latest scene; no new perception)."""
+        return verification.ConditionContext(robot=self.robot_state(), scene=self.state.scene,
+                                             hand=self.skill_ctx.hand, task=self.state.active_task,
+                                             outcome=self.skill_ctx.outcome, run=self.state)
 
     def check(self, name: str, args: dict[str, Any]) -> tuple[bool, str]:
-        """Evaluate a verification predicate now (run-level guards first, then skills')."""
-        from bt_arbrain.skills import conditions
-
-        from .conditions import BRAIN_CONDITIONS
-
-        if name in BRAIN_CONDITIONS:
-            ok, reason = BRAIN_CONDITIONS[name](self, **args)
-        else:
-            ok, reason = conditions.get(name)(self.condition_context(), **args)
+        """Evaluate a verification predicate now; a failure is noted as the last one."""
+        ok, reason = verification.evaluate(Condition(name, args), self.condition_context())
         if not ok:
             self.note_failure(f"{name}: {reason}")
         return ok, reason
 
     def verify_goal(self, goal_id: str) -> tuple[bool, str]:
         """Decide a grounded goal from the refreshed scene; record it when verified."""
-        from bt_arbrain.skills import conditions
-
-        goals = [*(self.active_task.goals if self.active_task else []), *(self.task.goals if self.task else [])]
-        goal = next((g for g in goals if g.id == goal_id), None)
+        goal = self.state.goal(goal_id)
         if goal is None or goal.verify is None:
             return False, f"goal {goal_id!r} has no verification condition"
-        ok, reason = conditions.evaluate(goal.verify, self.condition_context())
+        ok, reason = verification.evaluate(goal.verify, self.condition_context())
         if ok:
-            self.record.mark_verified(goal_id)
+            self.state.record.mark_verified(goal_id)
         else:
             self.note_failure(f"goal {goal_id} not verified: {reason}")
         return ok, reason
@@ -172,30 +178,27 @@ class Brain:
         their object is seen (not inferred or occluded) and the goal's check fails, e.g. a
         block knocked back out of the bowl. Goals without a named object (a pyramid slot,
         whose brick may be hidden under the next level) are kept."""
-        from bt_arbrain.skills import conditions
-
         undone = []
-        goals = {g.id: g for g in [*(self.task.goals if self.task else []),
-                                   *(self.active_task.goals if self.active_task else [])]}
-        for goal_id in list(self.record.verified_goals):
-            goal = goals.get(goal_id)
-            obj = self.scene.objects.get(goal.target) if goal is not None and self.scene is not None else None
+        scene = self.state.scene
+        for goal_id in list(self.state.record.verified_goals):
+            goal = self.state.goal(goal_id)
+            obj = scene.objects.get(goal.target) if goal is not None and scene is not None else None
             if obj is None or goal.verify is None or obj.attrs.get("inferred") or obj.attrs.get("occluded"):
                 continue
-            ok, reason = conditions.evaluate(goal.verify, self.condition_context())
+            ok, reason = verification.evaluate(goal.verify, self.condition_context())
             if not ok:
-                self.record.unmark_verified(goal_id)
+                self.state.record.unmark_verified(goal_id)
                 self.note_failure(f"goal {goal_id} undone: {reason}")
                 undone.append(goal_id)
         return undone
 
     def note_failure(self, message: str) -> None:
+        """Remember why the latest check or action failed (the replan's reason)."""
         self._last_failure = message
 
     def last_failure(self) -> str:
         return self._last_failure
 
     def task_complete(self) -> bool:
-        return self.task is not None and bool(self.task.goals) and all(
-            self.record.is_verified(g.id) for g in self.task.goals
-        )
+        """Every goal of G_t is verified from observation."""
+        return self.state.complete()

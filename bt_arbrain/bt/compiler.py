@@ -12,9 +12,9 @@ import os
 from pathlib import Path
 from typing import Any
 
-from bt_arbrain import trees
+from bt_arbrain import skills, trees, verification
 from bt_arbrain.geometry import wrap_angle
-from bt_arbrain.types import ActionSequence, AtomicAction, GroundedTask
+from bt_arbrain.types import ActionSequence, AtomicAction, GroundedGoal, GroundedTask
 
 from .spec import NodeSpec
 from .yaml_io import load_tree
@@ -34,9 +34,9 @@ def action_spec(action: AtomicAction, index: int) -> NodeSpec:
     if action.target:
         params["target"] = action.target
     if action.xi:
-        params["xi"] = _plain(action.xi)
+        params["xi"] = yaml_safe(action.xi)
     if action.kappa:
-        params["kappa"] = _plain(action.kappa)
+        params["kappa"] = yaml_safe(action.kappa)
     if action.goal:
         params["goal"] = action.goal
     return NodeSpec("Skill", f"{index:02d} {_label(action)}", params)
@@ -45,18 +45,15 @@ def action_spec(action: AtomicAction, index: int) -> NodeSpec:
 def guarded_action(action: AtomicAction, index: int) -> list[NodeSpec]:
     """Skill node, then one Guard per verification condition (Observe before the first
     condition that needs a refreshed scene)."""
-    from bt_arbrain import skills
-    from bt_arbrain.skills import conditions
-
     out = [action_spec(action, index)]
     observed = False
     for cond in skills.get(action.kind).verification(action):
-        if conditions.needs_scene(cond) and not observed:
+        if verification.needs_scene(cond) and not observed:
             out.append(NodeSpec("Observe", f"observe after {index:02d}"))
             observed = True
         params: dict[str, Any] = {"condition": cond.name}
         if cond.args:
-            params["args"] = _plain(cond.args)
+            params["args"] = yaml_safe(cond.args)
         out.append(NodeSpec("Guard", f"{cond.name}?", params))
     return out
 
@@ -69,7 +66,7 @@ def without_verification(spec: NodeSpec) -> NodeSpec:
     removed (and no replanning budget)."""
     kids = [without_verification(c) for c in spec.children if c.type not in VERIFICATION_TYPES]
     params = {**spec.params, "max_replans": 0} if spec.type == "Replan" else dict(spec.params)
-    return NodeSpec(spec.type, spec.name, params, kids, spec.source)
+    return NodeSpec(spec.type, spec.name, params, kids, spec.source, spec.ports)
 
 
 def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path | None = None,
@@ -112,7 +109,7 @@ def _one_observation(block: NodeSpec) -> NodeSpec:
     return NodeSpec(block.type, block.name, block.params, kept, block.source)
 
 
-def _template_vars(goal: Any) -> dict[str, str]:
+def _template_vars(goal: GroundedGoal) -> dict[str, str]:
     values = {"goal": goal.id, "target": goal.target, "relation": goal.relation}
     values.update({k: v for k, v in goal.params.items() if isinstance(v, str)})
     return values
@@ -165,14 +162,14 @@ def _short(value: Any) -> str:
     return str(value)
 
 
-def _plain(value: Any) -> Any:
+def yaml_safe(value: Any) -> Any:
     """Plain YAML-safe data (numpy scalars and arrays become floats and lists)."""
     if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
+        return {str(k): yaml_safe(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
+        return [yaml_safe(v) for v in value]
     if hasattr(value, "tolist"):
-        return _plain(value.tolist())
+        return yaml_safe(value.tolist())
     if isinstance(value, float):
         return round(value, 6)
     return value

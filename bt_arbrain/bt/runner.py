@@ -1,20 +1,30 @@
 """Tick the root tree until the task is verified complete, the replanning budget is spent
-or the time limit passes. New plans are swapped in between ticks (post-tick handler)."""
+or the time limit passes. New plans are swapped in between ticks (a post-tick handler);
+observers (the live view, the transition log, a video recorder, fault injection) attach
+to the same py_trees tree as post-tick handlers and visitors."""
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Callable
 
 import py_trees
 from py_trees.common import Status
 
-from . import builder
+from bt_arbrain.selection import PlanResult
+
 from .brain import Brain
+from .builder import build
 from .compiler import compile_plan, trees_dir, without_verification
-from .spec import NodeSpec
-from .view import TransitionLog, TreeView
+from .context import BuildContext
+from .nodes import PlanSlot
+from .ports import Ports
+from .spec import NodeSpec, TreeError
+from .validation import check_flow, validate
 from .yaml_io import load_tree
+
+#: A post-tick handler: called with the tree after every tick.
+Observer = Callable[[py_trees.trees.BehaviourTree], None]
 
 
 @dataclass
@@ -28,36 +38,61 @@ class RunOutcome:
 
 
 class Runner:
-    """Owns the py_trees BehaviourTree of one run."""
+    """Owns the py_trees BehaviourTree of one run.
 
-    def __init__(self, brain: Brain, first_plan: Any, root_file: Path | None = None,
-                 view: TreeView | None = None, log: TransitionLog | None = None,
-                 on_tick: Callable[[], None] | None = None, plan_spec: NodeSpec | None = None) -> None:
+    root_file: the root tree (default trees/root.yaml); plan_spec: run this spec as the
+    first plan instead of compiling `first_plan` (`arbrain exec`). Raises TreeError for a
+    root tree that does not fit (no PlanSlot, a key read that nothing writes) before the
+    first tick.
+    """
+
+    def __init__(self, brain: Brain, first_plan: PlanResult, root_file: Path | None = None,
+                 plan_spec: NodeSpec | None = None, observers: tuple[Observer, ...] = ()) -> None:
         self.brain = brain
-        self.view = view
-        self.log = log
-        self.on_tick = on_tick
-        self._pending: Any = None
-        self.verify = brain.config.variant != "open-loop"
+        self._pending: PlanResult | None = None
+        self.verify = brain.config.ablation != "open-loop"
         root_spec = load_tree(root_file or trees_dir() / "root.yaml")
+        check_flow(root_spec)  # a file's declared input ports are unbound when it is the root
         root_spec = root_spec if self.verify else without_verification(root_spec)
-        self.max_replans = next((n.params.get("max_replans", 8) for n in root_spec.walk() if n.type == "Replan"), 8)
-        brain.config.max_replans = self.max_replans
-        self.root = builder.build(root_spec, brain, install=self._request_install)
-        self.slot = next(n for n in self.root.iterate() if n.name == _slot_name(root_spec))
+        self.ctx = BuildContext.for_run(brain, install=self._request_install)
+        self.root = build(root_spec, self.ctx)
+        slots = [n for n in self.root.iterate() if isinstance(n, PlanSlot)]
+        if len(slots) != 1:
+            raise TreeError(f"{root_spec.where}: PlanSlot: a root tree has exactly one PlanSlot, found {len(slots)}")
+        self.slot: py_trees.behaviour.Behaviour = slots[0]
         self.guarded = self.slot.parent
         self.tree = py_trees.trees.BehaviourTree(self.root)
         self.tree.add_post_tick_handler(self._swap_pending)
+        for observer in observers:
+            self.observe(observer)
         self.plan_spec = self._install(first_plan, plan_spec)
 
-    def _request_install(self, plan_result: Any) -> None:
+    def observe(self, observer: Observer) -> None:
+        """Call `observer(tree)` after every tick (after a pending plan is swapped in); an
+        observer with a `visitor` (a py_trees visitor) has it visit every tick too."""
+        visitor = getattr(observer, "visitor", None)
+        if visitor is not None:
+            self.tree.add_visitor(visitor)
+        self.tree.add_post_tick_handler(observer)
+
+    def status_line(self) -> str:
+        """Robot time, goals verified and replans: the live view's header."""
+        brain = self.brain
+        total = len(brain.task.goals) if brain.task else 0
+        return (f"t={brain.robot.time():7.2f} s  goals {len(brain.record.verified_goals)}/{total}  "
+                f"replans {brain.record.replans}")
+
+    def _request_install(self, plan_result: PlanResult) -> None:
         self._pending = plan_result
 
-    def _install(self, plan_result: Any, spec: NodeSpec | None = None) -> NodeSpec:
+    def _install(self, plan_result: PlanResult, spec: NodeSpec | None = None) -> NodeSpec:
         """Put a plan into the slot: compiled from `plan_result`, or a given spec (exec)."""
         spec = spec or compile_plan(plan_result.sequence, plan_result.task, verify=self.verify)
-        subtree = builder.build(spec, self.brain)
+        validate(spec)
+        check_flow(spec)
+        subtree = build(spec, self.ctx)
         self.tree.replace_subtree(self.slot.id, subtree)
+        self._close_ports(self.slot)
         self.slot = subtree
         self.brain.plan_installed()
         return spec
@@ -65,40 +100,32 @@ class Runner:
     def _swap_pending(self, _tree: py_trees.trees.BehaviourTree) -> None:
         """Post-tick: latch a failed plan, then swap in a pending new plan (which clears it)."""
         if self.guarded is not None and self.guarded.status == Status.FAILURE:
-            self.brain.plan_failed = True
+            self.brain.state.plan_failed = True
         if self._pending is not None:
             self.plan_spec = self._install(self._pending)
-            self.brain.plan_failed = False
             self._pending = None
 
     def run(self) -> RunOutcome:
+        """Tick until the root succeeds or fails, or the robot-clock time limit passes."""
         ticks = 0
         limit = self.brain.robot.time() + self.brain.config.time_limit_s
-        while True:
-            self.tree.tick()
-            ticks += 1
-            self._observe()
-            status = self.root.status
-            if status == Status.SUCCESS:
-                done = self.brain.task_complete()
-                return RunOutcome(done, "" if done else "plan finished without verified goals", ticks, self.plan_spec)
-            if status == Status.FAILURE:
-                return RunOutcome(False, self._failure_reason(), ticks, self.plan_spec)
-            if self.brain.robot.time() > limit:
-                self.root.stop(Status.INVALID)
-                reason = f"time limit of {self.brain.config.time_limit_s:.0f} s reached"
-                return RunOutcome(False, reason, ticks, self.plan_spec)
-
-    def _observe(self) -> None:
-        if self.view is not None:
-            verified = len(self.brain.record.verified_goals)
-            total = len(self.brain.task.goals) if self.brain.task else 0
-            self.view.update(self.root, header=f"t={self.brain.robot.time():7.2f} s  goals {verified}/{total}  "
-                                               f"replans {self.brain.record.replans}")
-        if self.log is not None:
-            self.log.update(self.root, self.brain.robot.time())
-        if self.on_tick is not None:
-            self.on_tick()
+        try:
+            while True:
+                self.tree.tick()
+                ticks += 1
+                status = self.root.status
+                if status == Status.SUCCESS:
+                    done = self.brain.task_complete()
+                    return RunOutcome(done, "" if done else "plan finished without verified goals", ticks,
+                                      self.plan_spec)
+                if status == Status.FAILURE:
+                    return RunOutcome(False, self._failure_reason(), ticks, self.plan_spec)
+                if self.brain.robot.time() > limit:
+                    self.root.stop(Status.INVALID)
+                    reason = f"time limit of {self.brain.config.time_limit_s:.0f} s reached"
+                    return RunOutcome(False, reason, ticks, self.plan_spec)
+        finally:
+            self._close_ports(self.root)
 
     def _failure_reason(self) -> str:
         failed = [n for n in self.root.iterate() if n.status == Status.FAILURE and n.feedback_message]
@@ -106,9 +133,10 @@ class Runner:
         node = replan or (failed[-1] if failed else None)
         return node.feedback_message if node else "the tree failed"
 
-
-def _slot_name(root_spec: NodeSpec) -> str:
-    slot = next((n for n in root_spec.walk() if n.type == "PlanSlot"), None)
-    if slot is None:
-        raise ValueError("the root tree has no PlanSlot for the plan")
-    return slot.name or "PlanSlot"
+    @staticmethod
+    def _close_ports(root: py_trees.behaviour.Behaviour) -> None:
+        """Unregister the blackboard clients of a subtree that leaves the tree."""
+        for node in root.iterate():
+            ports = getattr(node, "ports", None)
+            if isinstance(ports, Ports):
+                ports.close()

@@ -1,8 +1,9 @@
-"""Tree YAML: load (with file:line for every error), include, remap, and save.
+"""Tree YAML: load (with file:line for every error), include, and save.
 
 The file is parsed by PyYAML's SafeLoader (`yaml.compose`, the node graph behind
 `yaml.safe_load`) so that every mapping keeps its line number; scalars are built by the
-safe constructor only. Format: docs/trees.md.
+safe constructor only. A SubTree stays a node of the spec, the included file's root its
+child. Format: docs/trees.md.
 """
 from __future__ import annotations
 
@@ -11,17 +12,22 @@ from typing import Any
 
 import yaml
 
-from .registry import NODE_TYPES, PORT, TreeError, validate
-from .spec import NodeSpec
+from . import nodes  # noqa: F401  (registers the node types the files name)
+from .manifest import node_type
+from .spec import NodeSpec, TreeError
+from .validation import check_flow, validate
 
 _STRUCTURE_KEYS = ("type", "name", "children", "child")
+_FILE_KEYS = ("root", "command", "ports")
 _MAX_INCLUDE_DEPTH = 16
 
 
 def load_tree(path: str | Path) -> NodeSpec:
-    """Load, expand includes and validate a tree file; TreeError on any problem."""
+    """Load, include and validate a tree file, its data flow included (a file's declared
+    input `ports` count as written); TreeError on any problem."""
     spec = _load_file(Path(path), depth=0)
     validate(spec)
+    check_flow(spec, provided=frozenset(spec.ports))
     return spec
 
 
@@ -43,7 +49,16 @@ def _load_file(path: Path, depth: int) -> NodeSpec:
     top = {k.value: (k, v) for k, v in doc.value}
     if "root" not in top:
         raise TreeError(f"{path}:{doc.start_mark.line + 1}: root: missing the 'root' key")
-    return _node(top["root"][1], path, depth)
+    for key, (knode, _) in top.items():
+        if key not in _FILE_KEYS:
+            raise TreeError(f"{_where(path, knode)}: {key}: unknown top-level key (known: {', '.join(_FILE_KEYS)})")
+    root = _node(top["root"][1], path, depth)
+    if "ports" in top:
+        ports = _construct(top["ports"][1])
+        if not isinstance(ports, dict) or not all(isinstance(k, str) and k.isidentifier() for k in ports):
+            raise TreeError(f"{_where(path, top['ports'][1])}: ports: a mapping of input port names to descriptions")
+        root.ports = {k: str(v or "") for k, v in ports.items()}
+    return root
 
 
 def _where(path: Path, node: yaml.Node) -> str:
@@ -60,12 +75,14 @@ def _node(ynode: yaml.Node, path: Path, depth: int) -> NodeSpec:
         fields[k.value] = (k, v)
     if "type" not in fields:
         raise TreeError(f"{_where(path, ynode)}: type: missing node type")
-    type_name = _plain(fields["type"][1])
+    type_name = _construct(fields["type"][1])
     source = _where(path, ynode)
-    params = {key: _plain(v) for key, (_, v) in fields.items() if key not in _STRUCTURE_KEYS}
-    name = _plain(fields["name"][1]) if "name" in fields else ""
+    params = {key: _construct(v) for key, (_, v) in fields.items() if key not in _STRUCTURE_KEYS}
+    name = _construct(fields["name"][1]) if "name" in fields else ""
     if type_name == "SubTree":
-        return _include(params, path, source, depth, name)
+        if "children" in fields or "child" in fields:
+            raise TreeError(f"{source}: child: a SubTree's child is the file it includes")
+        return _include(params, path, source, depth, str(name))
     children: list[NodeSpec] = []
     if "children" in fields:
         seq = fields["children"][1]
@@ -78,40 +95,24 @@ def _node(ynode: yaml.Node, path: Path, depth: int) -> NodeSpec:
 
 
 def _include(params: dict[str, Any], path: Path, source: str, depth: int, name: str) -> NodeSpec:
-    """Expand a SubTree: load the included file and rename its ports by `remap`."""
+    """A SubTree node whose child is the included file's root (its keys scoped apart)."""
     stub = NodeSpec("SubTree", name, params, [], source)
-    validate(stub)
-    target = (path.parent / params["include"]).resolve()
+    include = params.get("include")
+    if not isinstance(include, str):
+        raise TreeError(f"{source}: include: expected the path of a tree file, got {include!r}")
+    target = (path.parent / include).resolve()
     if not target.exists():
-        raise TreeError(f"{source}: include: file not found: {params['include']}")
-    inner = _load_file(target, depth + 1)
-    remap = params.get("remap") or {}
-    for key, value in remap.items():
-        if not isinstance(value, str):
-            raise TreeError(f"{source}: remap.{key}: expected an outer blackboard key, got {value!r}")
-    for node in inner.walk():
-        node.params = {k: _remap(v, remap) for k, v in node.params.items()}
-    if name:
-        inner.name = name
-    return inner
-
-
-def _remap(value: Any, remap: dict[str, str]) -> Any:
-    if isinstance(value, str):
-        m = PORT.match(value)
-        return "{" + remap.get(m.group(1), m.group(1)) + "}" if m else value
-    if isinstance(value, dict):
-        return {k: _remap(v, remap) for k, v in value.items()}
-    if isinstance(value, list):
-        return [_remap(v, remap) for v in value]
-    return value
+        raise TreeError(f"{source}: include: file not found: {include}")
+    stub.children = [_load_file(target, depth + 1)]
+    return stub
 
 
 _CONSTRUCTOR = yaml.SafeLoader("")
 
 
-def _plain(node: yaml.Node) -> Any:
-    """A YAML node as plain Python data, built by the safe constructor."""
+def _construct(node: yaml.Node) -> Any:
+    """A YAML node as plain Python data, built by the safe constructor (tags such as
+    !!python/object are refused: a tree file is data)."""
     return _CONSTRUCTOR.construct_object(node, deep=True)
 
 
@@ -120,8 +121,25 @@ def dump_tree(spec: NodeSpec, command: str = "") -> str:
     `arbrain exec` can ground the same goals the plan was made for."""
     header = "# bt_arbrain tree (docs/trees.md)\n"
     data: dict[str, Any] = {"command": command} if command else {}
-    data["root"] = spec.to_data()
+    if spec.ports:
+        data["ports"] = dict(spec.ports)
+    data["root"] = to_data(spec)
     return header + yaml.safe_dump(data, sort_keys=False, default_flow_style=None, width=100)
+
+
+def to_data(spec: NodeSpec) -> dict[str, Any]:
+    """The YAML mapping of a node (see docs/trees.md); a SubTree is written as its include."""
+    data: dict[str, Any] = {"type": spec.type}
+    if spec.name:
+        data["name"] = spec.name
+    data.update(spec.params)
+    cls = node_type(spec.type)
+    if spec.children and spec.type != "SubTree":
+        if cls is not None and cls.manifest.arity == "decorator":
+            data["child"] = to_data(spec.children[0])
+        else:
+            data["children"] = [to_data(c) for c in spec.children]
+    return data
 
 
 def save_tree(spec: NodeSpec, path: str | Path, command: str = "") -> None:
@@ -142,7 +160,7 @@ def outline(spec: NodeSpec, unicode: bool = True) -> str:
 
     def visit(node: NodeSpec, prefix: str, tail: str) -> None:
         shown = {k: v for k, v in node.params.items() if k in ("memory", "condition", "kind", "target", "goal", "seconds",
-                                                                "attempts", "max_replans", "policy")}
+                                                                "attempts", "max_replans", "policy", "include")}
         extra = " ".join(f"{k}={v}" for k, v in shown.items())
         label = f"{node.type}" + (f" \"{node.name}\"" if node.name else "") + (f" [{extra}]" if extra else "")
         lines.append(prefix + tail + label)
@@ -154,4 +172,4 @@ def outline(spec: NodeSpec, unicode: bool = True) -> str:
     return "\n".join(lines)
 
 
-__all__ = ["load_tree", "dump_tree", "save_tree", "read_command", "outline", "TreeError", "NODE_TYPES"]
+__all__ = ["dump_tree", "load_tree", "outline", "read_command", "save_tree", "to_data"]

@@ -1,7 +1,7 @@
 """Stage 2 of the cerebellum: composition Psi(S_t, G_t, M_t; A_atom) -> plan problems.
 
     from bt_arbrain.composition import compose
-    problems = compose(task, scene, record)     # list[PlanProblem], one per variant
+    problems = compose(task, scene, record)     # list[PlanProblem], one per way to compose
 
 Each PlanProblem describes its candidate action sequences implicitly (orders x
 assignments x options over units built from the skill library); selection searches them.
@@ -21,7 +21,7 @@ COMPOSERS = {"pick-place": compose_pick_place, "pyramid": compose_pyramid, "clea
 
 
 def compose(task: GroundedTask, scene: SceneState, record: ExecutionRecord | None = None) -> list[PlanProblem]:
-    """The plan problems (composition variants) for a grounded task."""
+    """The plan problems (alternative compositions) for a grounded task."""
     composer = COMPOSERS.get(task.family)
     if composer is None:
         raise CompositionError(f"no composer for task family {task.family!r}")

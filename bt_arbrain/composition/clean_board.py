@@ -20,11 +20,10 @@ import numpy as np
 
 from bt_arbrain.catalog import ERASER
 from bt_arbrain.geometry import yaw_of
+from bt_arbrain.hand import HandState, hand_state_of
 from bt_arbrain.types import ExecutionRecord, GroundedGoal, GroundedTask, SceneState
-from bt_arbrain.skills import HandState
 
-from .common import (CompositionError, act, chain, closest_yaw, grasp_z, hand_state, pick_body, safe_height,
-                     symmetric_yaws)
+from .common import CompositionError, act, chain, closest_yaw, grasp_z, pick_body, safe_height, symmetric_yaws
 from .problem import Option, PlanProblem, Slot
 
 OVERLAP = 0.01  # m between neighbouring strokes
@@ -40,7 +39,7 @@ def compose_clean_board(task: GroundedTask, scene: SceneState, record: Execution
     goal = task.goals[0]
     board = scene.regions[goal.target]
     eraser = scene.objects[goal.params["tool"]]
-    start = hand_state(scene)
+    start = hand_state_of(scene)
     if start.holding and start.holding != eraser.id:
         raise CompositionError(f"the hand holds {start.holding}, not the {eraser.id}")
     residual = np.asarray(board["residual"], dtype=bool)

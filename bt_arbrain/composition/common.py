@@ -13,9 +13,10 @@ import numpy as np
 from bt_arbrain import skills
 from bt_arbrain.catalog import GRIPPER_MAX_WIDTH
 from bt_arbrain.control.kinematics import WRIST_MAX, wrist_angle
-from bt_arbrain.geometry import wrap_angle, yaw_of
-from bt_arbrain.types import AtomicAction, Condition, ObjectDescriptor, SceneState
-from bt_arbrain.skills import HandState
+from bt_arbrain.errors import ArbrainError
+from bt_arbrain.geometry import wrap_angle
+from bt_arbrain.hand import HandState
+from bt_arbrain.types import AtomicAction, Condition, ObjectDescriptor
 
 Pose = tuple[float, float, float, float]
 
@@ -23,10 +24,9 @@ CLEARANCE = 0.05  # m: held object's bottom above the tallest obstacle while tra
 MIN_SAFE_Z = 0.15  # m: never transport lower than this
 GRASP_MIN_Z = 0.012  # m: keep the fingertips off the table
 RELEASE_GAP = 0.003  # m: release a brick this far above its resting height
-HOME = (0.4, 0.0, 0.35, 0.0)  # m, rad: assumed hand pose when the scene has no robot state
 
 
-class CompositionError(ValueError):
+class CompositionError(ArbrainError, ValueError):
     """No candidate can be composed for the grounded task in this scene (one-line reason)."""
 
 
@@ -60,21 +60,6 @@ def approach(start: HandState, entry: Pose, safe_z: float, target: str = "", goa
     if z < safe_z - 1e-3 and math.dist((x, y), entry[:2]) > 1e-3:
         return act("move", target, {"path": [[x, y, safe_z, yaw], list(entry)]}, goal=goal, checked=checked)
     return act("move", target, {"pose": list(entry)}, goal=goal, checked=checked)
-
-
-def hand_state(scene: SceneState) -> HandState:
-    """The planner's hand state now: pose from proprioception, holding what the scene
-    marks "held" (gripper closed on it)."""
-    if scene.robot is None:
-        pose: Pose = HOME
-        width = GRIPPER_MAX_WIDTH
-    else:
-        T = np.asarray(scene.robot.ee_pose)
-        pose = (float(T[0, 3]), float(T[1, 3]), float(T[2, 3]), yaw_of(T))
-        width = scene.robot.gripper_width
-    held = next((o.id for o in scene.objects.values() if o.state == "held"), "")
-    gripper = "closed" if held or width < GRIPPER_MAX_WIDTH - 0.01 else "open"
-    return HandState(pose, gripper, held)
 
 
 def symmetric_yaws(yaw: float, order: int) -> list[float]:

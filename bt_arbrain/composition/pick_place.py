@@ -15,11 +15,11 @@ import numpy as np
 
 from bt_arbrain.catalog import BLOCK, BOWL
 from bt_arbrain.geometry import yaw_of
+from bt_arbrain.hand import HandState, hand_state_of
 from bt_arbrain.types import ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
-from bt_arbrain.skills import HandState
-from bt_arbrain.skills.conditions import in_region
+from bt_arbrain.verification import in_region
 
-from .common import CompositionError, chain, grasp_z, hand_state, pick_body, place_body, safe_height, symmetric_yaws
+from .common import CompositionError, chain, grasp_z, pick_body, place_body, safe_height, symmetric_yaws
 from .problem import Option, Pickup, PlanProblem, Slot
 
 DROP_MARGIN = 0.035  # m: drop spots' distance inside the bowl's inner radius
@@ -60,7 +60,7 @@ def grasp_axes(obj: ObjectDescriptor) -> tuple[float, float, int]:
 
 def compose_pick_place(task: GroundedTask, scene: SceneState, record: ExecutionRecord | None = None) -> list[PlanProblem]:
     """One plan problem: drop spots as a precedence chain, the goal blocks as resources."""
-    start = hand_state(scene)
+    start = hand_state_of(scene)
     open_goals = [g for g in task.goals if not _satisfied(g, scene)]
     if not open_goals:
         return [PlanProblem("pick-place", "nothing to move", start, [], {}, start.pose[2])]

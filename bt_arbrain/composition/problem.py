@@ -12,9 +12,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from bt_arbrain.hand import HandState
 from bt_arbrain.types import AtomicAction, ObjectDescriptor
-
-from bt_arbrain.skills import HandState
 
 from .common import approach
 
@@ -67,7 +66,7 @@ class Slot:
 
 @dataclass
 class PlanProblem:
-    """One composition variant of a grounded task.
+    """One way to compose a grounded task (composition may offer several).
 
     start: the hand when the first unit begins (after `prefix`); slots in canonical order;
     options per (slot, resource); safe_z: transport height (m) of every approach;

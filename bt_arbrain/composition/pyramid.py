@@ -7,7 +7,7 @@
   brick over, so pushing is the only reorientation offered (see docs/reasoning.md);
 - stacked: either use the top brick first (selection's precedence: the lower brick's grasp
   passes through the top one until it has been moved) or separate it first (a prefix puts
-  it flat in a free spot): two plan variants.
+  it flat in a free spot): one plan problem each.
 
 A tip or slide carries what its predicted landing comes close to (`Pickup.lands_near`):
 selection waits until a brick there has been used, and rejects a landing against the
@@ -28,12 +28,25 @@ import numpy as np
 from bt_arbrain.catalog import BRICK, PYRAMID
 from bt_arbrain.geometry import convex_hull, footprint, footprint_gap, object_pose, yaw_of
 from bt_arbrain.grounding.goals import SlotSpec, pyramid_slots
-from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
-from bt_arbrain.skills import HandState
+from bt_arbrain.hand import HandState, hand_state_of
 from bt_arbrain.skills.push import TIP_HEIGHT
+from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
 
-from .common import (RELEASE_GAP, CompositionError, act, approach, chain, closest_yaw, grasp_z, hand_state,
-                     pick_body, place_body, safe_height, symmetric_yaws, top_z, wrist_fits)
+from .common import (
+    RELEASE_GAP,
+    CompositionError,
+    act,
+    approach,
+    chain,
+    closest_yaw,
+    grasp_z,
+    pick_body,
+    place_body,
+    safe_height,
+    symmetric_yaws,
+    top_z,
+    wrist_fits,
+)
 from .problem import Option, Pickup, PlanProblem, Slot
 
 PUSH_BACKOFF = 0.03  # m: the push starts this far behind the brick's face
@@ -44,13 +57,13 @@ PUSH_BACKOFF = 0.03  # m: the push starts this far behind the brick's face
 PUSH_PAST_PIVOT = 0.006
 FINGER_HALF_DEPTH = 0.0145  # m: half the closed fingers' depth along the push (URDF collision shapes)
 PLACED_TOL = 0.02  # m: a brick this close to a verified slot is part of the pyramid
-MAX_SEPARATION_VARIANTS = 8
+MAX_SEPARATIONS = 8
 FREE_SPOT_RADII = (0.12, 0.16)  # m from the stack
 WORKSPACE_RADII = (0.3, 0.72)  # m from the base axis, where a brick may be set down
 
 
 def compose_pyramid(task: GroundedTask, scene: SceneState, record: ExecutionRecord | None = None) -> list[PlanProblem]:
-    """Plan problems (separation variants) for the task's unfilled slots."""
+    """Plan problems (one per choice of stacked bricks to separate first) for the task's unfilled slots."""
     slots = pyramid_slots(scene)
     goals = {g.params["slot"]: g for g in task.goals}
     placed = _placed_bricks(scene, [s for name, s in slots.items() if name not in goals])
@@ -60,27 +73,27 @@ def compose_pyramid(task: GroundedTask, scene: SceneState, record: ExecutionReco
     if len(bricks) < len(goals):
         raise CompositionError(f"{len(goals)} slots to fill but only {len(bricks)} usable bricks"
                                + (f" ({', '.join(unknown)} in an unknown state)" if unknown else ""))
-    start = hand_state(scene)
+    start = hand_state_of(scene)
     if start.holding:
         raise CompositionError(f"the hand holds {start.holding}; release it before planning the pyramid")
     safe_z = safe_height(scene.objects.values(), BRICK.size[2], also=BRICK.size[2] * len(PYRAMID.levels))
     tops = [b for b in bricks if b.state == "stacked"]
-    variants = [()] + [c for k in range(1, len(tops) + 1) for c in itertools.combinations(tops, k)]
+    separations = [()] + [c for k in range(1, len(tops) + 1) for c in itertools.combinations(tops, k)]
     problems, skipped = [], []
-    for separated in variants[:MAX_SEPARATION_VARIANTS]:
+    for separated in separations[:MAX_SEPARATIONS]:
         try:
-            problems.append(_variant(scene, goals, slots, bricks, list(separated), start, safe_z))
+            problems.append(_problem(scene, goals, slots, bricks, list(separated), start, safe_z))
         except CompositionError as exc:  # e.g. no free spot to set a separated brick down
             skipped.append(str(exc))
     if not problems:
         raise CompositionError("; ".join(skipped))
     for p in problems:
-        p.notes += [f"variant skipped: {why}" for why in skipped]
+        p.notes += [f"separation skipped: {why}" for why in skipped]
         p.notes += [f"{b} ignored: unknown state" for b in unknown]
     return problems
 
 
-def _variant(scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str, SlotSpec],
+def _problem(scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str, SlotSpec],
              bricks: list[ObjectDescriptor], separated: list[ObjectDescriptor], start: HandState,
              safe_z: float) -> PlanProblem:
     objects = dict(scene.objects)

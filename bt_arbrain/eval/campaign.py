@@ -20,6 +20,7 @@ from typing import Any, Callable, Iterable
 from bt_arbrain.eval.progress import Progress
 from bt_arbrain.eval.protocol import DEFAULT_TRIALS, FAULTS, PLANNERS, SCENES, VARIANTS, check_names
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
+from bt_arbrain.eval.trial import TrialSpec, run_trial, validate_spec
 
 #: A trial function: takes a TrialSpec-like object (the attributes of `TrialKey`) and returns
 #: the trial's --json record.
@@ -83,18 +84,13 @@ def execute_trial(run_trial: TrialFn, key: TrialKey) -> dict[str, Any]:
 
 
 def run_real_trial(key: TrialKey) -> dict[str, Any]:
-    """The project's trial runner (imported here so that the campaign machinery and its tests
-    do not depend on the simulator stack)."""
-    from bt_arbrain.eval.trial import TrialSpec, run_trial
-
+    """The project's trial runner."""
     return run_trial(TrialSpec(**key.fields()))
 
 
 def validate_real_trials(keys: Iterable[TrialKey]) -> None:
     """Check the planned trials with the trial runner's own rules (e.g. single-call needs an LLM
     planner) before anything runs; raises its BadInput (a ValueError)."""
-    from bt_arbrain.eval.trial import TrialSpec, validate_spec
-
     for key in keys:
         validate_spec(TrialSpec(**key.fields()))
 

@@ -8,7 +8,20 @@ from __future__ import annotations
 import os
 import time
 from dataclasses import dataclass, field
-from typing import IO, Any, Callable
+from pathlib import Path
+from typing import IO, Any
+
+import py_trees
+
+from bt_arbrain import sim
+from bt_arbrain.bt import Brain, BrainConfig, NodeSpec, PlanningFailed, Runner, TransitionLog, TreeError, TreeView
+from bt_arbrain.bt.ports import is_port
+from bt_arbrain.bt.yaml_io import load_tree, save_tree
+from bt_arbrain.errors import ArbrainError
+from bt_arbrain.geometry import pose_from_xyzyaw
+from bt_arbrain.grounding import Grounder, make_grounder
+from bt_arbrain.selection import PlanResult
+from bt_arbrain.types import GroundedTask
 
 from .fault_schedule import FaultSchedule
 from .protocol import FAULTS, PLANNERS, SCENES, VARIANTS
@@ -27,7 +40,7 @@ DEFAULT_COMMANDS = {
 REFEREE_SETTLE_S = 1.0
 
 
-class BadInput(ValueError):
+class BadInput(ArbrainError, ValueError):
     """The request cannot be run (unknown scene, bad option, ungroundable command, an
     invalid tree, an unreachable target): exit 2, nothing moved."""
 
@@ -64,17 +77,12 @@ def validate_spec(spec: TrialSpec) -> None:
             raise BadInput(f"unknown {what} {value!r} (choose from: {', '.join(allowed)})")
     if spec.variant == "single-call" and spec.planner == "rules":
         raise BadInput("variant single-call needs an LLM planner (--planner anthropic|openai)")
+    if spec.command and not spec.command.strip():
+        raise BadInput("the command is empty: say what to do, e.g. \"put all blocks in the bowl\"")
 
 
 def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, Any]:
     """Run one trial and return the --json record (ARCHITECTURE.md contract)."""
-    from bt_arbrain.bt.brain import Brain, BrainConfig
-    from bt_arbrain.bt.runner import Runner
-    from bt_arbrain.bt.view import TransitionLog, TreeView
-    from bt_arbrain.grounding import make_grounder
-
-    from bt_arbrain import sim
-
     options = options or RunOptions()
     validate_spec(spec)
     if options.gui and not os.environ.get("DISPLAY"):
@@ -87,8 +95,8 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         raise BadInput(str(exc)) from None
     try:
         faults = FaultSchedule(spec, scene)
-        grounder = _grounder(make_grounder, spec.planner)
-        config = BrainConfig(planner=spec.planner, variant=spec.variant)
+        grounder = _grounder(spec.planner)
+        config = BrainConfig(planner=spec.planner, ablation=spec.variant)
         brain = Brain(scene.robot, scene.camera, command, config, grounder)
         brain.perceive_scene()
         first = _plan_or_bad_input(brain)
@@ -98,13 +106,18 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         log_file = open(options.log_path, "w") if options.log_path else None
         recorder = VideoRecorder(scene, options.record_path) if options.record_path else None
         try:
-            view = TreeView(options.tree_stream) if options.show_tree else None
-            runner = Runner(brain, first, root_file=root_file, view=view,
-                            log=TransitionLog(log_file) if log_file else None,
-                            on_tick=_chain(faults.tick, recorder.tick if recorder else None), plan_spec=plan_spec)
+            try:
+                runner = Runner(brain, first, root_file=root_file, plan_spec=plan_spec)
+            except TreeError as exc:
+                raise BadInput(str(exc)) from None
+            if options.show_tree:
+                runner.observe(TreeView(options.tree_stream, status_line=runner.status_line))
+            if log_file is not None:
+                runner.observe(TransitionLog(log_file, clock=scene.robot.time))
+            runner.observe(lambda _tree: faults.tick())
+            if recorder is not None:
+                runner.observe(recorder)
             if options.save_tree:
-                from bt_arbrain.bt.yaml_io import save_tree
-
                 save_tree(runner.plan_spec, options.save_tree, command=command)
             outcome = runner.run()
         finally:
@@ -142,28 +155,24 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         scene.close()
 
 
-def _tree_file(path: str | None, brain: Any) -> tuple[Any, Any]:
+def _tree_file(path: str | None, brain: Brain) -> tuple[Path | None, NodeSpec | None]:
     """exec: a file with a PlanSlot is a root tree; any other tree is run as the plan.
     Its target poses are checked for reachability first (BadInput, nothing moved)."""
     if path is None:
         return None, None
-    from pathlib import Path
-
-    from bt_arbrain.bt.yaml_io import load_tree
-
-    spec = load_tree(path)
+    try:
+        spec = load_tree(path)
+    except TreeError as exc:
+        raise BadInput(str(exc)) from None
     _check_reachable(spec, brain)
     if any(n.type == "PlanSlot" for n in spec.walk()):
         return Path(path), None
     return None, spec
 
 
-def _check_reachable(spec: Any, brain: Any) -> None:
+def _check_reachable(spec: NodeSpec, brain: Brain) -> None:
     """exec: every literal target pose of the file's skills must be reachable by IK before
     the first tick, so an unreachable pose is bad input, not a half-executed plan."""
-    from bt_arbrain.bt.registry import is_port
-    from bt_arbrain.geometry import pose_from_xyzyaw
-
     q0 = brain.robot.joint_positions()
     for node in spec.walk():
         xi = (node.params.get("xi") or {}) if node.type == "Skill" else {}
@@ -174,52 +183,42 @@ def _check_reachable(spec: Any, brain: Any) -> None:
                 raise BadInput(f"{node.source}: xi: unreachable target pose {pose}")
 
 
-def _grounder(make_grounder: Callable[[str], Any], name: str) -> Any:
+def _grounder(name: str) -> Grounder:
     try:
         return make_grounder(name)
     except ValueError as exc:
         raise BadInput(str(exc)) from None
 
 
-def _plan_or_bad_input(brain: Any) -> Any:
+def _plan_or_bad_input(brain: Brain) -> PlanResult:
     """Plan once before any motion: a failure here is bad input, and nothing has moved."""
-    from bt_arbrain.bt.brain import PlanningFailed
-
     try:
         return brain.make_plan()
     except (PlanningFailed, ValueError) as exc:
         raise BadInput(str(exc)) from None
 
 
-def _apply_referee_requirements(scene: Any, task: Any) -> None:
+def _apply_referee_requirements(scene: sim.Scene, task: GroundedTask) -> None:
     """Tell the referee which blocks the command requires (pick-and-place TP denominator)."""
     if task.family == "pick-place" and hasattr(scene.referee, "required"):
         scene.referee.required = [g.target for g in task.goals]
 
 
-def _chain(*fns: Callable[[], None] | None) -> Callable[[], None]:
-    live = [f for f in fns if f is not None]
-
-    def run() -> None:
-        for f in live:
-            f()
-
-    return run
-
-
 class VideoRecorder:
-    """Writes the scene camera's colour frames to an MP4, 5 frames per simulated second."""
+    """Writes the scene camera's colour frames to an MP4, 5 frames per simulated second:
+    an observer of the run's tree (a post-tick handler)."""
 
     PERIOD_S = 0.2
 
-    def __init__(self, scene: Any, path: str) -> None:
-        import imageio.v2 as imageio
+    def __init__(self, scene: sim.Scene, path: str) -> None:
+        import imageio.v2 as imageio  # an optional video backend: imported only to record
 
         self.scene = scene
         self.writer = imageio.get_writer(path, fps=int(1 / self.PERIOD_S), macro_block_size=8)
         self._next = 0.0
 
-    def tick(self) -> None:
+    def __call__(self, _tree: py_trees.trees.BehaviourTree) -> None:
+        """Post-tick: append a frame when its period has passed."""
         now = self.scene.robot.time()
         if now >= self._next:
             self.writer.append_data(self.scene.camera.capture().rgb)

@@ -7,9 +7,11 @@ clean GroundingError, and only invalid replies are retried (with the error fed b
 from __future__ import annotations
 
 import os
-from typing import Any
+from types import ModuleType
+from typing import TYPE_CHECKING, Any
 
-import anthropic
+if TYPE_CHECKING:  # pragma: no cover
+    import anthropic
 
 from .base import GroundingError
 from .llm import SYSTEM_PROMPT, TOOL_NAME, LLMGrounder
@@ -19,19 +21,27 @@ DEFAULT_MODEL = "claude-sonnet-4-5"
 TOOL = {"name": TOOL_NAME, "description": "Submit the grounded task for the command.", "input_schema": TASK_SCHEMA}
 
 
+def sdk() -> ModuleType:
+    """The anthropic SDK, imported on first use: importing it takes 1-3 s, and the offline
+    planner (every campaign trial) never needs it."""
+    import anthropic
+
+    return anthropic
+
+
 class AnthropicGrounder(LLMGrounder):
     """Claude grounder; pass `client` (e.g. one with a custom httpx transport) or a key."""
 
     name = "anthropic"
 
-    def __init__(self, client: anthropic.Anthropic | None = None, model: str | None = None, api_key: str | None = None,
+    def __init__(self, client: "anthropic.Anthropic | None" = None, model: str | None = None, api_key: str | None = None,
                  timeout_s: float = 30.0, max_attempts: int = 3, max_tokens: int = 2048) -> None:
         super().__init__(max_attempts)
         if client is None:
             api_key = api_key or os.environ.get("ANTHROPIC_API_KEY")
             if not api_key:
                 raise GroundingError("anthropic grounder: set ANTHROPIC_API_KEY (or pass api_key)")
-            client = anthropic.Anthropic(api_key=api_key)
+            client = sdk().Anthropic(api_key=api_key)
         self.client = client.with_options(timeout=timeout_s, max_retries=0)
         self.model = model or os.environ.get("ARBRAIN_ANTHROPIC_MODEL", DEFAULT_MODEL)
         self.max_tokens = max_tokens
@@ -40,15 +50,16 @@ class AnthropicGrounder(LLMGrounder):
                 conversation: list[dict[str, Any]]) -> tuple[dict[str, Any] | None, list[dict[str, Any]], str]:
         """One forced-tool-use call: (the tool call's block or None, the reply's content
         blocks, stop reason). API failures become GroundingError."""
+        errors = sdk()
         try:
             reply = self.client.messages.create(
                 model=self.model, max_tokens=self.max_tokens, system=system,
                 tools=[tool], tool_choice={"type": "tool", "name": tool["name"]}, messages=conversation)
-        except anthropic.APITimeoutError:
+        except errors.APITimeoutError:
             raise GroundingError(f"anthropic: request timed out (model {self.model})") from None
-        except anthropic.APIStatusError as exc:
+        except errors.APIStatusError as exc:
             raise GroundingError(f"anthropic: HTTP {exc.status_code} from the API: {exc.message}") from None
-        except anthropic.APIError as exc:
+        except errors.APIError as exc:
             raise GroundingError(f"anthropic: request failed: {exc.message}") from None
         content = [block.model_dump(exclude_none=True) for block in reply.content]
         call = next((b for b in content if b.get("type") == "tool_use" and b.get("name") == tool["name"]), None)

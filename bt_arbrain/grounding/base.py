@@ -7,10 +7,11 @@ from __future__ import annotations
 
 from typing import Protocol
 
+from bt_arbrain.errors import ArbrainError
 from bt_arbrain.types import ExecutionRecord, GroundedTask, SceneState
 
 
-class GroundingError(ValueError):
+class GroundingError(ArbrainError, ValueError):
     """The command cannot be grounded in the scene; str() is a one-line reason."""
 
 

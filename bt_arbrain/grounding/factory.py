@@ -3,7 +3,9 @@ from __future__ import annotations
 
 from typing import Any
 
+from .anthropic_grounder import AnthropicGrounder
 from .base import Grounder, GroundingError
+from .openai_grounder import OpenAIGrounder
 from .rules import RulesGrounder
 
 GROUNDERS = ("rules", "anthropic", "openai")
@@ -15,11 +17,7 @@ def make_grounder(name: str = "rules", **options: Any) -> Grounder:
     if name == "rules":
         return RulesGrounder()
     if name == "anthropic":
-        from .anthropic_grounder import AnthropicGrounder
-
         return AnthropicGrounder(**options)
     if name == "openai":
-        from .openai_grounder import OpenAIGrounder
-
         return OpenAIGrounder(**options)
     raise GroundingError(f"unknown grounder {name!r} (known: {', '.join(GROUNDERS)})")

@@ -10,9 +10,11 @@ from __future__ import annotations
 import json
 import os
 import re
-from typing import Any
+from types import ModuleType
+from typing import TYPE_CHECKING, Any
 
-import httpx
+if TYPE_CHECKING:  # pragma: no cover
+    import httpx
 
 from .base import GroundingError
 from .llm import SYSTEM_PROMPT, LLMGrounder
@@ -22,13 +24,20 @@ _THINK = re.compile(r"<think>.*?</think>", re.S)
 _FENCE = re.compile(r"^```(?:json)?\s*|\s*```$")
 
 
+def http() -> ModuleType:
+    """httpx, imported on first use (the offline planner never needs an HTTP client)."""
+    import httpx
+
+    return httpx
+
+
 class OpenAIGrounder(LLMGrounder):
     """Chat-completions grounder; pass `client` (an httpx.Client, e.g. with a mock transport)."""
 
     name = "openai"
 
     def __init__(self, base_url: str | None = None, model: str | None = None, api_key: str | None = None,
-                 client: httpx.Client | None = None, timeout_s: float = 60.0, max_attempts: int = 3) -> None:
+                 client: "httpx.Client | None" = None, timeout_s: float = 60.0, max_attempts: int = 3) -> None:
         super().__init__(max_attempts)
         base_url = base_url or os.environ.get("ARBRAIN_OPENAI_BASE_URL") or os.environ.get("OPENAI_BASE_URL")
         if not base_url:
@@ -39,7 +48,7 @@ class OpenAIGrounder(LLMGrounder):
         self.url = base_url.rstrip("/") + "/chat/completions"
         api_key = api_key or os.environ.get("OPENAI_API_KEY")
         self.headers = {"Authorization": f"Bearer {api_key}"} if api_key else {}
-        self.client = client or httpx.Client()
+        self.client = client or http().Client()
         self.timeout_s = timeout_s
 
     def request(self, system: str, schema_name: str, schema: dict[str, Any],
@@ -52,16 +61,17 @@ class OpenAIGrounder(LLMGrounder):
             "response_format": {"type": "json_schema",
                                 "json_schema": {"name": schema_name, "schema": schema, "strict": False}},
         }
+        httpx_ = http()
         try:
             response = self.client.post(self.url, json=body, headers=self.headers, timeout=self.timeout_s)
             response.raise_for_status()
             choice = response.json()["choices"][0]
             text = choice["message"]["content"] or ""
-        except httpx.TimeoutException:
+        except httpx_.TimeoutException:
             raise GroundingError(f"openai: request to {self.url} timed out after {self.timeout_s:.0f} s") from None
-        except httpx.HTTPStatusError as exc:
+        except httpx_.HTTPStatusError as exc:
             raise GroundingError(f"openai: HTTP {exc.response.status_code} from {self.url}") from None
-        except (httpx.HTTPError, ValueError, KeyError, IndexError, TypeError) as exc:
+        except (httpx_.HTTPError, ValueError, KeyError, IndexError, TypeError) as exc:
             raise GroundingError(f"openai: bad response from {self.url}: {exc}") from None
         return text, str(choice.get("finish_reason"))
 

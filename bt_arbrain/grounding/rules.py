@@ -11,14 +11,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from bt_arbrain.catalog import PYRAMID
+from bt_arbrain.catalog import NOT_GRASPABLE, PYRAMID
 from bt_arbrain.types import ExecutionRecord, GroundedGoal, GroundedTask, SceneState
 
 from . import lexicon as lx
 from .base import GroundingError, drop_verified
 from .goals import make_goal, pyramid_slots
 from .phrases import Selector, parse_phrase, resolve
-from .validate import NOT_GRASPABLE, validate_task
+from .validate import validate_task
 
 
 class RulesGrounder:

@@ -22,7 +22,7 @@ from abc import ABC, abstractmethod
 from typing import Any
 
 from bt_arbrain import skills
-from bt_arbrain.composition.common import hand_state
+from bt_arbrain.hand import hand_state_of
 from bt_arbrain.types import ActionSequence, ExecutionRecord, SceneState
 
 from .anthropic_grounder import AnthropicGrounder
@@ -60,7 +60,7 @@ def planning_scene(scene: SceneState) -> dict[str, Any]:
     described = describe_scene(scene)
     for obj in described["objects"]:
         obj["size"] = rounded(scene.objects[obj["id"]].extent)
-    hand = hand_state(scene)
+    hand = hand_state_of(scene)
     described["hand"] = {"pose": rounded(hand.pose), "gripper": hand.gripper, "holding": hand.holding}
     return described
 

@@ -9,13 +9,12 @@ import math
 
 import numpy as np
 
+from bt_arbrain.catalog import NOT_GRASPABLE
 from bt_arbrain.types import GroundedGoal, GroundedTask, SceneState
 
 from .base import GroundingError
 from .goals import FAMILY_RELATION, goal_id, pyramid_slots
 
-#: Concepts that are places or surfaces, not things to carry.
-NOT_GRASPABLE = ("bowl", "board", "table")
 #: How far (m, rad) a stated slot pose may differ from the pyramid area's geometry.
 SLOT_POSE_TOL = (0.005, 0.05)
 

@@ -4,8 +4,8 @@
 """
 from .cost import CostModel, sequence_cost, sequence_terms
 from .feasibility import Feasibility, Workspace, ik_reachable
-from .planner import VARIANT_MODES, PlanResult, plan
+from .planner import PlanResult, plan
 from .select import MODES, SelectionError, SelectionReport, select
 
-__all__ = ["MODES", "VARIANT_MODES", "CostModel", "Feasibility", "PlanResult", "SelectionError", "SelectionReport",
+__all__ = ["MODES", "CostModel", "Feasibility", "PlanResult", "SelectionError", "SelectionReport",
            "Workspace", "ik_reachable", "plan", "select", "sequence_cost", "sequence_terms"]

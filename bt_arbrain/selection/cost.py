@@ -9,8 +9,9 @@ from dataclasses import dataclass
 from typing import Iterable
 
 from bt_arbrain import skills
+from bt_arbrain.hand import HandState
+from bt_arbrain.skills import CostTerms
 from bt_arbrain.types import AtomicAction
-from bt_arbrain.skills import CostTerms, HandState
 
 
 @dataclass(frozen=True)

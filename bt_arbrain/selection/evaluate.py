@@ -13,7 +13,8 @@ import math
 from dataclasses import dataclass, field
 
 from bt_arbrain.composition import Option, PlanProblem
-from bt_arbrain.skills import CostTerms, HandState
+from bt_arbrain.hand import HandState
+from bt_arbrain.skills import CostTerms
 
 from .cost import CostModel, sequence_terms
 from .feasibility import Feasibility, Obstacles, Trace, trace

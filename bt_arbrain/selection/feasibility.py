@@ -20,10 +20,11 @@ from typing import TYPE_CHECKING, Callable, Sequence
 import numpy as np
 
 from bt_arbrain import skills
+from bt_arbrain.catalog import NOT_GRASPABLE
 from bt_arbrain.geometry import pose_from_xyzyaw
-from bt_arbrain.grounding.validate import NOT_GRASPABLE
+from bt_arbrain.hand import HandState
+from bt_arbrain.skills import CostTerms
 from bt_arbrain.types import AtomicAction, ObjectDescriptor
-from bt_arbrain.skills import CostTerms, HandState
 
 if TYPE_CHECKING:  # pragma: no cover
     from bt_arbrain.control import PandaKinematics

@@ -4,8 +4,9 @@
     result = plan("build a pyramid", scene, record, grounder="rules")
     result.sequence.actions   # the AtomicActions to compile into the tree
 
-Variants (the paper's ablation of cost-based selection): "full" (argmin J), "first"
-(first feasible candidate) and "random" (a seeded random feasible candidate).
+Selection modes (`select.MODES`): "cost" (argmin J, the method), "first" (the first
+feasible candidate: the paper's ablation without cost-based selection) and "random" (a
+seeded random feasible candidate).
 """
 from __future__ import annotations
 
@@ -18,9 +19,7 @@ from bt_arbrain.types import ActionSequence, ExecutionRecord, GroundedTask, Scen
 
 from .cost import CostModel
 from .feasibility import Feasibility
-from .select import SelectionReport, select
-
-VARIANT_MODES = {"full": "cost", "no-cost-selection": "first", "first": "first", "random": "random"}
+from .select import MODES, SelectionReport, select
 
 
 @dataclass
@@ -43,7 +42,7 @@ def plan(
     scene: SceneState,
     record: ExecutionRecord | None = None,
     grounder: Grounder | str = "rules",
-    variant: str = "full",
+    mode: str = "cost",
     *,
     feasibility: Feasibility | None = None,
     model: CostModel = CostModel(),
@@ -51,9 +50,8 @@ def plan(
 ) -> PlanResult:
     """Gamma, Psi and argmin J in one call. Raises GroundingError (the command),
     CompositionError (no candidate can be built) or SelectionError (none is feasible)."""
-    mode = VARIANT_MODES.get(variant)
-    if mode is None:
-        raise ValueError(f"unknown planning variant {variant!r} (known: {', '.join(VARIANT_MODES)})")
+    if mode not in MODES:
+        raise ValueError(f"unknown selection mode {mode!r} (known: {', '.join(MODES)})")
     grounder = make_grounder(grounder) if isinstance(grounder, str) else grounder
     task = grounder.ground(command, scene, record)
     if not task.goals:
@@ -62,4 +60,4 @@ def plan(
     return PlanResult(task, sequence, report)
 
 
-__all__ = ["PlanResult", "VARIANT_MODES", "plan"]
+__all__ = ["PlanResult", "plan"]

@@ -16,8 +16,9 @@ from dataclasses import asdict, dataclass, field, replace
 from typing import Any, Sequence
 
 from bt_arbrain.composition import PlanProblem
+from bt_arbrain.errors import ArbrainError
+from bt_arbrain.hand import HandState
 from bt_arbrain.types import ActionSequence, ObjectDescriptor
-from bt_arbrain.skills import HandState
 
 from . import search
 from .cost import CostModel, sequence_cost
@@ -28,7 +29,7 @@ MODES = ("cost", "first", "random")
 MAX_IK_ROUNDS = 20
 
 
-class SelectionError(RuntimeError):
+class SelectionError(ArbrainError, RuntimeError):
     """No candidate is feasible; `report` says why each was rejected."""
 
     def __init__(self, reason: str, report: "SelectionReport") -> None:
@@ -38,7 +39,7 @@ class SelectionError(RuntimeError):
 
 @dataclass
 class SelectionReport:
-    """What selection did: the chosen candidate, the ranking of the variants, every
+    """What selection did: the chosen candidate, the ranking of the plan problems, every
     rejection with its reason, the search's size and (for bounded search) its gap bound."""
 
     mode: str
@@ -101,7 +102,7 @@ def _choose(items: list, cost, mode: str, rng: random.Random):
 
 # ---- plan problems ------------------------------------------------------------------
 @dataclass
-class _Variant:
+class _ProblemSearch:
     """One plan problem under search: its evaluation, current solution, why it is out."""
 
     ev: EvaluatedProblem
@@ -111,7 +112,7 @@ class _Variant:
 
     @property
     def cost(self) -> float:
-        """J (s) of the variant's plan: its prefix plus the searched units."""
+        """J (s) of the problem's plan: its prefix plus the searched units."""
         problem = self.ev.problem
         prefix, _ = sequence_cost(self.ev.model, problem.initial or problem.start, problem.prefix)
         return prefix + (self.sol.cost if self.sol is not None else math.inf)
@@ -119,29 +120,29 @@ class _Variant:
 
 def _rank_problems(problems: list[PlanProblem], model: CostModel, feasibility: Feasibility, mode: str, seed: int,
                    exact_limit: int, budget: float) -> tuple[SelectionReport, ActionSequence | None]:
-    """Solve every variant without IK, then IK-check the winner only; a failing pose bans
-    every unit through it and that variant is solved again (lazy reachability)."""
+    """Solve every plan problem without IK, then IK-check the winner only; a failing pose
+    bans every unit through it and that problem is solved again (lazy reachability)."""
     deadline = time.perf_counter() + budget
-    variants = [_Variant(EvaluatedProblem(p, model, feasibility)) for p in problems]
-    for v in variants:
+    searches = [_ProblemSearch(EvaluatedProblem(p, model, feasibility)) for p in problems]
+    for v in searches:
         v.rejected = v.ev.feasibility.outside_workspace(_prefix_poses(v.ev.problem))
         if not v.rejected:
             _solve(v, mode, seed, exact_limit, deadline)
     rng = random.Random(seed)
-    chosen: _Variant | None = None
+    chosen: _ProblemSearch | None = None
     for _ in range(MAX_IK_ROUNDS):
-        chosen = _choose([v for v in variants if not v.rejected], lambda v: v.cost, mode, rng)
+        chosen = _choose([v for v in searches if not v.rejected], lambda v: v.cost, mode, rng)
         if chosen is None or _ik_ok(chosen):
             break
         if not chosen.rejected:
             _solve(chosen, mode, seed, exact_limit, deadline)
     else:
         chosen = None
-        for v in variants:
+        for v in searches:
             v.rejected = v.rejected or "IK keeps rejecting the best candidates"
     report = SelectionReport(mode)
-    ranked = [_sequence(v) for v in variants]
-    for v, seq in zip(variants, ranked):
+    ranked = [_sequence(v) for v in searches]
+    for v, seq in zip(searches, ranked):
         report.rejected += v.ev.rejections()
         row = _row(v)
         report.ranking.append({"candidate": seq.label, "cost": seq.cost, "rejected": seq.rejected, **row})
@@ -149,14 +150,14 @@ def _rank_problems(problems: list[PlanProblem], model: CostModel, feasibility: F
         report.transitions += row["transitions"]
     best = None
     if chosen is not None and chosen.ik_checked:
-        k = variants.index(chosen)
+        k = searches.index(chosen)
         best, row = ranked[k], report.ranking[k]
         report.method, report.lower_bound, report.gap_bound = row["method"], row["lower_bound"], row["gap_bound"]
     report.ranking.sort(key=lambda r: (bool(r["rejected"]), r["cost"]))
     return report, best
 
 
-def _solve(v: _Variant, mode: str, seed: int, exact_limit: int, deadline: float) -> None:
+def _solve(v: _ProblemSearch, mode: str, seed: int, exact_limit: int, deadline: float) -> None:
     v.sol = _search(v.ev, mode, seed, exact_limit, lambda: time.perf_counter() > deadline)
     if v.sol is None:
         v.rejected = "no complete feasible candidate"
@@ -166,8 +167,8 @@ def _prefix_poses(problem: PlanProblem) -> list:
     return trace(problem.initial or problem.start, problem.prefix).poses if problem.prefix else []
 
 
-def _ik_ok(v: _Variant) -> bool:
-    """IK-check the variant's prefix and solution; ban every unit through a failing pose."""
+def _ik_ok(v: _ProblemSearch) -> bool:
+    """IK-check the problem's prefix and solution; ban every unit through a failing pose."""
     ev = v.ev
     failing = ev.feasibility.not_reachable(_prefix_poses(ev.problem))
     if failing:
@@ -184,8 +185,8 @@ def _ik_ok(v: _Variant) -> bool:
     return False
 
 
-def _sequence(v: _Variant) -> ActionSequence:
-    """The variant's plan as one ActionSequence: prefix, then approach + body per unit,
+def _sequence(v: _ProblemSearch) -> ActionSequence:
+    """The problem's plan as one ActionSequence: prefix, then approach + body per unit,
     costed by chaining the whole sequence (J, s)."""
     problem = v.ev.problem
     label = f"{problem.family}: {problem.label}"
@@ -203,8 +204,8 @@ def _sequence(v: _Variant) -> ActionSequence:
                           label=f"{label} [{v.sol.method}]")
 
 
-def _row(v: _Variant) -> dict[str, Any]:
-    """Search statistics of a variant for the report."""
+def _row(v: _ProblemSearch) -> dict[str, Any]:
+    """Search statistics of a problem for the report."""
     if v.sol is None:
         return {"method": "-", "candidates": 0, "transitions": 0, "lower_bound": math.nan, "gap_bound": math.nan}
     exact = v.sol.method in ("exact-dp", "brute-force")

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from bt_arbrain.bt.compiler import compile_plan, trees_dir
-from bt_arbrain.bt.registry import TreeError
+from bt_arbrain.bt.spec import TreeError
 from bt_arbrain.bt.yaml_io import dump_tree, load_tree, outline, read_command, save_tree
 from bt_arbrain.types import Condition, GroundedGoal, GroundedTask
 
@@ -55,16 +55,20 @@ def test_broken_files_report_file_line_and_key(case: str, tmp_path: Path) -> Non
 
 
 def test_include_with_remap(tmp_path: Path) -> None:
+    """A SubTree stays a node of the tree, the included file's root its child; the remap
+    is kept for the builder (each SubTree instance has its own blackboard scope)."""
     (tmp_path / "inner.yaml").write_text(
-        "root:\n  type: Guard\n  condition: object_held\n  args: {width: '{w}'}\n")
+        "ports: {w: expected width (m)}\nroot:\n  type: Guard\n  condition: object_held\n  args: {width: '{w}'}\n")
     (tmp_path / "outer.yaml").write_text(
-        "root:\n  type: Sequence\n  memory: false\n  children:\n    - type: SubTree\n      name: held?\n"
+        "root:\n  type: Sequence\n  memory: false\n  children:\n    - type: SetBlackboard\n      value: 0.04\n"
+        "      output_key: '{block_width}'\n    - type: SubTree\n      name: held?\n"
         "      include: inner.yaml\n      remap: {w: block_width}\n")
     spec = load_tree(tmp_path / "outer.yaml")
-    guard = spec.children[0]
-    assert guard.type == "Guard" and guard.name == "held?"
-    assert guard.params["args"] == {"width": "{block_width}"}
-    assert guard.source.endswith("inner.yaml:2")
+    sub = spec.children[1]
+    assert sub.type == "SubTree" and sub.name == "held?" and sub.params["remap"] == {"w": "block_width"}
+    guard = sub.children[0]
+    assert guard.type == "Guard" and guard.params["args"] == {"width": "{w}"}
+    assert guard.source.endswith("inner.yaml:3") and guard.ports == {"w": "expected width (m)"}
 
 
 def test_include_cycle_is_an_error(tmp_path: Path) -> None:

@@ -45,7 +45,9 @@ def test_a_task_that_fails_exits_1():
 
 @pytest.mark.parametrize("args, reason", [
     (("run", "put the purple block in the bowl", "--scene", "pick-place"), "purple"),
-    (("run", "dance a little", "--scene", "pick-place"), ""),
+    (("run", "dance a little", "--scene", "pick-place"), "no action verb"),
+    (("run", "", "--scene", "pick-place"), "the command is empty"),
+    (("run", "   ", "--scene", "pick-place"), "the command is empty"),
     (("run", "build a pyramid", "--scene", "moon"), "unknown scene"),
     (("run", "build a pyramid", "--scene", "pyramid-flat", "--scene-opt", "bricks=banana"), "bricks"),
     (("run", "build a pyramid", "--scene", "pyramid-flat", "--scene-opt", "oops"), "KEY=VALUE"),

@@ -43,7 +43,7 @@ def test_single_call_sequence_runs_with_guards_and_is_judged_by_the_referee():
     scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
     try:
         client = anthropic.Anthropic(api_key="test", http_client=httpx2.Client(transport=httpx2.MockTransport(reply_for)))
-        config = BrainConfig(planner="anthropic", variant="single-call", llm_options={"client": client})
+        config = BrainConfig(planner="anthropic", ablation="single-call", llm_options={"client": client})
         brain = Brain(scene.robot, scene.camera, "put the red block in the bowl", config, grounder=None)
         brain.perceive_scene()
         first = brain.make_plan()

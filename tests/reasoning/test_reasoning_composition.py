@@ -3,6 +3,7 @@ import math
 
 import numpy as np
 import pytest
+import reasoning_scenes as scenes
 
 from bt_arbrain import skills
 from bt_arbrain.composition import CompositionError, compose
@@ -10,8 +11,6 @@ from bt_arbrain.composition.common import top_z
 from bt_arbrain.grounding import RulesGrounder
 from bt_arbrain.selection import CostModel, Feasibility, plan
 from bt_arbrain.selection.evaluate import EvaluatedProblem
-
-import reasoning_scenes as scenes
 
 G = RulesGrounder()
 

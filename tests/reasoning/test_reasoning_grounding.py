@@ -1,10 +1,9 @@
 """The rules grounder's command language: positive commands per family and refusals."""
 import pytest
+import reasoning_scenes as scenes
 
 from bt_arbrain.grounding import GroundingError, RulesGrounder
 from bt_arbrain.types import ExecutionRecord
-
-import reasoning_scenes as scenes
 
 G = RulesGrounder()
 

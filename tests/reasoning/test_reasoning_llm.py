@@ -8,13 +8,12 @@ import anthropic
 import httpx
 import httpx2
 import pytest
+import reasoning_scenes as scenes
 
 from bt_arbrain.grounding import GroundingError, make_grounder
 from bt_arbrain.grounding.anthropic_grounder import AnthropicGrounder
 from bt_arbrain.grounding.openai_grounder import OpenAIGrounder
 from bt_arbrain.grounding.schema import TASK_SCHEMA
-
-import reasoning_scenes as scenes
 
 RECORDED = pathlib.Path(__file__).parent / "recorded"
 

@@ -2,11 +2,10 @@
 import copy
 
 import pytest
+import reasoning_scenes as scenes
 
 from bt_arbrain.grounding import TASK_SCHEMA, GroundingError, RulesGrounder, task_from_json, task_to_json, validate_task
 from bt_arbrain.grounding.schema import schema_errors
-
-import reasoning_scenes as scenes
 
 PICK = {"family": "pick-place", "goals": [{"target": "red_block", "relation": "in", "params": {"region": "bowl"}}]}
 

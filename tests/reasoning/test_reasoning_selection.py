@@ -5,17 +5,15 @@ import math
 
 import numpy as np
 import pytest
+import reasoning_scenes as scenes
 
 from bt_arbrain.composition import compose
+from bt_arbrain.geometry import object_pose
 from bt_arbrain.grounding import RulesGrounder
-from bt_arbrain.selection import CostModel, Feasibility, SelectionError, plan, select, sequence_cost
-from bt_arbrain.selection import search
+from bt_arbrain.hand import HandState
+from bt_arbrain.selection import CostModel, Feasibility, SelectionError, plan, search, select, sequence_cost
 from bt_arbrain.selection.evaluate import EvaluatedProblem
 from bt_arbrain.types import ActionSequence, AtomicAction, ExecutionRecord, ObjectDescriptor
-from bt_arbrain.geometry import object_pose
-from bt_arbrain.skills import HandState
-
-import reasoning_scenes as scenes
 
 G = RulesGrounder()
 
@@ -124,11 +122,11 @@ def test_lower_brick_of_a_stack_waits_for_the_top_one():
     assert all(not u.needs_moved for u in ev.units if u.option.resource == "brick_4")
 
 
-@pytest.mark.parametrize("variant", ["no-cost-selection", "random"])
-def test_no_cost_selection_gives_a_feasible_but_costlier_plan(variant):
+@pytest.mark.parametrize("mode", ["first", "random"])
+def test_no_cost_selection_gives_a_feasible_but_costlier_plan(mode):
     scene = scenes.pyramid("irregular")
     full = plan("build a pyramid", scene)
-    ablated = plan("build a pyramid", scene, variant=variant, seed=4)
+    ablated = plan("build a pyramid", scene, mode=mode, seed=4)
     assert ablated.sequence.cost >= full.sequence.cost - 1e-9
     assert ablated.report.method in ("first-feasible", "random(seed=4)")
     assert sum(a.kind == "close" for a in ablated.sequence.actions) >= 6
@@ -144,5 +142,5 @@ def test_plan_is_one_call_and_respects_the_record():
     record.mark_verified("in:blue_block:bowl")
     done = plan("put all blocks in the bowl", scene, record)
     assert done.done and done.sequence.actions == []
-    with pytest.raises(ValueError, match="unknown planning variant"):
-        plan("put all blocks in the bowl", scene, variant="fast")
+    with pytest.raises(ValueError, match="unknown selection mode"):
+        plan("put all blocks in the bowl", scene, mode="fast")

@@ -8,15 +8,14 @@ import anthropic
 import httpx
 import httpx2
 import pytest
+import reasoning_scenes as scenes
+from test_reasoning_llm import Server
 
 from bt_arbrain import skills
 from bt_arbrain.grounding import GroundingError
 from bt_arbrain.grounding.sequence_schema import sequence_from_json, sequence_schema
 from bt_arbrain.grounding.single_call import SingleCallPlanner, make_single_call_planner
 from bt_arbrain.types import AtomicAction
-
-import reasoning_scenes as scenes
-from test_reasoning_llm import Server, recorded
 
 COMMAND = "put the red block in the bowl"
 KINDS = ["move", "descend", "close", "lift", "move", "descend", "release"]

@@ -19,10 +19,9 @@ import py_trees
 import pytest
 from py_trees.common import Status
 
-from bt_arbrain import skills
-from bt_arbrain.types import AtomicAction, Condition, ObjectDescriptor, RobotState, SceneState
-from bt_arbrain.skills import conditions
+from bt_arbrain import skills, verification
 from bt_arbrain.skills.context import SkillContext
+from bt_arbrain.types import AtomicAction, Condition, ObjectDescriptor, RobotState, SceneState
 
 #: Enough ticks for the slowest single action here (about 10 s of robot time at 8 periods/tick).
 MAX_TICKS = 400
@@ -94,8 +93,8 @@ class SkillBench:
     def check(self, condition: Condition, with_scene: bool = False) -> tuple[bool, str]:
         """Evaluate a verification condition now, with the ground-truth scene if asked
         (or if the condition needs one)."""
-        refresh = with_scene or conditions.needs_scene(condition)
-        return conditions.evaluate(condition, self.ctx.condition_context(refresh=refresh))
+        refresh = with_scene or verification.needs_scene(condition)
+        return verification.evaluate(condition, self.ctx.condition_context(refresh=refresh))
 
     def verify(self, action: AtomicAction) -> dict[str, tuple[bool, str]]:
         """All of the action's verification conditions, evaluated with a refreshed scene."""

@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 
 from bt_arbrain.geometry import pose_from_xyzyaw
+from bt_arbrain.hand import HandState
 from bt_arbrain.types import AtomicAction, ObjectDescriptor, RobotState, SceneState
-from bt_arbrain.skills.base import HandState
-from bt_arbrain.skills.conditions import ConditionContext
+from bt_arbrain.verification import ConditionContext
 
 HOME = HandState((0.45, 0.0, 0.30, 0.0))
 

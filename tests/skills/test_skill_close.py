@@ -2,11 +2,11 @@
 from __future__ import annotations
 
 from py_trees.common import Status
+from skill_helpers import HOME, act, pick
 
 from bt_arbrain import skills
 from bt_arbrain.catalog import BLOCK, BRICK
-from bt_arbrain.skills.base import HandState
-from skill_helpers import HOME, act, pick
+from bt_arbrain.hand import HandState
 
 Close = skills.get("close")
 

@@ -5,11 +5,11 @@ import math
 
 import numpy as np
 import pytest
+from skill_helpers import ctx_of, scene_with
 
+from bt_arbrain import verification
 from bt_arbrain.geometry import rot_z
 from bt_arbrain.types import Condition
-from bt_arbrain.skills import conditions
-from skill_helpers import ctx_of, scene_with
 
 BOWL = {"bowl": {"center": [0.5, -0.2, 0.045], "radius": 0.085}}
 AREA = {"area": {"pose": np.eye(4), "size": [0.2, 0.1]}}
@@ -17,7 +17,7 @@ SIDE = np.array([[1, 0, 0], [0, 0, -1], [0, 1, 0]], dtype=float)  # thickness ax
 
 
 def check(name, ctx, **args):
-    return conditions.get(name)(ctx, **args)[0]
+    return verification.get(name)(ctx, **args)[0]
 
 
 @pytest.mark.parametrize(
@@ -79,11 +79,11 @@ def test_object_released_in_region_and_at_place():
 
 
 def test_rectangular_regions():
-    assert conditions.in_region([0.09, 0.04, 0.0], AREA["area"])
-    assert not conditions.in_region([0.11, 0.0, 0.0], AREA["area"])
+    assert verification.in_region([0.09, 0.04, 0.0], AREA["area"])
+    assert not verification.in_region([0.11, 0.0, 0.0], AREA["area"])
     turned = {"pose": np.block([[rot_z(math.pi / 2), np.zeros((3, 1))], [np.zeros((1, 3)), np.ones((1, 1))]]),
               "size": [0.2, 0.1]}
-    assert conditions.in_region([0.0, 0.09, 0.0], turned) and not conditions.in_region([0.09, 0.0, 0.0], turned)
+    assert verification.in_region([0.0, 0.09, 0.0], turned) and not verification.in_region([0.09, 0.0, 0.0], turned)
 
 
 def test_object_tipped_flat():
@@ -98,21 +98,21 @@ def test_object_tipped_flat():
 
 
 def test_reasons_are_given_both_ways():
-    ok, reason = conditions.get("object_held")(ctx_of(width=0.0), width=0.04)
+    ok, reason = verification.get("object_held")(ctx_of(width=0.0), width=0.04)
     assert not ok and "fully closed" in reason
-    ok, reason = conditions.evaluate(Condition("object_held", {"width": 0.04}), ctx_of(width=0.039))
+    ok, reason = verification.evaluate(Condition("object_held", {"width": 0.04}), ctx_of(width=0.039))
     assert ok and "39.0 mm" in reason
 
 
 def test_bad_condition_arguments_are_caught_before_evaluation():
-    with pytest.raises(conditions.ConditionArgumentError, match="ee_at_pose"):
-        conditions.get("ee_at_pose").check_args({"target": [0, 0, 0, 0]})
-    with pytest.raises(conditions.ConditionArgumentError):
-        conditions.evaluate(Condition("object_held", {}), ctx_of())
+    with pytest.raises(verification.ConditionArgumentError, match="ee_at_pose"):
+        verification.get("ee_at_pose").check_args({"target": [0, 0, 0, 0]})
+    with pytest.raises(verification.ConditionArgumentError):
+        verification.evaluate(Condition("object_held", {}), ctx_of())
 
 
 def test_which_conditions_need_a_refreshed_scene():
-    assert conditions.needs_scene(Condition("object_tipped_flat", {"object": "brick_0"}))
-    assert conditions.needs_scene(Condition("object_released", {"object": "b", "region": "bowl"}))
-    assert not conditions.needs_scene(Condition("object_released", {"object": "b"}))
-    assert not conditions.needs_scene(Condition("ee_at_pose", {"pose": [0, 0, 0, 0]}))
+    assert verification.needs_scene(Condition("object_tipped_flat", {"object": "brick_0"}))
+    assert verification.needs_scene(Condition("object_released", {"object": "b", "region": "bowl"}))
+    assert not verification.needs_scene(Condition("object_released", {"object": "b"}))
+    assert not verification.needs_scene(Condition("ee_at_pose", {"pose": [0, 0, 0, 0]}))

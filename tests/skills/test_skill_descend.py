@@ -4,9 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from py_trees.common import Status
+from skill_helpers import HOME, act, grasp_yaw
 
 from bt_arbrain import skills
-from skill_helpers import HOME, act, grasp_yaw
 
 Descend = skills.get("descend")
 

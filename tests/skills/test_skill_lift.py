@@ -3,11 +3,11 @@ from __future__ import annotations
 
 import pytest
 from py_trees.common import Status
+from skill_helpers import act, pick
 
 from bt_arbrain import skills
+from bt_arbrain.hand import HandState
 from bt_arbrain.types import Condition
-from bt_arbrain.skills.base import HandState
-from skill_helpers import act, pick
 
 Lift = skills.get("lift")
 

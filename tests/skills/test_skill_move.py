@@ -6,12 +6,12 @@ import math
 import numpy as np
 import pytest
 from py_trees.common import Status
+from skill_helpers import HOME, act
 
 from bt_arbrain import skills
 from bt_arbrain.geometry import wrap_angle, yaw_of
+from bt_arbrain.hand import HandState
 from bt_arbrain.types import Condition
-from bt_arbrain.skills.base import HandState
-from skill_helpers import HOME, act
 
 Move = skills.get("move")
 

@@ -6,11 +6,11 @@ import math
 import numpy as np
 import pytest
 from py_trees.common import Status
+from skill_helpers import HOME, act
 
 from bt_arbrain import skills
-from bt_arbrain.skills.base import HandState
+from bt_arbrain.hand import HandState
 from bt_arbrain.skills.push import TIP_HEIGHT
-from skill_helpers import HOME, act
 
 Push = skills.get("push")
 PATH = [[0.5, -0.08, 0.065, 0.0], [0.5, 0.02, 0.065, 0.0]]

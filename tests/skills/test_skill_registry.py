@@ -2,12 +2,12 @@
 from __future__ import annotations
 
 import pytest
-
-from bt_arbrain import skills
-from bt_arbrain.types import CORE_ACTION_KINDS, AtomicAction, Condition
-from bt_arbrain.skills import conditions
-from bt_arbrain.skills.base import HandState, Skill
 from skill_helpers import HOME, act
+
+from bt_arbrain import skills, verification
+from bt_arbrain.hand import HandState
+from bt_arbrain.skills.base import Skill
+from bt_arbrain.types import CORE_ACTION_KINDS, AtomicAction, Condition
 
 
 def test_core_six_and_push_are_registered_in_order():
@@ -24,14 +24,14 @@ def test_unknown_skill_is_a_key_error_listing_known_names():
 
 def test_unknown_condition_lists_known_names():
     with pytest.raises(KeyError) as exc:
-        conditions.get("levitating")
+        verification.get("levitating")
     assert "ee_at_pose" in str(exc.value)
 
 
 def test_every_declared_condition_is_registered():
     for skill in skills.all_skills():
         for name in skill.condition_names:
-            assert conditions.get(name).name == name
+            assert verification.get(name).name == name
 
 
 def test_register_refuses_a_second_class_under_a_taken_name():

@@ -3,10 +3,10 @@ from __future__ import annotations
 
 import numpy as np
 from py_trees.common import Status
+from skill_helpers import act, pick
 
 from bt_arbrain import skills
-from bt_arbrain.skills.base import HandState
-from skill_helpers import act, pick
+from bt_arbrain.hand import HandState
 
 Release = skills.get("release")
 

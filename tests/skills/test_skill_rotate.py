@@ -6,10 +6,10 @@ import math
 import numpy as np
 import pytest
 from py_trees.common import Status
+from skill_helpers import HOME, act
 
 from bt_arbrain import skills
 from bt_arbrain.geometry import wrap_angle, yaw_of
-from skill_helpers import HOME, act
 
 Rotate = skills.get("rotate")
 

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from py_trees.common import Status
+from skill_helpers import HOVER, act, pick
 
 from bt_arbrain import skills
 from bt_arbrain.catalog import BLOCK
-from skill_helpers import HOVER, act, pick
 
 
 def pick_and_place(bench) -> list:

@@ -1,61 +1,74 @@
-"""Guards about the run itself rather than one action's outcome: they read the verified
-record M_t and the hand belief, which skill predicates do not see."""
+"""Run-level guards: about the run itself rather than one action's outcome. They read
+the run's state (the task, the verified record M_t, the installed plan's bookkeeping) and
+the hand belief; the root tree and the goal templates check them (docs/trees.md)."""
 from __future__ import annotations
-
-from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
-from bt_arbrain.grounding.validate import NOT_GRASPABLE
+from bt_arbrain.catalog import GRIPPER_FULLY_CLOSED, NOT_GRASPABLE
 
-if TYPE_CHECKING:  # pragma: no cover
-    from .brain import Brain
+from .context import ConditionContext
+from .observed import Result
+from .registry import predicate
 
-#: Below this opening (m) the fingers have closed on nothing.
-EMPTY_GRIPPER_WIDTH = 0.004
 #: An object the plan has not acted on that moved more than this (m) makes the plan stale
 #: (perception repeats a resting object's position to about 2 mm).
 SCENE_DRIFT = 0.02
 
-Result = tuple[bool, str]
+
+@predicate("plan_intact")
+def plan_intact(ctx: ConditionContext) -> Result:
+    """The installed plan has not failed. A failed plan stays failed until Replan swaps in
+    a new one; without this latch the memoryless root would restart the old plan and
+    preempt the replanning subtree on the next tick."""
+    if ctx.run is not None and ctx.run.plan_failed:
+        return False, "the plan failed; waiting for a new one"
+    return True, "plan intact"
 
 
-def holding_consistent(brain: "Brain") -> Result:
+@predicate("holding_consistent")
+def holding_consistent(ctx: ConditionContext) -> Result:
     """While the plan believes an object is held, the fingers must still be apart (a slip
     closes them fully) - checked every tick, so a drop is caught mid-transport."""
-    held = brain.skill_ctx.hand.holding
+    held = ctx.hand.holding if ctx.hand is not None else ""
     if not held:
         return True, "hand empty"
-    width = brain.robot.gripper_width()
-    if width < EMPTY_GRIPPER_WIDTH:
+    width = ctx.robot.gripper_width
+    if width < GRIPPER_FULLY_CLOSED:
         return False, f"{held} slipped: gripper closed to {width * 1000:.1f} mm"
     return True, f"holding {held} ({width * 1000:.1f} mm)"
 
 
-def supports_verified(brain: "Brain", goal: str) -> Result:
-    """A pyramid slot is built only on supports whose goals are verified from observation."""
-    task = brain.task
+@predicate("supports_verified")
+def supports_verified(ctx: ConditionContext, goal: str) -> Result:
+    """A goal whose params list supporting goals (a pyramid slot's "supports") is acted on
+    only once those supports are verified from observation."""
+    task = ctx.run.task if ctx.run is not None else None
     goals = {g.id: g for g in (task.goals if task else [])}
     if goal not in goals:
         return False, f"unknown goal {goal!r}"
     slot_goal = {g.params.get("slot"): g.id for g in goals.values()}
-    missing = [s for s in goals[goal].params.get("supports", []) if not brain.record.is_verified(slot_goal.get(s, ""))]
+    record = ctx.run.record  # type: ignore[union-attr]  # task is None without a run
+    missing = [s for s in goals[goal].params.get("supports", []) if not record.is_verified(slot_goal.get(s, ""))]
     if missing:
         return False, f"supports not verified: {', '.join(missing)}"
     return True, "supports verified"
 
 
-def scene_as_planned(brain: "Brain") -> Result:
+@predicate("scene_as_planned")
+def scene_as_planned(ctx: ConditionContext) -> Result:
     """Every object the plan has not acted on yet is, in the latest observation, where and
     as the plan found it. A person who moved one, or a neighbour knocked over, makes the
     rest of the plan stale: replanning from the verified record is cheaper than failing
     at the grasp (or rolling a brick onto the newcomer). Objects the plan saw only by
     inference (hidden, occluded), and the bowl and board, are not judged."""
-    planned, now = brain.planned_scene, brain.scene
+    planned = ctx.run.planned_scene if ctx.run is not None else None
+    now = ctx.scene
     if planned is None or now is None or now is planned:
         return True, "scene as planned"
+    touched = ctx.run.touched  # type: ignore[union-attr]  # planned is None without a run
     for oid, before in sorted(planned.objects.items()):
-        if (oid in brain.touched or before.concept in NOT_GRASPABLE
+        if (oid in touched or before.concept in NOT_GRASPABLE
                 or before.attrs.get("inferred") or before.attrs.get("occluded")):
             continue  # the bowl's and board's fitted poses shift as objects cover them
         after = now.objects.get(oid)
@@ -67,20 +80,3 @@ def scene_as_planned(brain: "Brain") -> Result:
         if after.state != before.state:
             return False, f"{oid} is {after.state}, the plan found it {before.state}"
     return True, "scene as planned"
-
-
-def plan_intact(brain: "Brain") -> Result:
-    """The installed plan has not failed. A failed plan stays failed until Replan swaps in
-    a new one; without this latch the memoryless root would restart the old plan and
-    preempt the replanning subtree on the next tick."""
-    if brain.plan_failed:
-        return False, "the plan failed; waiting for a new one"
-    return True, "plan intact"
-
-
-BRAIN_CONDITIONS: dict[str, Callable[..., Result]] = {
-    "plan_intact": plan_intact,
-    "holding_consistent": holding_consistent,
-    "supports_verified": supports_verified,
-    "scene_as_planned": scene_as_planned,
-}

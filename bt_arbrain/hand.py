@@ -1,0 +1,56 @@
+"""The planner's model of the hand between actions, and how it is read off a scene.
+
+Skills predict it (`Skill.predict`), composition chains it through candidate sequences,
+selection costs from it, and the run-level guards compare it with what the gripper
+measures. Poses are [x, y, z, yaw] of the grasp frame in the base frame (m, rad).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Sequence
+
+import numpy as np
+
+from .catalog import GRIPPER_MAX_WIDTH
+from .geometry import yaw_of
+from .types import SceneState
+
+Pose = tuple[float, float, float, float]
+
+#: Assumed hand pose (m, rad) when a scene carries no robot state (hand-built test scenes).
+HOME_POSE: Pose = (0.4, 0.0, 0.35, 0.0)
+
+
+@dataclass(frozen=True)
+class HandState:
+    """pose: [x, y, z, yaw] of the grasp frame (m, rad, base frame); gripper: "open" or
+    "closed"; holding: id of the held object or ""."""
+
+    pose: Pose
+    gripper: str = "open"
+    holding: str = ""
+
+    def moved_to(self, pose: Sequence[float]) -> "HandState":
+        """The same hand at another pose."""
+        # Direct construction: planners call this ~10^4 times per plan, replace() is 5x slower.
+        return HandState(tuple(float(v) for v in pose), self.gripper, self.holding)  # type: ignore[arg-type]
+
+
+def hand_state_of(scene: SceneState) -> HandState:
+    """The hand now: pose from proprioception, holding what the scene marks "held" (the
+    gripper closed on it); a scene without robot state has the hand at HOME_POSE, open."""
+    if scene.robot is None:
+        pose, width = HOME_POSE, GRIPPER_MAX_WIDTH
+    else:
+        T = np.asarray(scene.robot.ee_pose)
+        pose = (float(T[0, 3]), float(T[1, 3]), float(T[2, 3]), yaw_of(T))
+        width = scene.robot.gripper_width
+    held = next((o.id for o in scene.objects.values() if o.state == "held"), "")
+    gripper = "closed" if held or width < GRIPPER_MAX_WIDTH - 0.01 else "open"
+    return HandState(pose, gripper, held)
+
+
+def as_pose(value: Any) -> Pose:
+    """[x, y, z, yaw] as a tuple of floats."""
+    x, y, z, yaw = value
+    return (float(x), float(y), float(z), float(yaw))
