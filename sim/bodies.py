@@ -76,6 +76,17 @@ def sphere(cid: int, radius: float, mass: float, rgba: Sequence[float], pos: Vec
     return _finish(cid, uid, friction)
 
 
+def shape(cid: int, concept: str, extent: Sequence[float], mass: float, rgba: Sequence[float], pos: Vec3,
+          quat: Quat = IDENTITY) -> int:
+    """A primitive by concept: "cylinder" (diameter extent[0], height extent[2], upright),
+    "sphere" (diameter extent[0]), anything else a box of full sides `extent` (m)."""
+    if concept == "cylinder":
+        return cylinder(cid, extent[0] / 2.0, extent[2], mass, rgba, pos, quat)
+    if concept == "sphere":
+        return sphere(cid, extent[0] / 2.0, mass, rgba, pos)
+    return box(cid, extent, mass, rgba, pos, quat)
+
+
 #: Width / length of the bowl's floor boxes: four such boxes at 45-degree steps cover a disk
 #: of their half-length (the worst direction, 22.5 degrees off, still reaches 1.08 r).
 FLOOR_BOX_ASPECT = 0.42

@@ -6,7 +6,8 @@
 | pyramid | bricks correctly placed / target bricks (6) | TP = 100 % and stable |
 | clean board | 100 (1 - abs(D_T) / abs(D_0)) on the ink grid | TP > 80 % |
 
-It reads the physics only; the brain never consults it. Units: m, rad, percent.
+It reads the physics only; the brain never consults it. Units: m, rad, percent. The
+goal-language referee (any conjunction of goals, every scene) is `goal_referee.py`.
 """
 from __future__ import annotations
 
@@ -19,6 +20,7 @@ from bt_arbrain.geometry import yaw_distance, yaw_of
 
 from . import truth
 from .ink import InkBoard
+from .places import places_json, workspace_json
 from .robot import SimRobot
 from .world import SimWorld
 
@@ -34,6 +36,34 @@ STABLE_SECONDS = 2.0
 CLEAN_SUCCESS = 80.0
 
 
+def on_slot(T: np.ndarray, slot: np.ndarray, row_yaw: float) -> bool:
+    """Whether a brick at pose T lies correctly on a slot (4x4 pose): centre within
+    SLOT_TOLERANCE, flat (thin axis within SLOT_YAW_TOLERANCE of vertical), yaw within
+    SLOT_YAW_TOLERANCE of the row modulo 180 deg. Geometry only (not held, at rest apart)."""
+    return bool(np.linalg.norm(T[:3, 3] - slot[:3, 3]) <= SLOT_TOLERANCE
+                and abs(T[2, 2]) >= math.cos(SLOT_YAW_TOLERANCE)
+                and yaw_distance(yaw_of(T), row_yaw, symmetry=2) <= SLOT_YAW_TOLERANCE)
+
+
+def ink_progress(ink: InkBoard) -> float:
+    """Percent of the initial ink gone: 100 (1 - |D_T within D_0| / |D_0|); 100 when the
+    board started clean."""
+    initial = int(ink.initial.sum())
+    if initial == 0:
+        return 100.0
+    # Only ink that was there at the start counts (D_T within D_0).
+    left = int((ink.cells & ink.initial).sum())
+    return 100.0 * (1.0 - left / initial)
+
+
+def stable(world: SimWorld, ids: Sequence[str]) -> bool:
+    """No object of `ids` moves more than STABLE_MOTION over STABLE_SECONDS of further
+    physics, simulated on a saved state (the world is left exactly as it was)."""
+    before = {k: world.pose(k)[:3, 3] for k in ids}
+    after = world.positions_after(list(ids), STABLE_SECONDS)
+    return all(np.linalg.norm(after[k] - before[k]) <= STABLE_MOTION for k in ids)
+
+
 class Referee:
     """Common shape: progress() (percent), success(), report() (JSON-able dict)."""
 
@@ -45,6 +75,13 @@ class Referee:
         self.robot = robot
         self.area = area
         self.ink = ink
+        #: Where every object was when the scene was handed over (`mark_start`, called by
+        #: make_scene); the goal referee compares the end with it.
+        self.start: dict[str, truth.Placement] | None = None
+
+    def mark_start(self) -> None:
+        """Record the world as it is now as the trial's start."""
+        self.start = truth.placements(self.world)
 
     def progress(self) -> float:
         raise NotImplementedError
@@ -61,7 +98,8 @@ class Referee:
         return self.robot.held_body() != self.world.uid(obj_id) and self.world.is_resting(obj_id)
 
     def report(self) -> dict[str, Any]:
-        """progress, success, subgoals, every object's final ground truth and the regions."""
+        """progress, success, subgoals, every object's final ground truth, the regions
+        (every bowl by id), the named places and the workspace rectangle."""
         objects = {
             k: {"concept": v["concept"], "pose": v["pose"], "state": v["state"]}
             for k, v in truth.describe(self.world, self.robot).items()
@@ -75,6 +113,8 @@ class Referee:
             "sim_time_s": self.world.time,
             "objects": objects,
             "regions": truth.regions(self.world, self.area, self.ink),
+            "places": places_json(),
+            "workspace": workspace_json(),
         })
 
 
@@ -132,13 +172,8 @@ class PyramidReferee(Referee):
         poses = {b: self.world.pose(b) for b in self.bricks()}
         out: dict[str, str | None] = {}
         for slot, S in self.area.slots().items():
-            out[slot] = next((
-                b for b, T in poses.items()
-                if np.linalg.norm(T[:3, 3] - S[:3, 3]) <= SLOT_TOLERANCE
-                and abs(T[2, 2]) >= math.cos(SLOT_YAW_TOLERANCE)
-                and yaw_distance(yaw_of(T), row_yaw, symmetry=2) <= SLOT_YAW_TOLERANCE
-                and self._free_and_resting(b)
-            ), None)
+            out[slot] = next((b for b, T in poses.items() if on_slot(T, S, row_yaw) and self._free_and_resting(b)),
+                             None)
         return out
 
     def progress(self) -> float:
@@ -148,10 +183,7 @@ class PyramidReferee(Referee):
     def stable(self) -> bool:
         """No brick moves more than STABLE_MOTION over STABLE_SECONDS of further physics
         (simulated on a saved state, so the world is left exactly as it was)."""
-        ids = self.bricks()
-        before = {b: self.world.pose(b)[:3, 3] for b in ids}
-        after = self.world.positions_after(ids, STABLE_SECONDS)
-        return all(np.linalg.norm(after[b] - before[b]) <= STABLE_MOTION for b in ids)
+        return stable(self.world, self.bricks())
 
     def success(self) -> bool:
         return self.progress() == 100.0 and self.stable()
@@ -170,13 +202,8 @@ class CleanBoardReferee(Referee):
         return {"initial_cells": int(self.ink.initial.sum()), "inked_cells": int(self.ink.cells.sum())}
 
     def progress(self) -> float:
-        counts = self.subgoals()
-        if counts["initial_cells"] == 0:
-            return 100.0
-        # Only ink that was there at the start counts (D_T within D_0).
         assert self.ink is not None
-        left = int((self.ink.cells & self.ink.initial).sum())
-        return 100.0 * (1.0 - left / counts["initial_cells"])
+        return ink_progress(self.ink)
 
     def success(self) -> bool:
         return self.progress() > CLEAN_SUCCESS

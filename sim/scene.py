@@ -2,11 +2,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Mapping
+
+from bt_arbrain.goal_language import TaskSpec
 
 from . import truth
 from .camera import SimCamera
 from .faults import Faults
+from .goal_referee import GoalReferee, goal_referee
 from .referee import Referee
 from .robot import SimRobot
 from .world import SimWorld
@@ -17,7 +20,7 @@ class Scene:
     """What `make_scene` returns. `options` are the typed scene options in effect."""
 
     name: str
-    family: str  # "pick-place" | "pyramid" | "clean-board"
+    family: str  # "pick-place" | "pyramid" | "clean-board" | "tabletop"
     seed: int
     world: SimWorld
     robot: SimRobot
@@ -34,6 +37,17 @@ class Scene:
     def regions(self) -> dict[str, dict[str, Any]]:
         """Ground-truth task regions (bowl, pyramid_area with slots, board with its ink grid)."""
         return truth.regions(self.world, self.referee.area, self.referee.ink)
+
+    def expect(self, expected: TaskSpec | Mapping[str, Any] | None) -> GoalReferee:
+        """Judge this scene against `expected` (a TaskSpec or its JSON form, from a command
+        set or --expect, never the brain's grounding): the scene's GoalReferee takes it, or
+        a GoalReferee replaces the family referee (keeping its pyramid area, ink board and
+        start). Returns the referee; a one-line ValueError names what the scene lacks."""
+        if isinstance(self.referee, GoalReferee):
+            self.referee.expect(expected)
+        else:
+            self.referee = goal_referee(self, expected)
+        return self.referee
 
     def close(self) -> None:
         """Disconnect the physics client."""

@@ -17,7 +17,7 @@ from ..faults import Faults
 from ..robot import SimRobot
 from ..scene import Scene
 from ..world import SimWorld
-from . import clean_board, pick_place, pyramid
+from . import clean_board, pick_place, pyramid, tabletop
 from .options import SceneOptionError, boolean, choice, parse_options, real, resolution
 
 COMMON_SPEC = {
@@ -44,6 +44,7 @@ SCENES: dict[str, SceneKind] = {
     "pyramid-flat": SceneKind("pyramid", pyramid, pyramid.FLAT_SPEC),
     "pyramid-irregular": SceneKind("pyramid", pyramid, pyramid.IRREGULAR_SPEC),
     "clean-board": SceneKind("clean-board", clean_board, clean_board.SPEC),
+    "tabletop": SceneKind("tabletop", tabletop, tabletop.SPEC),
 }
 
 
@@ -60,7 +61,8 @@ def make_scene(name: str, seed: int = 0, options: Mapping[str, str] | None = Non
 
     Options are strings as given on the command line; bad ones raise SceneOptionError
     before any world exists. The scene is settled (objects at rest) and its clock reset
-    to 0 before it is returned, with the arm at home (out of the camera's view).
+    to 0 before it is returned, with the arm at home (out of the camera's view); the
+    referee records that world as the trial's start.
     """
     opts = scene_options(name, options)
     kind = SCENES[name]
@@ -74,6 +76,7 @@ def make_scene(name: str, seed: int = 0, options: Mapping[str, str] | None = Non
         referee = kind.module.build(world, robot, layout_rng, opts)
         world.settle(kind.module.SETTLE_S)
         world.reset_clock()
+        referee.mark_start()  # what "outside the command ... ended in a bowl" compares with
         faults = Faults(world, robot, camera)
     except BaseException:
         world.close()

@@ -59,9 +59,12 @@ def choice(*allowed: str) -> Parser:
     return parse
 
 
-def words(allowed: tuple[str, ...], lo: int, hi: int) -> Parser:
-    """A comma-separated list of lo..hi words from `allowed` (repeats allowed)."""
+def words(allowed: tuple[str, ...], lo: int, hi: int, empty: str | None = None) -> Parser:
+    """A comma-separated list of lo..hi words from `allowed` (repeats allowed); the word
+    `empty` (e.g. "none"), if given, is the empty list."""
     def parse(name: str, value: str) -> list[str]:
+        if empty is not None and value.strip() == empty:
+            value = ""
         items = [w.strip() for w in value.split(",") if w.strip()]
         bad = [w for w in items if w not in allowed]
         if bad:
@@ -69,6 +72,25 @@ def words(allowed: tuple[str, ...], lo: int, hi: int) -> Parser:
         if not lo <= len(items) <= hi:
             raise SceneOptionError(f"option {name}={value!r}: expected {lo} to {hi} comma-separated items")
         return items
+    return parse
+
+
+def chains(lo: int, hi: int, most: int) -> Parser:
+    """`A/B[/C...][+D/E...]`: up to `most` chains of lo..hi names each, separated by "+",
+    the names of one chain by "/" (e.g. stacks=red/green+blue/yellow). Returns the chains
+    as lists of names; what the names mean is the scene's to check."""
+    def parse(name: str, value: str) -> list[list[str]]:
+        out = []
+        for chain in value.split("+"):
+            items = [w.strip() for w in chain.split("/")]
+            if not all(items) or not lo <= len(items) <= hi:
+                size = f"{lo}" if lo == hi else f"{lo} to {hi}"
+                raise SceneOptionError(f"option {name}={value!r}: expected {size} names joined by '/' "
+                                       f"per chain, chains joined by '+', got {chain.strip()!r}")
+            out.append(items)
+        if len(out) > most:
+            raise SceneOptionError(f"option {name}={value!r}: at most {most} chains")
+        return out
     return parse
 
 
@@ -82,6 +104,18 @@ def point(x_range: tuple[float, float], y_range: tuple[float, float]) -> Parser:
         if not (x_range[0] <= x <= x_range[1] and y_range[0] <= y <= y_range[1]):
             raise SceneOptionError(f"option {name}={value!r}: must lie in x {list(x_range)}, y {list(y_range)}")
         return (x, y)
+    return parse
+
+
+def points(x_range: tuple[float, float], y_range: tuple[float, float], most: int) -> Parser:
+    """`x,y[+x,y...]`: up to `most` points (m), each as `point` reads it."""
+    one = point(x_range, y_range)
+
+    def parse(name: str, value: str) -> list[tuple[float, float]]:
+        out = [one(name, v.strip()) for v in value.split("+")]
+        if len(out) > most:
+            raise SceneOptionError(f"option {name}={value!r}: at most {most} points")
+        return out
     return parse
 
 
