@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from pathlib import Path
 from typing import Any, Sequence
 
 from bt_arbrain.errors import ArbrainError
@@ -19,6 +20,8 @@ examples:
   arbrain run "put the red and blue blocks in the bowl" --scene pick-place --scene-opt blocks=5
   arbrain run "build a pyramid" --scene pyramid-irregular --show-tree --log run.jsonl
   arbrain run "clean the whiteboard" --scene clean-board --record clean.mp4
+  arbrain run "put the yellow block on the green block" --scene tabletop --scene-opt blocks=yellow,green,red
+  arbrain run --goals task.json --scene tabletop --scene-opt blocks=red,green,blue --scene-opt bowls=yellow
   arbrain run "build a pyramid" --scene pyramid-flat --save-tree plan.yaml
   arbrain exec plan.yaml --scene pyramid-flat
   arbrain tree show trees/root.yaml
@@ -57,6 +60,12 @@ def _trial_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gui", action="store_true", help="open the pybullet GUI (needs a display)")
     p.add_argument("--record", metavar="FILE.mp4", help="write a video of the run from the scene camera")
     p.add_argument("--log", metavar="FILE.jsonl", help="record every node status transition")
+    p.add_argument("--goals", metavar="TASK.json",
+                   help="carry out a task written in the goal language (docs/goal-language.md) instead of "
+                        "grounding the command")
+    p.add_argument("--expect", metavar="GOALS.json",
+                   help="what the referee expects, in the goal language; without it a command other than the "
+                        "scene's default is judged against the brain's own grounding (and says so)")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object (last line)")
 
 
@@ -70,7 +79,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="carry out a language command in a simulated scene",
                          description="Perceive the scene, ground COMMAND, plan, and execute with verification.")
-    run.add_argument("command", help='e.g. "put all blocks in the bowl"')
+    run.add_argument("command", nargs="?", help='e.g. "put all blocks in the bowl" (may be left out with --goals)')
     _trial_args(run)
     run.add_argument("--save-tree", metavar="FILE.yaml", help="save the first compiled plan as a tree file")
 
@@ -89,7 +98,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub.add_parser("skills", help="list the atomic action library")
 
     ev = sub.add_parser("eval", help="run the paper's evaluation protocol (SR, TP, time)")
-    ev.add_argument("--scene", action="append", default=[], help="scene (repeatable; default all four)")
+    ev.add_argument("--scene", action="append", default=[],
+                    help="scene (repeatable; default the paper's four; tabletop runs its command set: seed s is "
+                         "category s mod 13)")
     ev.add_argument("--variant", action="append", default=[], help="variant (repeatable; default full)")
     ev.add_argument("--fault", action="append", default=[], help="fault (repeatable; default none)")
     ev.add_argument("--planner", default="rules")
@@ -136,11 +147,30 @@ def _print_result(result: dict[str, Any], as_json: bool) -> int:
     return 0 if result["success"] else 1
 
 
+def _task_file(path: str | None, what: str) -> str:
+    """The goal-language JSON of a --goals / --expect file, checked ("file: path: reason")."""
+    if not path:
+        return ""
+    from bt_arbrain.goal_language import GoalLanguageError, parse_task
+
+    try:
+        text = Path(path).read_text()
+        parse_task(json.loads(text))
+    except OSError as exc:
+        raise CliError(f"{path}: cannot read the {what} file ({exc.strerror})") from None
+    except json.JSONDecodeError as exc:
+        raise CliError(f"{path}: not JSON (line {exc.lineno}: {exc.msg})") from None
+    except GoalLanguageError as exc:
+        raise CliError(f"{path}: {exc}") from None
+    return text
+
+
 def _run_trial(args: argparse.Namespace, command: str, tree_file: str | None = None) -> int:
     from bt_arbrain.eval.trial import BadInput, RunOptions, TrialSpec, run_trial
 
     spec = TrialSpec(scene=args.scene, seed=args.seed, variant=args.variant, planner=args.planner,
-                     fault=args.fault, command=command, scene_opts=_scene_opts(args.scene_opt))
+                     fault=args.fault, command=command, scene_opts=_scene_opts(args.scene_opt),
+                     goals=_task_file(args.goals, "task"), expect=_task_file(args.expect, "expectation"))
     options = RunOptions(show_tree=args.show_tree, log_path=args.log, record_path=args.record, gui=args.gui,
                          save_tree=getattr(args, "save_tree", None), tree_file=tree_file,
                          tree_stream=sys.stderr if args.json else sys.stdout)
@@ -152,9 +182,11 @@ def _run_trial(args: argparse.Namespace, command: str, tree_file: str | None = N
 
 
 def cmd_run(args: argparse.Namespace) -> int:
-    if not args.command.strip():
+    if args.command is None and not args.goals:
+        raise CliError('say what to do: a command, e.g. "put all blocks in the bowl", or --goals TASK.json')
+    if args.command is not None and not args.command.strip():
         raise CliError('the command is empty: say what to do, e.g. "put all blocks in the bowl"')
-    return _run_trial(args, args.command)
+    return _run_trial(args, args.command or "")
 
 
 def cmd_exec(args: argparse.Namespace) -> int:
@@ -201,10 +233,10 @@ def cmd_skills(_args: argparse.Namespace) -> int:
 def cmd_eval(args: argparse.Namespace) -> int:
     from bt_arbrain.eval.campaign import run_campaign
     from bt_arbrain.eval.report import write_reports
-    from bt_arbrain.eval.trial import SCENES
+    from bt_arbrain.eval.protocol import PAPER_SCENES
 
     try:
-        result = run_campaign(scenes=args.scene or list(SCENES), variants=args.variant or ["full"],
+        result = run_campaign(scenes=args.scene or list(PAPER_SCENES), variants=args.variant or ["full"],
                               faults=args.fault or ["none"], planner=args.planner, trials=args.trials,
                               out_dir=args.out, workers=args.workers, first_seed=args.first_seed)
     except ValueError as exc:

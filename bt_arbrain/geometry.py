@@ -122,3 +122,21 @@ def footprint_gap(P: np.ndarray, Q: np.ndarray) -> float:
     if not np.any((p.max(0) < q.min(0)) | (q.max(0) < p.min(0))):  # no separating axis
         return 0.0
     return min(_vertex_edge_distance(P, Q), _vertex_edge_distance(Q, P))
+
+
+def half_extent_along(pose: np.ndarray, extent: Sequence[float], direction_xy: Sequence[float]) -> float:
+    """Half the size (m) of an oriented box along a horizontal unit direction: how far its
+    edge lies from its centre that way."""
+    d = np.array([direction_xy[0], direction_xy[1], 0.0])
+    local = np.asarray(pose)[:3, :3].T @ d
+    return float(np.abs(local) @ (np.asarray(extent, dtype=float) / 2.0))
+
+
+def bottom_z(pose: np.ndarray, extent: Sequence[float]) -> float:
+    """Lowest point (m) of an oriented box."""
+    return float(np.asarray(pose)[2, 3] - (np.abs(np.asarray(pose)[:3, :3]) @ (np.asarray(extent, dtype=float) / 2.0))[2])
+
+
+def top_z(pose: np.ndarray, extent: Sequence[float]) -> float:
+    """Highest point (m) of an oriented box."""
+    return float(np.asarray(pose)[2, 3] + (np.abs(np.asarray(pose)[:3, :3]) @ (np.asarray(extent, dtype=float) / 2.0))[2])

@@ -17,8 +17,8 @@ import numpy as np
 
 #: Brick states z of the paper (object-state descriptor), plus "unknown".
 BRICK_STATES = ("flat", "side", "vertical", "stacked", "unknown")
-#: Block states used by pick-and-place.
-BLOCK_STATES = ("on_table", "in_bowl", "held", "unknown")
+#: Block states used by pick-and-place and the tabletop ("stacked": on a block or a brick).
+BLOCK_STATES = ("on_table", "in_bowl", "stacked", "held", "unknown")
 #: Relation kinds in R_t.
 RELATION_KINDS = ("on", "in", "near", "supports")
 #: Atomic action kinds rho of the shared library (the registry may add more).
@@ -128,15 +128,31 @@ class Condition:
     args: dict[str, Any] = field(default_factory=dict)
 
 
+@dataclass(frozen=True)
+class Choice:
+    """An open role of a goal, for selection to decide: one of `options` (object ids, or
+    place labels); goals whose roles share a `var` take the same value there; roles in the
+    same `distinct` group take pairwise different values."""
+
+    options: tuple[str, ...]
+    var: str = ""
+    distinct: str = ""
+
+
 @dataclass
 class GroundedGoal:
     """g_k = (omega, tau, epsilon, v).
 
-    target: the object or region id (omega); relation: the desired state or relation (tau),
-    e.g. "in" (params {"region": "bowl"}), "at_slot" (params {"slot": name, "pose": [x, y, z, yaw],
-    "supports": [slot names]}), "clean" (params {"region": "board", "min_progress": 0.8});
+    target: the object moved or acted on (omega; "" when the choice is open); relation: the
+    desired state or relation (tau): "in" (params {"region": container id}), "on" (params
+    {"support": id}), "at" (params {"place": label, "point": [x, y]}, or a point relative
+    to an object {"ref", "direction", "gap"}), "at_slot" (params {"slot": name, "pose":
+    [x, y, z, yaw], "supports": [slot names]}), "clean" (params {"tool": id, "min_progress": f});
     tolerance: epsilon, named tolerances in metres / radians / fractions;
-    verify: the verification condition v that decides the goal from a refreshed scene.
+    verify: the verification condition v that decides the goal from a refreshed scene
+    (None while a role is open: `grounding.bind_goal` fixes the roles and builds it);
+    choices: the open roles (role -> Choice), e.g. {"object": Choice(("red_block",
+    "blue_block"))}.
     """
 
     id: str
@@ -145,6 +161,7 @@ class GroundedGoal:
     params: dict[str, Any] = field(default_factory=dict)
     tolerance: dict[str, float] = field(default_factory=dict)
     verify: Condition | None = None
+    choices: dict[str, Choice] = field(default_factory=dict)
 
 
 @dataclass
@@ -183,6 +200,7 @@ class ActionSequence:
     terms: dict[str, float] = field(default_factory=dict)  # summed d (m), theta (rad), g (count)
     label: str = ""  # how the candidate was built (assignment, ordering, strategy)
     rejected: str = ""  # feasibility rejection reason, "" when feasible
+    bindings: dict[str, dict[str, str]] = field(default_factory=dict)  # goal id -> the open roles' chosen values
 
 
 @dataclass
@@ -206,6 +224,7 @@ class ExecutionRecord:
     actions: list[ActionResult] = field(default_factory=list)
     replans: int = 0
     failure_reason: str = ""
+    bindings: dict[str, dict[str, str]] = field(default_factory=dict)  # verified goal -> its open roles' values
 
     def is_verified(self, goal_id: str) -> bool:
         return goal_id in self.verified_goals
@@ -218,6 +237,7 @@ class ExecutionRecord:
         """A verified goal undone since (e.g. a block knocked back out of the bowl)."""
         if goal_id in self.verified_goals:
             self.verified_goals.remove(goal_id)
+        self.bindings.pop(goal_id, None)
 
 
 @dataclass
@@ -235,6 +255,7 @@ class RunState:
     planned_scene: SceneState | None = None
     touched: set[str] = field(default_factory=set)
     plan_failed: bool = False
+    bindings: dict[str, dict[str, str]] = field(default_factory=dict)  # the installed plan's choices per goal
 
     def goal(self, goal_id: str) -> GroundedGoal | None:
         """A goal of the latest or the first grounding by id (None when unknown)."""

@@ -12,13 +12,13 @@ from bt_arbrain import verification
 from bt_arbrain.composition import CompositionError
 from bt_arbrain.control import PandaKinematics
 from bt_arbrain.errors import ArbrainError
-from bt_arbrain.grounding import Grounder, GroundingError, make_single_call_planner
+from bt_arbrain.grounding import Grounder, GroundingError, bind_goal, make_single_call_planner
 from bt_arbrain.perception import perceive
 from bt_arbrain.robot import Camera, Robot
 from bt_arbrain.selection import Feasibility, PlanResult, SelectionError, SelectionReport, ik_reachable, plan
 from bt_arbrain.selection.cost import CostModel, sequence_cost
 from bt_arbrain.skills.context import SkillContext
-from bt_arbrain.types import Condition, ExecutionRecord, GroundedTask, RobotState, RunState, SceneState
+from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, RobotState, RunState, SceneState
 
 #: The ablations a run may be asked for (`arbrain run --variant`).
 ABLATIONS = ("full", "no-state-inference", "no-cost-selection", "open-loop", "single-call")
@@ -140,12 +140,13 @@ class Brain:
         sequence.terms = {"d": terms.d, "theta": terms.theta, "g": terms.g}
         return PlanResult(GroundedTask(self.command, "single-call", []), sequence, SelectionReport("single-call"))
 
-    def plan_installed(self) -> None:
-        """A new plan starts: it was made from the latest scene, has touched nothing and
-        has not failed."""
+    def plan_installed(self, bindings: dict[str, dict[str, str]] | None = None) -> None:
+        """A new plan starts: it was made from the latest scene, has touched nothing, has
+        not failed, and decided these open roles of its goals."""
         self.state.planned_scene = self.state.scene
         self.state.touched = set()
         self.state.plan_failed = False
+        self.state.bindings = dict(bindings or {})
 
     # ---- verification --------------------------------------------------------------
     def condition_context(self) -> verification.ConditionContext:
@@ -161,14 +162,24 @@ class Brain:
             self.note_failure(f"{name}: {reason}")
         return ok, reason
 
-    def verify_goal(self, goal_id: str) -> tuple[bool, str]:
-        """Decide a grounded goal from the refreshed scene; record it when verified."""
+    def bound_goal(self, goal_id: str) -> GroundedGoal | None:
+        """A goal with its open roles as the record (verified goals) or the installed plan
+        decided them; None for an unknown goal."""
         goal = self.state.goal(goal_id)
+        binding = self.state.record.bindings.get(goal_id) or self.state.bindings.get(goal_id)
+        return bind_goal(goal, binding) if goal is not None and goal.choices and binding else goal
+
+    def verify_goal(self, goal_id: str) -> tuple[bool, str]:
+        """Decide a grounded goal from the refreshed scene; record it (and the values its
+        open roles took) when verified."""
+        goal = self.bound_goal(goal_id)
         if goal is None or goal.verify is None:
             return False, f"goal {goal_id!r} has no verification condition"
         ok, reason = verification.evaluate(goal.verify, self.condition_context())
         if ok:
             self.state.record.mark_verified(goal_id)
+            if goal_id in self.state.bindings:
+                self.state.record.bindings[goal_id] = dict(self.state.bindings[goal_id])
         else:
             self.note_failure(f"goal {goal_id} not verified: {reason}")
         return ok, reason
@@ -181,7 +192,7 @@ class Brain:
         undone = []
         scene = self.state.scene
         for goal_id in list(self.state.record.verified_goals):
-            goal = self.state.goal(goal_id)
+            goal = self.bound_goal(goal_id)
             obj = scene.objects.get(goal.target) if goal is not None and scene is not None else None
             if obj is None or goal.verify is None or obj.attrs.get("inferred") or obj.attrs.get("occluded"):
                 continue

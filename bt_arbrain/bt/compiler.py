@@ -14,12 +14,14 @@ from typing import Any
 
 from bt_arbrain import skills, trees, verification
 from bt_arbrain.geometry import wrap_angle
+from bt_arbrain.grounding.goals import bind_goal
 from bt_arbrain.types import ActionSequence, AtomicAction, GroundedGoal, GroundedTask
 
 from .spec import NodeSpec
 from .yaml_io import load_tree
 
-FAMILY_TEMPLATES = {"pick-place": "pick-place.yaml", "pyramid": "pyramid.yaml", "clean-board": "clean-board.yaml"}
+FAMILY_TEMPLATES = {"pick-place": "pick-place.yaml", "tabletop": "tabletop.yaml", "pyramid": "pyramid.yaml",
+                    "clean-board": "clean-board.yaml"}
 
 
 def trees_dir() -> Path:
@@ -74,7 +76,8 @@ def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path |
     """The plan subtree: a memory sequence of goal blocks in plan order (`verify=False`
     gives the open-loop ablation)."""
     folder = templates or trees_dir()
-    goals = {g.id: g for g in task.goals}
+    # Goals whose roles selection decided are compiled as decided (their checks name the objects).
+    goals = {g.id: bind_goal(g, sequence.bindings[g.id]) if g.id in sequence.bindings else g for g in task.goals}
     template = load_tree(folder / FAMILY_TEMPLATES[task.family]) if goals else None
     blocks: list[NodeSpec] = []
     counter = itertools.count(1)
@@ -110,7 +113,8 @@ def _one_observation(block: NodeSpec) -> NodeSpec:
 
 
 def _template_vars(goal: GroundedGoal) -> dict[str, str]:
-    values = {"goal": goal.id, "target": goal.target, "relation": goal.relation}
+    where = goal.params.get({"in": "region", "on": "support", "at": "place"}.get(goal.relation, ""), "")
+    values = {"goal": goal.id, "target": goal.target or "?", "relation": goal.relation, "where": str(where)}
     values.update({k: v for k, v in goal.params.items() if isinstance(v, str)})
     return values
 

@@ -94,7 +94,7 @@ class Runner:
         self.tree.replace_subtree(self.slot.id, subtree)
         self._close_ports(self.slot)
         self.slot = subtree
-        self.brain.plan_installed()
+        self.brain.plan_installed(plan_result.sequence.bindings)
         return spec
 
     def _swap_pending(self, _tree: py_trees.trees.BehaviourTree) -> None:

@@ -16,8 +16,10 @@ from .common import CompositionError
 from .pick_place import compose_pick_place
 from .problem import Option, PlanProblem, Slot
 from .pyramid import compose_pyramid
+from .tabletop import compose_tabletop
 
-COMPOSERS = {"pick-place": compose_pick_place, "pyramid": compose_pyramid, "clean-board": compose_clean_board}
+COMPOSERS = {"pick-place": compose_pick_place, "tabletop": compose_tabletop, "pyramid": compose_pyramid,
+             "clean-board": compose_clean_board}
 
 
 def compose(task: GroundedTask, scene: SceneState, record: ExecutionRecord | None = None) -> list[PlanProblem]:

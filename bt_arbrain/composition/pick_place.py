@@ -80,7 +80,7 @@ def compose_pick_place(task: GroundedTask, scene: SceneState, record: ExecutionR
     orders = set()
     for goal in open_goals:
         obj = scene.objects[goal.target]
-        order, pickups = _pickups(obj, start, safe_z)
+        order, pickups = block_pickups(obj, start, safe_z)
         orders.add(order)
         for k, spot in enumerate(spots):
             if start.holding and (k == 0) != (goal.target == start.holding):
@@ -92,7 +92,7 @@ def compose_pick_place(task: GroundedTask, scene: SceneState, record: ExecutionR
                         safe_z, period, obstacles=list(scene.objects.values()))]
 
 
-def _pickups(obj: ObjectDescriptor, start: HandState, safe_z: float) -> tuple[int, list[Pickup]]:
+def block_pickups(obj: ObjectDescriptor, start: HandState, safe_z: float) -> tuple[int, list[Pickup]]:
     """Symmetry order and the ways to pick the object up: one per symmetric grasp yaw, or
     just rising with it when the hand already holds it."""
     yaw, width, order = grasp_axes(obj)

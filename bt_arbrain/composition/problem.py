@@ -40,7 +40,14 @@ class Option:
     """One way to fill `slot` with `resource`: the body actions, run from `entry_state`
     (the hand at `entry` = [x, y, z, yaw], base frame, m / rad), ending in `exit`. When the
     body starts with a shared `pickup` (its actions first), selection evaluates that part
-    once; shared actions carry goal "", stamped with `goal` in the selected plan."""
+    once; shared actions carry goal "", stamped with `goal` in the selected plan.
+
+    Tokens make the all-different constraints of a task: an option consumes `tokens`
+    (default: its resource, the object it moves; also e.g. a drop spot, a distinct place,
+    the top of a support) and may be chosen only once `needs` are consumed (the drop spot
+    before it, the object it lands on). `binding` is what the option decides of its goal's
+    open roles (role -> value); `binding_from` names roles whose value is the resource of
+    another slot (a tower level's support is the block below)."""
 
     slot: str
     resource: str
@@ -50,10 +57,19 @@ class Option:
     exit: HandState
     goal: str = ""
     pickup: Pickup | None = None
+    tokens: frozenset[str] = frozenset()
+    needs: frozenset[str] = frozenset()
+    binding: tuple[tuple[str, str], ...] = ()
+    binding_from: tuple[tuple[str, str], ...] = ()
 
     @property
     def entry(self) -> Pose:
         return self.entry_state.pose  # type: ignore[return-value]
+
+    @property
+    def consumes(self) -> frozenset[str]:
+        """What choosing this option uses up: its tokens, its resource among them."""
+        return self.tokens | {self.resource}
 
 
 @dataclass(frozen=True)

@@ -107,7 +107,7 @@ def _problem(scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str,
     usable = [objects[b.id] for b in bricks]
     base_row = [footprint(object_pose(s.pose[:3], s.pose[3]), BRICK.extent) for s in slots.values() if not s.supports]
     outlines = outlines_of(list(objects.values()), base_row)
-    pickups = {b.id: _pickups(b, safe_z, list(objects.values()), outlines) for b in usable}
+    pickups = {b.id: brick_pickups(b, safe_z, list(objects.values()), outlines) for b in usable}
     plan_slots = [Slot(name, frozenset(s for s in slots[name].supports if s in goals)) for name in goals]
     options = {(name, b.id): [_unit(goal, slots[name], b.id, p) for p in pickups[b.id]]
                for name, goal in goals.items() for b in usable if not goal.target or goal.target == b.id}
@@ -176,7 +176,7 @@ def landing_conflicts(brick: ObjectDescriptor, landed: ObjectDescriptor, outline
     return frozenset(out)
 
 
-def _pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor],
+def brick_pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor],
              outlines: Outlines) -> list[Pickup]:
     """Every way to get `brick` into the hand, lying flat: grasp it (two yaws), slide it
     away from a close neighbour first, or tip it over first (strategies x two directions

@@ -1,6 +1,8 @@
-"""Planning benchmark: latency, candidate count and optimality gap of ground -> compose ->
-select on hand-built SceneStates (no simulator): pick-and-place with 3, 6, 10 and 20
-blocks, the 6-brick pyramid flat and irregular. The gap is measured against brute force
+"""Planning benchmark: latency, candidate count and optimality gap of compose -> select
+(grounding excepted) on hand-built SceneStates (no simulator): pick-and-place with 3, 6,
+10 and 20 blocks, the 6-brick pyramid flat and irregular, and tabletop tasks on 6 blocks
+and 3 bowls (matching colours, 4 blocks in different corners, a 4-tower with a named top,
+the Sussman anomaly). The gap is measured against brute force
 (every order x assignment) where that is feasible (n <= 7), else bounded by the search's
 lower bound. Reachability uses the Panda's IK (pinocchio), as on the robot.
 
@@ -27,11 +29,12 @@ from bt_arbrain.catalog import BLOCK, BOARD, BOWL, BRICK, ERASER, PYRAMID
 from bt_arbrain.composition import compose
 from bt_arbrain.control import PandaKinematics
 from bt_arbrain.geometry import object_pose, pose_from_xyzyaw, rot_z
-from bt_arbrain.grounding import RulesGrounder
+from bt_arbrain.goal_language import parse_task
+from bt_arbrain.grounding import GivenTaskGrounder, RulesGrounder
 from bt_arbrain.selection import Feasibility, ik_reachable, select
 from bt_arbrain.selection.cost import CostModel, sequence_cost
 from bt_arbrain.selection.evaluate import EvaluatedProblem
-from bt_arbrain.selection.search import brute_force
+from bt_arbrain.selection.search import brute_force, exhaustive
 from bt_arbrain.types import ObjectDescriptor, Relation, RobotState, SceneState
 
 HAND = (0.40, 0.0, 0.35, 0.0)
@@ -142,28 +145,91 @@ def clean_board(residual: np.ndarray | None = None, held: bool = False) -> Scene
     return SceneState({"board": board, "eraser": eraser}, robot=robot(hand, width), regions=regions)
 
 
+def bowl(color: str, x: float, y: float) -> tuple[ObjectDescriptor, dict]:
+    """A coloured bowl (the object and its region, both keyed "<color>_bowl" by perception)."""
+    d = 2 * (BOWL.inner_radius + BOWL.wall_thickness)
+    obj = ObjectDescriptor(f"{color}_bowl", "bowl", object_pose((x, y, BOWL.wall_height / 2), 0.0),
+                           np.array([d, d, BOWL.wall_height]), "on_table", attrs={"color": color})
+    return obj, {"center": np.array([x, y, BOWL.wall_height]), "radius": BOWL.inner_radius}
+
+
+def stacked(color: str, support: ObjectDescriptor, suffix: str = "", yaw: float = 0.0) -> ObjectDescriptor:
+    """A block resting on `support` (state "stacked", its support in attrs)."""
+    top = float(support.pose[2, 3] + (np.abs(support.pose[:3, :3]) @ (support.extent / 2.0))[2])
+    x, y = support.position[:2]
+    return ObjectDescriptor(f"{color}_block{suffix}", "block", object_pose((x, y, top + BLOCK.size[2] / 2), yaw),
+                            BLOCK.extent, "stacked", attrs={"color": color, "support": support.id})
+
+
+def tabletop(objects: list[ObjectDescriptor], bowls: list[tuple[str, float, float]] = (), hand=HAND) -> SceneState:
+    """Blocks (and bricks, stacks) and coloured bowls as perception reports them: stacked
+    objects' "on" relations, one region per bowl."""
+    made = [bowl(*b) for b in bowls]
+    scene_objects = {o.id: o for o in [*objects, *(m[0] for m in made)]}
+    relations = [Relation("on", o.id, o.attrs["support"]) for o in objects if "support" in o.attrs]
+    return SceneState(scene_objects, relations, robot=robot(hand), regions={m[0].id: m[1] for m in made})
+
+
 # ---- the benchmark ------------------------------------------------------------------------
 URDF = os.path.join(pybullet_data.getDataPath(), "franka_panda", "panda.urdf")
 BRUTE_FORCE_MAX = 7
 REPEATS = 5
 
-CASES: list[tuple[str, Callable[[], SceneState], str]] = [
+TABLETOP_COLORS = ("red", "green", "blue", "yellow", "orange", "purple")
+TABLETOP_SPOTS = ((0.40, 0.10), (0.47, -0.14), (0.55, 0.06), (0.63, -0.05), (0.66, 0.17), (0.42, -0.02))
+CORNERS = ("top left corner", "top right corner", "bottom left corner", "bottom right corner")
+
+
+def tabletop_six(stacks: int = 0) -> SceneState:
+    """Six blocks and three bowls (red, green, blue) within reach; with `stacks`, that many
+    blocks start on top of the one before them in TABLETOP_COLORS."""
+    blocks: list[ObjectDescriptor] = []
+    for k, (color, (x, y)) in enumerate(zip(TABLETOP_COLORS, TABLETOP_SPOTS)):
+        blocks.append(stacked(color, blocks[-1]) if 0 < k <= stacks else block(color, x, y, 0.2 * k))
+    return tabletop(blocks, [("red", 0.42, 0.24), ("green", 0.60, 0.25), ("blue", 0.58, -0.22)])
+
+
+def _goals(*goals: dict) -> dict:
+    return {"goals": list(goals)}
+
+
+def _tower_named_top(top: str, n: int, candidates: list[str]) -> dict:
+    """A tower of n blocks with `top` named: the levels below are open, all different."""
+    levels = [top] + [{"one_of": candidates, "var": f"x{k}", "distinct": "tower"} for k in range(1, n)]
+    return _goals(*({"relation": "on", "object": a, "support": b} for a, b in zip(levels[:-1], levels[1:])))
+
+
+_BLOCKS = [f"{c}_block" for c in TABLETOP_COLORS]
+#: Planning cases: (name, scene, command for the rules grounder or a task in the goal language).
+CASES: list[tuple[str, Callable[[], SceneState], str | dict]] = [
     ("pick-place-3", lambda: random_blocks(3, seed=1), "put all blocks in the bowl"),
     ("pick-place-6", lambda: random_blocks(6, seed=1), "put all blocks in the bowl"),
     ("pick-place-10", lambda: random_blocks(10, seed=1), "put all blocks in the bowl"),
     ("pick-place-20", lambda: random_blocks(20, seed=1), "put all blocks in the bowl"),
     ("pyramid-flat", lambda: pyramid("flat"), "build a pyramid"),
     ("pyramid-irregular", lambda: pyramid("irregular"), "build a pyramid"),
+    ("tabletop-matching-3", tabletop_six, _goals(*({"relation": "in", "object": f"{c}_block", "container": f"{c}_bowl"}
+                                                   for c in ("red", "green", "blue")))),
+    ("tabletop-corners-4", tabletop_six, _goals(*({"relation": "at", "object": b, "place": {"one_of": list(CORNERS),
+                                                                                           "distinct": "c"}}
+                                                  for b in _BLOCKS[:4]))),
+    ("tabletop-tower-4-named-top", tabletop_six, _tower_named_top("blue_block", 4,
+                                                                  [b for b in _BLOCKS if b != "blue_block"])),
+    ("tabletop-sussman", lambda: tabletop_six(stacks=1), _goals(
+        {"relation": "on", "object": "red_block", "support": "blue_block"},
+        {"relation": "on", "object": "blue_block", "support": "green_block"})),
 ]
 
 
 def _reference(problems: list, model: CostModel, feasibility: Feasibility) -> float:
-    """The brute-force optimum J (s) over every variant, every unit IK-checked up front."""
+    """The optimum J (s) over every plan problem by plain enumeration, every unit IK-checked
+    up front: every order x assignment for the paper's families (brute force), every
+    sequence of units for tabletop tasks, whose options consume tokens (exhaustive)."""
     best = math.inf
     for problem in problems:
         ev = EvaluatedProblem(problem, model, feasibility)
         ev.ban({i: "IK" for i, u in enumerate(ev.units) if not u.rejected and feasibility.not_reachable(u.poses)})
-        sol = brute_force(ev)
+        sol = exhaustive(ev) if problem.family == "tabletop" else brute_force(ev)
         if sol is not None:
             prefix, _ = sequence_cost(model, problem.initial or problem.start, problem.prefix)
             best = min(best, prefix + sol.cost)
@@ -176,15 +242,16 @@ def run(repeats: int = REPEATS) -> dict[str, Any]:
     cleared each time)."""
     kin = PandaKinematics(URDF)
     model = CostModel()
-    grounder = RulesGrounder()
     cases = []
     for name, build, command in CASES:
         scene = build()
+        grounder = RulesGrounder() if isinstance(command, str) else GivenTaskGrounder(parse_task(command))
+        text = command if isinstance(command, str) else name
+        task = grounder.ground(text, scene)
         times = []
         for _ in range(repeats):
             feasibility = Feasibility(ik_reachable(kin))
-            t0 = time.perf_counter()
-            task = grounder.ground(command, scene)
+            t0 = time.perf_counter()  # grounding excepted: composition and selection
             problems = compose(task, scene)
             best, report = select(problems, model=model, feasibility=feasibility)
             times.append((time.perf_counter() - t0) * 1000.0)
@@ -195,7 +262,7 @@ def run(repeats: int = REPEATS) -> dict[str, Any]:
         if n <= BRUTE_FORCE_MAX:
             ref = _reference(problems, model, feasibility)
             row["optimality_gap"] = round(max(best.cost - ref, 0.0) / ref, 6)  # no "-0.0" from rounding noise
-            row["gap_reference"] = "brute force"
+            row["gap_reference"] = "exhaustive over unit sequences" if problems[0].family == "tabletop" else "brute force"
         else:
             row["optimality_gap"] = None
             row["optimality_gap_bound"] = round(report.gap_bound, 4)

@@ -10,6 +10,7 @@ module state leaks from one trial into the next; `workers=0` runs them in this p
 """
 from __future__ import annotations
 
+import json
 import multiprocessing as mp
 import multiprocessing.connection
 import time
@@ -18,6 +19,7 @@ from pathlib import Path
 from typing import Any, Callable, Iterable
 
 from bt_arbrain.eval.progress import Progress
+from bt_arbrain.sim.tasks import tabletop_trial
 from bt_arbrain.eval.protocol import DEFAULT_TRIALS, FAULTS, PLANNERS, SCENES, VARIANTS, check_names
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
 from bt_arbrain.eval.trial import TrialSpec, run_trial, validate_spec
@@ -83,16 +85,31 @@ def execute_trial(run_trial: TrialFn, key: TrialKey) -> dict[str, Any]:
     return record
 
 
+def trial_spec(key: TrialKey) -> TrialSpec:
+    """The trial a campaign key stands for. A tabletop key takes its command, scene and
+    expectation from the family's command set (seed s: category s mod 13); the offline
+    planner runs the set's goals where it cannot ground the command yet."""
+    if key.scene != "tabletop":
+        return TrialSpec(**key.fields())
+    trial = tabletop_trial(key.seed)
+    expected = json.dumps(trial.expected)
+    return TrialSpec(**key.fields(), command=trial.command, scene_opts=tuple(sorted(trial.scene_options.items())),
+                     goals=expected, goals_if_refused=True, expect=expected, expect_source="command set")
+
+
 def run_real_trial(key: TrialKey) -> dict[str, Any]:
-    """The project's trial runner."""
-    return run_trial(TrialSpec(**key.fields()))
+    """The project's trial runner (a tabletop record names its command-set category)."""
+    record = run_trial(trial_spec(key))
+    if key.scene == "tabletop":
+        record["category"] = tabletop_trial(key.seed).category
+    return record
 
 
 def validate_real_trials(keys: Iterable[TrialKey]) -> None:
     """Check the planned trials with the trial runner's own rules (e.g. single-call needs an LLM
     planner) before anything runs; raises its BadInput (a ValueError)."""
     for key in keys:
-        validate_spec(TrialSpec(**key.fields()))
+        validate_spec(trial_spec(key))
 
 
 def _child(conn: mp.connection.Connection, run_trial: TrialFn, key: TrialKey) -> None:

@@ -12,7 +12,10 @@ CONDITION_LABELS: dict[str, str] = {
     "pyramid-flat": "Pyramid–Flat",
     "pyramid-irregular": "Pyramid–Irregular",
 }
-SCENES: tuple[str, ...] = tuple(CONDITION_LABELS)
+PAPER_SCENES: tuple[str, ...] = tuple(CONDITION_LABELS)
+#: Every scene a trial may run in: the paper's four and the tabletop family (its command
+#: set gives each seed a command and what it expects; sim/tasks/tabletop.py).
+SCENES: tuple[str, ...] = (*PAPER_SCENES, "tabletop")
 
 #: Trials per condition in the paper: N = 10 for Clean Board and Pick-and-Place,
 #: N = 5 for each Pyramid Stacking condition.
@@ -21,6 +24,7 @@ DEFAULT_TRIALS: dict[str, int] = {
     "pick-place": 10,
     "pyramid-flat": 5,
     "pyramid-irregular": 5,
+    "tabletop": 26,  # two seeds of each of its 13 target categories (seed s: category s mod 13)
 }
 
 #: Brain variants (component ablations) and their labels in the ablation table.

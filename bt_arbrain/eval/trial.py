@@ -5,6 +5,7 @@ come from the simulator's referee, never from the brain's belief.
 """
 from __future__ import annotations
 
+import json
 import os
 import time
 from dataclasses import dataclass, field
@@ -19,7 +20,8 @@ from bt_arbrain.bt.ports import is_port
 from bt_arbrain.bt.yaml_io import load_tree, save_tree
 from bt_arbrain.errors import ArbrainError
 from bt_arbrain.geometry import pose_from_xyzyaw
-from bt_arbrain.grounding import Grounder, make_grounder
+from bt_arbrain.goal_language import GoalLanguageError, parse_task
+from bt_arbrain.grounding import GivenTaskGrounder, Grounder, make_grounder, task_to_json
 from bt_arbrain.selection import PlanResult
 from bt_arbrain.types import GroundedTask
 
@@ -45,8 +47,20 @@ class BadInput(ArbrainError, ValueError):
     invalid tree, an unreachable target): exit 2, nothing moved."""
 
 
+#: Where a trial's expectation comes from (the record's "judged_against"): the paper's
+#: default command of the scene, a family command set, an --expect file, a task given in
+#: the goal language (--goals), or -- for a command with none of these -- the brain's own
+#: grounding, which a campaign does not count.
+JUDGED_AGAINST = ("scene", "command set", "expectation", "goals", "grounding")
+
+
 @dataclass(frozen=True)
 class TrialSpec:
+    """What defines a trial. goals: a task in the goal language (JSON text) to carry out
+    instead of grounding the command (with `goals_if_refused`, only when the planner
+    cannot ground the command); expect: what the referee expects (JSON text) and
+    expect_source: its JUDGED_AGAINST name."""
+
     scene: str
     seed: int = 0
     variant: str = "full"
@@ -54,6 +68,10 @@ class TrialSpec:
     fault: str = "none"
     command: str = ""
     scene_opts: tuple[tuple[str, str], ...] = ()
+    goals: str = ""
+    goals_if_refused: bool = False
+    expect: str = ""
+    expect_source: str = "expectation"
 
 
 @dataclass
@@ -79,6 +97,10 @@ def validate_spec(spec: TrialSpec) -> None:
         raise BadInput("variant single-call needs an LLM planner (--planner anthropic|openai)")
     if spec.command and not spec.command.strip():
         raise BadInput("the command is empty: say what to do, e.g. \"put all blocks in the bowl\"")
+    if not spec.command and not spec.goals and spec.scene not in DEFAULT_COMMANDS:
+        raise BadInput(f"the {spec.scene} scene has no default command: give one, or a task with --goals TASK.json")
+    if spec.expect_source not in JUDGED_AGAINST:
+        raise BadInput(f"unknown expectation source {spec.expect_source!r}")
 
 
 def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, Any]:
@@ -87,7 +109,7 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
     validate_spec(spec)
     if options.gui and not os.environ.get("DISPLAY"):
         raise BadInput("--gui needs a display (DISPLAY is not set); drop --gui to run headless")
-    command = spec.command or DEFAULT_COMMANDS[spec.scene]
+    command = spec.command or DEFAULT_COMMANDS.get(spec.scene, "") or "(the task given as goals)"
     wall0 = time.perf_counter()
     try:
         scene = sim.make_scene(spec.scene, seed=spec.seed, options=dict(spec.scene_opts), gui=options.gui)
@@ -95,13 +117,20 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         raise BadInput(str(exc)) from None
     try:
         faults = FaultSchedule(spec, scene)
-        grounder = _grounder(spec.planner)
+        given = _given_task(spec)
+        use_given = given is not None and not (spec.goals_if_refused and spec.command)
         config = BrainConfig(planner=spec.planner, ablation=spec.variant)
-        brain = Brain(scene.robot, scene.camera, command, config, grounder)
+        brain = Brain(scene.robot, scene.camera, command, config, given if use_given else _grounder(spec.planner))
         brain.perceive_scene()
-        first = _plan_or_bad_input(brain)
+        try:
+            first = _plan_or_bad_input(brain)
+        except BadInput:
+            if given is None or use_given:
+                raise
+            brain.grounder, use_given = given, True  # the planner cannot read the command yet: the set's goals
+            first = _plan_or_bad_input(brain)
         root_file, plan_spec = _tree_file(options.tree_file, brain)
-        _apply_referee_requirements(scene, first.task)
+        judged_against = _set_expectation(spec, scene, first.task)
         t_start = scene.robot.time()
         log_file = open(options.log_path, "w") if options.log_path else None
         recorder = VideoRecorder(scene, options.record_path) if options.record_path else None
@@ -144,6 +173,8 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
             "plan_cost_s": round(float(first.sequence.cost), 3),
             "failure_reason": "" if report["success"] else (outcome.reason or "the referee judged the task unfinished"),
             "brain_success": outcome.success,
+            "judged_against": judged_against,
+            "task_from": "goals" if use_given else "command",
             "sticky_grasp": bool(getattr(scene.robot, "sticky_grasp", False)),
             "faults_injected": faults.injected,
             "actions": [{"kind": a.kind, "target": a.target, "status": a.status, "sim_time_s": round(a.sim_time_s, 4),
@@ -198,10 +229,33 @@ def _plan_or_bad_input(brain: Brain) -> PlanResult:
         raise BadInput(str(exc)) from None
 
 
-def _apply_referee_requirements(scene: sim.Scene, task: GroundedTask) -> None:
-    """Tell the referee which blocks the command requires (pick-and-place TP denominator)."""
-    if task.family == "pick-place" and hasattr(scene.referee, "required"):
-        scene.referee.required = [g.target for g in task.goals]
+def _given_task(spec: TrialSpec) -> GivenTaskGrounder | None:
+    """The grounder of a task given in the goal language (BadInput when it does not read)."""
+    if not spec.goals:
+        return None
+    try:
+        return GivenTaskGrounder(parse_task(json.loads(spec.goals)))
+    except (ValueError, GoalLanguageError) as exc:
+        raise BadInput(f"goals: {exc}") from None
+
+
+def _set_expectation(spec: TrialSpec, scene: sim.Scene, task: GroundedTask) -> str:
+    """Give the referee what it judges against and say where that came from: an explicit
+    expectation (--expect, a command set), the given goals, the scene itself for a paper
+    scene's default command, or else the brain's own grounding (JUDGED_AGAINST)."""
+    if spec.expect:
+        expected, source = json.loads(spec.expect), spec.expect_source
+    elif spec.goals:
+        expected, source = json.loads(spec.goals), "goals"
+    elif not spec.command or spec.command == DEFAULT_COMMANDS.get(spec.scene):
+        return "scene"  # the family referee judges the paper's task (all blocks, all six slots, the board)
+    else:
+        expected, source = task_to_json(task), "grounding"
+    try:
+        scene.expect(expected)
+    except ValueError as exc:
+        raise BadInput(f"expectation: {exc}") from None
+    return source
 
 
 class VideoRecorder:

@@ -20,6 +20,12 @@ from .cost import CostModel, sequence_terms
 from .feasibility import Feasibility, Obstacles, Trace, trace
 
 ExitKey = tuple
+#: What a step decides: (slot, resource, everything it consumes).
+Choice = tuple[str, str, frozenset[str]]
+
+
+def choice_of(option: Option) -> Choice:
+    return (option.slot, option.resource, option.consumes)
 
 
 @dataclass
@@ -30,7 +36,8 @@ class Unit:
     cost: float  # s, body only
     terms: CostTerms
     exit_key: ExitKey
-    needs_moved: frozenset[str] = frozenset()
+    needs: frozenset[str] = frozenset()  # tokens used before: its option's needs, movable objects in its way
+    consumes: frozenset[str] = frozenset()  # what choosing it uses up (Option.consumes, kept: the DP asks often)
     rejected: str = ""
     poses: list = field(default_factory=list)  # every pose of entry + body, for the IK check
 
@@ -39,11 +46,13 @@ class EvaluatedProblem:
     """A PlanProblem with its units costed and filtered; `moves(done, used)` lists the
     units that may come next."""
 
-    def __init__(self, problem: PlanProblem, model: CostModel, feasibility: Feasibility) -> None:
+    def __init__(self, problem: PlanProblem, model: CostModel, feasibility: Feasibility,
+                 obstacles: Obstacles | None = None) -> None:
         self.problem = problem
         self.model = model
         self.feasibility = feasibility
-        obstacles = Obstacles(problem.obstacles)
+        obstacles = obstacles or Obstacles(problem.obstacles)
+        self.movable = problem.movable  # asked for every unit: computed once
         self._pickups: dict[int, Trace] = {}
         self.units: list[Unit] = []
         for opts in problem.options.values():
@@ -52,11 +61,11 @@ class EvaluatedProblem:
         self.slot_names = [s.name for s in problem.slots]
         self.requires = {s.name: s.requires for s in problem.slots}
         self.by_slot: dict[str, list[int]] = {name: [] for name in self.slot_names}
-        self.by_pair: dict[tuple[str, str], list[int]] = {}
+        self.by_choice: dict[Choice, list[int]] = {}
         for i, u in enumerate(self.units):
             if not u.rejected:
                 self.by_slot[u.option.slot].append(i)
-                self.by_pair.setdefault((u.option.slot, u.option.resource), []).append(i)
+                self.by_choice.setdefault(choice_of(u.option), []).append(i)
         self.start_key = self.key(problem.start)
         self.exits: dict[ExitKey, HandState] = {self.start_key: problem.start}
         for u in self.units:
@@ -74,17 +83,18 @@ class EvaluatedProblem:
         walk = self._trace(option)
         segments = walk.segments
         poses = [option.entry, *walk.poses, (*option.exit.pose[:2], self.problem.safe_z, option.exit.pose[3])]
-        unit = Unit(option, self.model.of(walk.terms), walk.terms, self.key(option.exit), poses=poses)
+        unit = Unit(option, self.model.of(walk.terms), walk.terms, self.key(option.exit), consumes=option.consumes,
+                    poses=poses)
         unit.rejected = self.feasibility.outside_workspace(poses)
         landing = option.pickup.lands_near if option.pickup is not None else frozenset()
-        if not unit.rejected and landing - self.problem.movable:
-            unit.rejected = f"would set {option.resource} down against {', '.join(sorted(landing - self.problem.movable))}"
+        if not unit.rejected and landing - self.movable:
+            unit.rejected = f"would set {option.resource} down against {', '.join(sorted(landing - self.movable))}"
         if not unit.rejected:
             hits = obstacles.hits(segments) - {option.resource}
-            fixed = hits - self.problem.movable
+            fixed = hits - self.movable
             if fixed:
                 unit.rejected = f"collides with {', '.join(sorted(fixed))}"
-            unit.needs_moved = (hits | landing) & self.problem.movable
+            unit.needs = ((hits | landing) & self.movable) | option.needs
         return unit
 
     def _trace(self, option: Option) -> Trace:
@@ -111,9 +121,9 @@ class EvaluatedProblem:
         return cost
 
     def moves(self, done: frozenset[str], used: frozenset[str]) -> list[int]:
-        """Units that may fill a next slot: its requirements done, its resource unused and
-        every movable object in its way already used. Cached: the DP asks once per exit
-        state of the same (done, used)."""
+        """Units that may fill a next slot: its requirements done, nothing it consumes used
+        yet and everything it needs (the tokens before it, the movable objects in its way)
+        used already. Cached: the DP asks once per exit state of the same (done, used)."""
         cached = self._moves.get((done, used))
         if cached is not None:
             return cached
@@ -121,9 +131,8 @@ class EvaluatedProblem:
         for slot in self.slot_names:
             if slot in done or not self.requires[slot] <= done:
                 continue
-            out += [i for i in self.by_slot[slot]
-                    if self.units[i].option.resource not in used
-                    and self.units[i].needs_moved <= used]
+            units = self.units
+            out += [i for i in self.by_slot[slot] if used.isdisjoint(units[i].consumes) and units[i].needs <= used]
         self._moves[(done, used)] = out
         return out
 
@@ -132,13 +141,18 @@ class EvaluatedProblem:
         self.banned.update(banned)
         self._moves.clear()
         self.by_slot = {s: [i for i in ids if i not in self.banned] for s, ids in self.by_slot.items()}
-        self.by_pair = {k: [i for i in ids if i not in self.banned] for k, ids in self.by_pair.items()}
+        self.by_choice = {k: [i for i in ids if i not in self.banned] for k, ids in self.by_choice.items()}
 
-    def pair_moves(self, slot: str, resource: str, done: frozenset[str], used: frozenset[str]) -> list[int]:
-        """The usable units that fill `slot` with `resource` next (empty if not allowed)."""
-        if slot in done or resource in used or not self.requires[slot] <= done:
+    def choice_moves(self, slot: str, resource: str, consumes: frozenset[str] | None, done: frozenset[str],
+                     used: frozenset[str]) -> list[int]:
+        """The usable units that fill `slot` with `resource` next, consuming exactly
+        `consumes` (None: whatever they consume); empty when not allowed now."""
+        if slot in done or not self.requires[slot] <= done:
             return []
-        return [i for i in self.by_pair.get((slot, resource), ()) if self.units[i].needs_moved <= used]
+        keys = [(slot, resource, consumes)] if consumes is not None else \
+            [k for k in self.by_choice if k[0] == slot and k[1] == resource]
+        return [i for k in keys for i in self.by_choice.get(k, ())
+                if used.isdisjoint(self.units[i].consumes) and self.units[i].needs <= used]
 
     def rejections(self) -> list[dict[str, str]]:
         """Every unit rejected so far, with its reason."""

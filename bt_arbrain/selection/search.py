@@ -18,7 +18,7 @@ import random
 from dataclasses import dataclass
 from typing import Callable
 
-from .evaluate import EvaluatedProblem
+from .evaluate import EvaluatedProblem, choice_of
 
 State = tuple  # (frozenset done slots, frozenset used resources, exit key)
 
@@ -46,7 +46,7 @@ def _expand(ev: EvaluatedProblem, layer: dict[State, float]) -> tuple[dict[State
         for i in ev.moves(done, used):
             u = ev.units[i]
             c = cost + ev.conn(ev.exits[exit_key], i) + u.cost
-            ns = (done | {u.option.slot}, used | {u.option.resource}, u.exit_key)
+            ns = (done | {u.option.slot}, used | u.option.consumes, u.exit_key)
             edges.append((state, ns))
             n += 1
             if c < nxt.get(ns, math.inf):
@@ -101,27 +101,30 @@ def beam(ev: EvaluatedProblem, width: int = 64) -> Solution | None:
     return Solution(_trace(backs, final), layer[final], f"beam({width})", 0, transitions)
 
 
-def order_cost(ev: EvaluatedProblem, order: list[tuple[str, str]]) -> tuple[float, list[int]] | None:
-    """Cost and units of a fixed sequence of (slot, resource) pairs, each step taking its
-    cheapest feasible option from the hand state the previous one really ends in. None
-    when the order is infeasible."""
+Step = tuple[str, str, "frozenset[str] | None"]
+
+
+def order_cost(ev: EvaluatedProblem, order: list[Step]) -> tuple[float, list[int]] | None:
+    """Cost and units of a fixed sequence of (slot, resource, consumes) steps, each taking
+    its cheapest feasible option from the hand state the previous one really ends in
+    (consumes None: whatever the option consumes). None when the order is infeasible."""
     done, used, state = frozenset(), frozenset(), ev.problem.start
     total, steps = 0.0, []
-    for slot, res in order:
-        legal = ev.pair_moves(slot, res, done, used)
+    for slot, res, consumes in order:
+        legal = ev.choice_moves(slot, res, consumes, done, used)
         if not legal:
             return None
         c, i = min((ev.conn(state, i) + ev.units[i].cost, i) for i in legal)
         total += c
         steps.append(i)
-        done, used, state = done | {slot}, used | {res}, ev.units[i].option.exit
+        done, used, state = done | {slot}, used | ev.units[i].option.consumes, ev.units[i].option.exit
     return total, steps
 
 
 def realise(ev: EvaluatedProblem, sol: Solution) -> Solution:
     """The solution's order with options re-chosen from the real exit states (a key's
     representative exit may differ by a symmetry turn); the cost is unchanged for exact DP."""
-    result = order_cost(ev, [(ev.units[i].option.slot, ev.units[i].option.resource) for i in sol.steps])
+    result = order_cost(ev, [choice_of(ev.units[i].option) for i in sol.steps])
     assert result is not None, "a feasible solution's order stays feasible"
     return Solution(result[1], result[0], sol.method, sol.candidates, sol.transitions)
 
@@ -137,7 +140,7 @@ def two_opt(ev: EvaluatedProblem, sol: Solution, deadline: Callable[[], bool]) -
         improved = False
         for i, j in itertools.combinations(range(len(order)), 2):
             cand = order[:i] + order[i:j + 1][::-1] + order[j + 1:]
-            result = order_cost(ev, list(zip(slots, cand)))
+            result = order_cost(ev, [(s, r, None) for s, r in zip(slots, cand)])
             evaluated += 1
             if result is not None and result[0] < best - 1e-9:
                 best, steps = result
@@ -180,7 +183,7 @@ def rollout(ev: EvaluatedProblem, choose: Callable[[list[int]], int], method: st
         u = ev.units[i]
         total += ev.conn(state, i) + u.cost
         steps.append(i)
-        done, used, state = done | {u.option.slot}, used | {u.option.resource}, u.option.exit
+        done, used, state = done | {u.option.slot}, used | u.option.consumes, u.option.exit
     return Solution(steps, total, method, 1, len(steps))
 
 
@@ -204,7 +207,7 @@ def brute_force(ev: EvaluatedProblem) -> Solution | None:
         if not _respects_precedence(ev, slots):
             continue
         for res in itertools.permutations(resources, len(slots)):
-            result = order_cost(ev, list(zip(slots, res)))
+            result = order_cost(ev, [(s, r, None) for s, r in zip(slots, res)])
             count += 1
             if result is not None and (best is None or result[0] < best.cost - 1e-12):
                 best = Solution(result[1], result[0], "brute-force")
@@ -220,3 +223,27 @@ def _respects_precedence(ev: EvaluatedProblem, slots: tuple[str, ...]) -> bool:
             return False
         done.add(s)
     return True
+
+
+def exhaustive(ev: EvaluatedProblem) -> Solution | None:
+    """The cheapest complete sequence of units found by trying every legal next unit from
+    every state (depth first, pruned by the best so far): a reference for the DP on small
+    problems, with tokens, needs and requirements as `moves` defines them."""
+    best: tuple[float, list[int]] = (math.inf, [])
+    count = 0
+
+    def extend(done: frozenset[str], used: frozenset[str], state, cost: float, steps: list[int]) -> None:
+        nonlocal best, count
+        if len(done) == len(ev.slot_names):
+            count += 1
+            if cost < best[0] - 1e-12:
+                best = (cost, list(steps))
+            return
+        for i in ev.moves(done, used):
+            u = ev.units[i]
+            total = cost + ev.conn(state, i) + u.cost
+            if total < best[0]:
+                extend(done | {u.option.slot}, used | u.option.consumes, u.option.exit, total, [*steps, i])
+
+    extend(frozenset(), frozenset(), ev.problem.start, 0.0, [])
+    return Solution(best[1], best[0], "exhaustive", count) if best[1] or not ev.slot_names else None

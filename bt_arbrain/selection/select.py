@@ -15,7 +15,9 @@ import time
 from dataclasses import asdict, dataclass, field, replace
 from typing import Any, Sequence
 
-from bt_arbrain.composition import PlanProblem
+import numpy as np
+
+from bt_arbrain.composition import Option, PlanProblem
 from bt_arbrain.errors import ArbrainError
 from bt_arbrain.hand import HandState
 from bt_arbrain.types import ActionSequence, ObjectDescriptor
@@ -123,7 +125,8 @@ def _rank_problems(problems: list[PlanProblem], model: CostModel, feasibility: F
     """Solve every plan problem without IK, then IK-check the winner only; a failing pose
     bans every unit through it and that problem is solved again (lazy reachability)."""
     deadline = time.perf_counter() + budget
-    searches = [_ProblemSearch(EvaluatedProblem(p, model, feasibility)) for p in problems]
+    shared: dict[tuple, Obstacles] = {}  # problems over the same objects share the swept-hand cache
+    searches = [_ProblemSearch(EvaluatedProblem(p, model, feasibility, _obstacles(p, shared))) for p in problems]
     for v in searches:
         v.rejected = v.ev.feasibility.outside_workspace(_prefix_poses(v.ev.problem))
         if not v.rejected:
@@ -155,6 +158,14 @@ def _rank_problems(problems: list[PlanProblem], model: CostModel, feasibility: F
         report.method, report.lower_bound, report.gap_bound = row["method"], row["lower_bound"], row["gap_bound"]
     report.ranking.sort(key=lambda r: (bool(r["rejected"]), r["cost"]))
     return report, best
+
+
+def _obstacles(problem: PlanProblem, shared: dict[tuple, Obstacles]) -> Obstacles:
+    """The problem's obstacles, built once for every problem whose objects stand alike."""
+    key = tuple((o.id, o.pose.tobytes(), np.asarray(o.extent).tobytes()) for o in problem.obstacles)
+    if key not in shared:
+        shared[key] = Obstacles(problem.obstacles)
+    return shared[key]
 
 
 def _solve(v: _ProblemSearch, mode: str, seed: int, exact_limit: int, deadline: float) -> None:
@@ -194,14 +205,25 @@ def _sequence(v: _ProblemSearch) -> ActionSequence:
         return ActionSequence([], math.inf, label=label, rejected=v.rejected)
     actions = list(problem.prefix)
     state = problem.start
-    for i in v.sol.steps:
-        option = v.ev.units[i].option
+    options = [v.ev.units[i].option for i in v.sol.steps]
+    for option in options:
         actions.append(problem.connect(state, option))
         actions += [a if a.goal else replace(a, goal=option.goal) for a in option.body]
         state = option.exit
     cost, terms = sequence_cost(v.ev.model, problem.initial or problem.start, actions)
     return ActionSequence(actions, cost, {"d": terms.d, "theta": terms.theta, "g": float(terms.g)},
-                          label=f"{label} [{v.sol.method}]")
+                          label=f"{label} [{v.sol.method}]", bindings=bindings_of(options))
+
+
+def bindings_of(options: list[Option]) -> dict[str, dict[str, str]]:
+    """Per goal, the values the chosen options give its open roles (a role taken from
+    another slot gets the resource that slot was filled with)."""
+    filled = {o.slot: o.resource for o in options}
+    out: dict[str, dict[str, str]] = {}
+    for o in options:
+        if o.goal and (o.binding or o.binding_from):
+            out[o.goal] = {**dict(o.binding), **{role: filled[slot] for role, slot in o.binding_from}}
+    return out
 
 
 def _row(v: _ProblemSearch) -> dict[str, Any]:

@@ -1,5 +1,6 @@
 """The goals' verification conditions v_k, decided on a refreshed scene: an object in a
-region, a brick at its pyramid slot, the board clean; and an object's state (tipped flat).
+region (in), on a support (on), at a place (at), a brick at its pyramid slot, the board
+clean; and an object's state (tipped flat).
 Units: m, rad; frames: the base frame."""
 from __future__ import annotations
 
@@ -8,7 +9,10 @@ from typing import Sequence
 
 import numpy as np
 
-from bt_arbrain.geometry import yaw_distance, yaw_of
+from bt_arbrain.catalog import BOWL
+from bt_arbrain.geometry import bottom_z, half_extent_along, top_z, yaw_distance, yaw_of
+from bt_arbrain.places import DIRECTION_VECTORS, offset_point
+from bt_arbrain.types import ObjectDescriptor
 
 from .context import ConditionContext
 from .observed import Result, in_region, seen
@@ -90,3 +94,66 @@ def board_clean(ctx: ConditionContext, region: str, min_progress: float, initial
     progress = 1.0 - float(board["residual_area"]) / initial_residual_area
     ok = progress >= min_progress
     return ok, f"{100 * progress:.1f}% of the ink removed (need {100 * min_progress:.0f}%)"
+
+
+#: A stacked object's bottom within this (m) of its support's top rests on it.
+STACK_Z_TOL = 0.015
+
+
+def _resting(ctx: ConditionContext, object: str) -> tuple[ObjectDescriptor | None, str]:
+    """The object in the refreshed scene, not held (None and why not otherwise)."""
+    obj, why = seen(ctx, object)
+    if obj is not None and obj.state == "held":
+        return None, f"{object} is still held"
+    return obj, why
+
+
+@predicate("on_support", needs_scene=True)
+def on_support(ctx: ConditionContext, object: str, support: str, xy_tol: float = 0.02,
+               z_tol: float = STACK_Z_TOL) -> Result:
+    """The object rests on the support: its centre within xy_tol (m) of the support's
+    centre and its bottom within z_tol (m) of the support's top (a bowl's floor)."""
+    obj, why = _resting(ctx, object)
+    if obj is None:
+        return False, why
+    assert ctx.scene is not None  # seen() found the object in it
+    region = ctx.scene.regions.get(support)
+    base = ctx.scene.objects.get(support)
+    if region is not None and "radius" in region:
+        centre = np.asarray(region["center"], dtype=float)
+        top = float(centre[2]) - BOWL.wall_height + BOWL.floor_thickness
+    elif base is not None:
+        centre, top = base.position, top_z(base.pose, base.extent)
+    else:
+        return False, f"{support} not seen in the refreshed scene"
+    off = float(np.linalg.norm(obj.position[:2] - centre[:2]))
+    dz = bottom_z(obj.pose, obj.extent) - top
+    if off > xy_tol:
+        return False, f"{object} is {off * 100:.1f} cm from the centre of {support} (tolerance {xy_tol * 100:.0f} cm)"
+    if abs(dz) > z_tol:
+        where = "above" if dz > 0 else "below"
+        return False, f"{object} is {abs(dz) * 100:.1f} cm {where} the top of {support}"
+    return True, f"{object} on {support} ({off * 1000:.0f} mm off centre)"
+
+
+@predicate("at_place", needs_scene=True)
+def at_place(ctx: ConditionContext, object: str, point: Sequence[float] | None = None, ref: str = "",
+             direction: str = "", gap: float = 0.0, tol: float = 0.03, place: str = "") -> Result:
+    """The object rests with its centre within tol (m, in xy) of `point` [x, y], or of the
+    point `gap` (m) beyond `ref`'s edge in `direction` (left / right / above / below) where
+    `ref` is now; `place` names it in messages."""
+    obj, why = _resting(ctx, object)
+    if obj is None:
+        return False, why
+    assert ctx.scene is not None
+    if point is None:
+        base = ctx.scene.objects.get(ref)
+        if base is None or direction not in DIRECTION_VECTORS:
+            return False, f"{ref or 'the reference'} not seen in the refreshed scene"
+        half = half_extent_along(base.pose, base.extent, DIRECTION_VECTORS[direction])
+        point = offset_point(base.position[:2], half, direction, gap)
+    off = float(np.linalg.norm(obj.position[:2] - np.asarray(point[:2], dtype=float)))
+    name = place or f"({point[0]:.3f}, {point[1]:.3f})"
+    if off > tol:
+        return False, f"{object} is {off * 100:.1f} cm from {name} (tolerance {tol * 100:.0f} cm)"
+    return True, f"{object} at {name} ({off * 1000:.0f} mm)"

@@ -3,6 +3,7 @@ from bt_arbrain.eval.bench_planning import (  # noqa: F401
     HAND,
     PYRAMID_XY,
     block,
+    bowl,
     bowl_region,
     brick,
     clean_board,
@@ -10,4 +11,6 @@ from bt_arbrain.eval.bench_planning import (  # noqa: F401
     pyramid,
     random_blocks,
     robot,
+    stacked,
+    tabletop,
 )

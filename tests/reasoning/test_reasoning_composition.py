@@ -201,7 +201,7 @@ def test_a_tip_that_lands_against_a_brick_waits_for_it_to_be_used():
     assert near["shove brick_2 -thin axis"] == {"brick_5"}
     ev = EvaluatedProblem(problem, CostModel(), Feasibility())
     units = [u for u in ev.units if u.option.resource == "brick_2" and u.option.pickup.lands_near]
-    assert units and all(u.option.pickup.lands_near <= u.needs_moved for u in units)
+    assert units and all(u.option.pickup.lands_near <= u.needs for u in units)
 
 
 def test_a_tip_that_lands_against_the_pyramid_is_rejected():

@@ -118,8 +118,8 @@ def test_object_on_top_of_a_block_blocks_its_grasp():
 def test_lower_brick_of_a_stack_waits_for_the_top_one():
     top_first = problems("build a pyramid", scenes.pyramid("irregular"))[0]
     ev = EvaluatedProblem(top_first, CostModel(), Feasibility())
-    assert {u.needs_moved for u in ev.units if u.option.resource == "brick_3"} == {frozenset({"brick_4"})}
-    assert all(not u.needs_moved for u in ev.units if u.option.resource == "brick_4")
+    assert {u.needs for u in ev.units if u.option.resource == "brick_3"} == {frozenset({"brick_4"})}
+    assert all(not u.needs for u in ev.units if u.option.resource == "brick_4")
 
 
 @pytest.mark.parametrize("mode", ["first", "random"])

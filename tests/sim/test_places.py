@@ -82,3 +82,27 @@ def test_half_extent_from_ground_truth(scene_factory):
     assert truth.half_extent(s.world, "red_block", 1) == pytest.approx(0.02)
     s.world.set_pose("red_block", object_pose((0.5, 0.0, 0.02), np.pi / 4))
     assert truth.half_extent(s.world, "red_block", 1) == pytest.approx(0.02 * np.sqrt(2))
+
+
+def test_the_brain_and_the_referee_agree_on_the_convention():
+    """Two implementations of docs/goal-language.md, written apart: the brain's
+    (bt_arbrain.places, against perception) and the referee's (sim.places, against ground
+    truth). They must give the same points."""
+    from bt_arbrain import places as brain
+    from bt_arbrain.goal_language import LINE_SIDES, LinePlace, RelativePlace
+
+    assert {k: tuple(round(v, 6) for v in xy) for k, xy in brain.WORKSPACE.named().items()} == \
+        {k: tuple(round(float(v), 6) for v in xy) for k, xy in places.places_json().items()}
+    assert places.workspace_json() == {"x": list(brain.WORKSPACE.x_range), "y": list(brain.WORKSPACE.y_range)}
+    for along in LINE_SIDES:
+        for count in (1, 3, 4):
+            for index in range(count):
+                ours = brain.WORKSPACE.line_point(LinePlace(along, index, count))
+                theirs = places.line_point(along, index, count)
+                assert ours == pytest.approx(tuple(theirs), abs=1e-9), (along, index, count)
+    for direction in ("left", "right", "above", "below"):
+        for distance in (None, "a bit", "a lot", 0.05):
+            half = 0.093  # a bowl's outer radius, any axis
+            ours = brain.relative_point((0.5, 0.1), half, RelativePlace("bowl", direction, distance))
+            theirs = places.relative_point(np.array([0.5, 0.1]), lambda axis: half, direction, distance)
+            assert ours == pytest.approx(tuple(theirs), abs=1e-9), (direction, distance)

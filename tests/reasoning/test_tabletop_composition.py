@@ -1,0 +1,170 @@
+"""Tabletop composition on hand-built scenes: each relation, dependent goals in the right
+order with the clearing moves they need, open roles assigned at the optimum (checked
+against an exhaustive search), and tasks no arrangement can meet refused with the reason."""
+from __future__ import annotations
+
+import math
+
+import pytest
+import reasoning_scenes as scenes
+
+from bt_arbrain.composition import CompositionError, compose
+from bt_arbrain.goal_language import parse_task
+from bt_arbrain.grounding import GivenTaskGrounder, GroundingError
+from bt_arbrain.selection import CostModel, Feasibility, plan, search
+from bt_arbrain.selection.evaluate import EvaluatedProblem
+from bt_arbrain.types import ExecutionRecord
+
+CORNERS = ["top left corner", "top right corner", "bottom left corner", "bottom right corner"]
+
+
+def three_blocks(bowls=(("yellow", 0.45, -0.2),)):
+    return scenes.tabletop([scenes.block("red", 0.45, 0.1), scenes.block("green", 0.55, -0.1),
+                            scenes.block("blue", 0.62, 0.15)], list(bowls))
+
+
+def planned(scene, *goals, record=None):
+    return plan("test", scene, record, GivenTaskGrounder(parse_task({"goals": list(goals)})))
+
+
+def picks(result) -> list[str]:
+    return [a.target for a in result.sequence.actions if a.kind == "close"]
+
+
+def released(result, obj: str) -> list[float]:
+    """Where the last release of `obj` puts it: the place its Release checks [x, y, z]."""
+    release = [a for a in result.sequence.actions if a.kind == "release" and a.target == obj][-1]
+    return release.xi.get("place") or release.xi["region"]
+
+
+def on(obj, support):
+    return {"relation": "on", "object": obj, "support": support}
+
+
+def test_block_on_block_rests_on_its_top():
+    scene = three_blocks()
+    result = planned(scene, on("red_block", "green_block"))
+    assert picks(result) == ["red_block"]
+    x, y, z = released(result, "red_block")
+    green = scene.objects["green_block"].position
+    assert math.dist((x, y), green[:2]) < 1e-9 and z == pytest.approx(0.06)  # 4 cm block on a 4 cm block
+    goal = result.task.goals[0]
+    assert goal.id == "on:red_block:green_block" and goal.verify.name == "on_support"
+
+
+def test_block_in_a_coloured_bowl_and_at_a_named_place():
+    scene = three_blocks()
+    result = planned(scene, {"relation": "in", "object": "blue_block", "container": "yellow_bowl"},
+                     {"relation": "at", "object": "red_block", "place": "top left corner"})
+    assert sorted(picks(result)) == ["blue_block", "red_block"]
+    assert released(result, "blue_block") == "yellow_bowl"
+    assert released(result, "red_block")[:2] == pytest.approx([0.65, 0.23])
+
+
+def test_a_place_beside_an_object_is_beyond_its_edge():
+    scene = three_blocks()
+    result = planned(scene, {"relation": "at", "object": "red_block",
+                             "place": {"of": "yellow_bowl", "direction": "left", "distance": 0.05}})
+    x, y, _ = released(result, "red_block")
+    bowl = scene.objects["yellow_bowl"]
+    assert x == pytest.approx(bowl.position[0]) and y == pytest.approx(bowl.position[1] + bowl.extent[1] / 2 + 0.05)
+
+
+def test_a_tower_is_built_bottom_up_with_its_unnamed_levels_assigned():
+    scene = three_blocks()
+    x = {"one_of": ["red_block", "green_block"], "var": "x", "distinct": "t"}
+    y = {"one_of": ["red_block", "green_block"], "var": "y", "distinct": "t"}
+    result = planned(scene, on("blue_block", x), on(x, y))
+    assert picks(result)[-1] == "blue_block" and len(picks(result)) == 2  # the base stays, blue goes last
+    bindings = result.sequence.bindings
+    top, middle = result.task.goals
+    assert bindings[middle.id]["support"] != bindings[middle.id]["object"]
+    assert bindings[top.id] == {"support": bindings[middle.id]["object"]}
+    base = scene.objects[bindings[middle.id]["support"]].position
+    assert released(result, "blue_block")[:2] == pytest.approx(base[:2])
+    assert released(result, "blue_block")[2] == pytest.approx(0.10)  # third level: 2 blocks below
+
+
+def test_the_sussman_anomaly_sets_c_aside_then_builds_from_the_bottom():
+    a, b = scenes.block("yellow", 0.45, 0.15), scenes.block("cyan", 0.60, -0.10)
+    c = scenes.stacked("orange", a)  # C on A
+    scene = scenes.tabletop([a, b, c])
+    result = planned(scene, on("yellow_block", "cyan_block"), on("cyan_block", "orange_block"))
+    assert picks(result) == ["orange_block", "cyan_block", "yellow_block"]  # C off A, B on C, A on B
+    spot = released(result, "orange_block")
+    assert released(result, "cyan_block")[:2] == pytest.approx(spot[:2])
+    assert released(result, "yellow_block")[2] == pytest.approx(0.10)
+
+
+def test_a_block_standing_on_a_target_point_is_moved_out_of_the_way():
+    corner = (0.65, 0.23)
+    scene = scenes.tabletop([scenes.block("red", 0.45, 0.1), scenes.block("gray", *corner)])
+    result = planned(scene, {"relation": "at", "object": "red_block", "place": "top left corner"})
+    assert picks(result) == ["gray_block", "red_block"]
+    assert math.dist(released(result, "gray_block")[:2], corner) > 0.08
+
+
+def test_a_block_on_one_to_be_moved_goes_first_when_it_has_its_own_goal():
+    red = scenes.block("red", 0.45, 0.1)
+    green = scenes.stacked("green", red)
+    scene = scenes.tabletop([red, green, scenes.block("blue", 0.6, -0.1)], [("yellow", 0.45, -0.2)])
+    result = planned(scene, {"relation": "in", "object": "red_block", "container": "yellow_bowl"},
+                     {"relation": "at", "object": "green_block", "place": "middle"})
+    assert picks(result) == ["green_block", "red_block"]
+
+
+@pytest.mark.parametrize("case", ["corners", "any two in the bowl", "mismatched bowls"])
+def test_open_roles_are_assigned_at_the_optimum(case):
+    scene = three_blocks([("yellow", 0.45, -0.2), ("red", 0.62, -0.2), ("green", 0.5, 0.22)])
+    blocks = ["red_block", "green_block", "blue_block"]
+    if case == "corners":
+        goals = [{"relation": "at", "object": b, "place": {"one_of": CORNERS, "distinct": "c"}} for b in blocks]
+    elif case == "any two in the bowl":
+        goals = [{"relation": "in", "object": {"one_of": blocks, "distinct": "b"}, "container": "yellow_bowl"}] * 2
+    else:
+        goals = [{"relation": "in", "object": b, "container": {"one_of": [f"{c}_bowl" for c in ("yellow", "red", "green")
+                                                                      if c != b.split("_")[0]], "distinct": "bowl"}}
+                 for b in blocks]
+    result = planned(scene, *goals)
+    task = GivenTaskGrounder(parse_task({"goals": goals})).ground("test", scene)
+    reference = min(search.exhaustive(EvaluatedProblem(p, CostModel(), Feasibility())).cost for p in compose(task, scene))
+    assert result.sequence.cost == pytest.approx(reference, rel=1e-9)
+    values = [list(b.values())[0] for b in result.sequence.bindings.values()] if case != "any two in the bowl" else \
+        [b["object"] for b in result.sequence.bindings.values()]
+    assert len(values) == len(set(values)) == len(goals)  # all different, as the group asks
+
+
+def test_verified_goals_narrow_the_open_roles_of_the_rest():
+    scene = three_blocks()
+    goals = [{"relation": "at", "object": b, "place": {"one_of": CORNERS[:3], "distinct": "c"}}
+             for b in ("red_block", "green_block", "blue_block")]
+    grounder = GivenTaskGrounder(parse_task({"goals": goals}))
+    first = grounder.ground("test", scene).goals[0]
+    record = ExecutionRecord(verified_goals=[first.id], bindings={first.id: {"place": "top left corner"}})
+    rest = grounder.ground("test", scene, record).goals
+    assert len(rest) == 2 and all(g.choices["place"].options == ("top right corner", "bottom left corner")
+                                  for g in rest)
+
+
+@pytest.mark.parametrize("goals, reason", [
+    ([on("red_block", "red_block")], "cannot be on itself"),
+    ([{"relation": "at", "object": b, "place": {"one_of": CORNERS[:2], "distinct": "c"}}
+      for b in ("red_block", "green_block", "blue_block")], "3 choices must all differ"),
+    ([on("red_block", "green_block"), on("blue_block", "green_block")], "can hold one object on top"),
+    ([on("red_block", "green_block"), on("green_block", "red_block")], "cannot loop"),
+    ([{"relation": "in", "object": "red_block", "container": "green_block"}], "not a container"),
+    ([on("yellow_bowl", "red_block")], "yellow_bowl is a bowl, which cannot be moved"),
+    ([{"relation": "at", "object": "red_block", "place": "top left corner"}, on("red_block", "green_block")],
+     "cannot meet both"),
+])
+def test_tasks_no_arrangement_can_meet_are_refused(goals, reason):
+    with pytest.raises(GroundingError, match=reason):
+        planned(three_blocks(), *goals)
+
+
+def test_a_tower_taller_than_the_arm_can_stack_is_refused():
+    colors = ["red", "green", "blue", "yellow", "orange", "purple", "pink", "cyan"]
+    scene = scenes.tabletop([scenes.block(c, 0.40 + 0.04 * k, -0.25 + 0.065 * k) for k, c in enumerate(colors)])
+    tower = [on(f"{a}_block", f"{b}_block") for a, b in zip(colors[1:], colors[:-1])]
+    with pytest.raises(CompositionError, match="a tower of 8 would reach 32 cm"):
+        planned(scene, *tower)
