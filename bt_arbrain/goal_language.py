@@ -40,6 +40,8 @@ DIRECTIONS = ("left", "right", "above", "below")
 LINE_SIDES = ("top side", "bottom side", "left side", "right side")
 #: Distance words of a relative place; a number is metres.
 DISTANCE_WORDS = ("a bit", "a lot")
+#: The most points a line of objects may have.
+MAX_LINE_COUNT = 6
 
 #: Roles per relation: (name, kind, required). Kinds: "object" (an object id), "place"
 #: (a place), "slot" (a pyramid slot name).
@@ -257,8 +259,8 @@ def _place(data: Any, path: str) -> Place:
         along, index, count = data["along"], data.get("index"), data.get("count")
         if along not in LINE_SIDES:
             raise GoalLanguageError(f"{path}.along", f"{along!r} is not one of {', '.join(LINE_SIDES)}")
-        if not _integer(count) or not 1 <= count <= 6:
-            raise GoalLanguageError(f"{path}.count", f"expected 1 to 6 points, got {count!r}")
+        if not _integer(count) or not 1 <= count <= MAX_LINE_COUNT:
+            raise GoalLanguageError(f"{path}.count", f"expected 1 to {MAX_LINE_COUNT} points, got {count!r}")
         if not _integer(index) or not 0 <= index < count:
             raise GoalLanguageError(f"{path}.index", f"expected 0 to {count - 1}, got {index!r}")
         return LinePlace(along, index, count)
@@ -351,7 +353,7 @@ _PLACE_SCHEMA: dict[str, Any] = {
         {"type": "object", "required": ["along", "index", "count"], "additionalProperties": False,
          "properties": {"along": {"type": "string", "enum": list(LINE_SIDES)},
                         "index": {"type": "integer", "minimum": 0},
-                        "count": {"type": "integer", "minimum": 1, "maximum": 6}}},
+                        "count": {"type": "integer", "minimum": 1, "maximum": MAX_LINE_COUNT}}},
     ],
 }
 
@@ -371,7 +373,8 @@ def json_schema() -> dict[str, Any]:
     goals = []
     for relation, roles in RELATION_ROLES.items():
         props: dict[str, Any] = {"relation": {"type": "string", "enum": [relation]},
-                                 "tolerance": {"type": "object", "additionalProperties": {"type": "number"}}}
+                                 "tolerance": {"type": "object",
+                                               "additionalProperties": {"type": "number", "exclusiveMinimum": 0}}}
         props.update({name: _open(kinds[kind]) for name, kind, _ in roles})
         goals.append({"type": "object", "additionalProperties": False, "properties": props,
                       "required": ["relation", *(name for name, _, req in roles if req)]})

@@ -34,8 +34,9 @@ class AnthropicGrounder(LLMGrounder):
 
     name = "anthropic"
 
-    def __init__(self, client: "anthropic.Anthropic | None" = None, model: str | None = None, api_key: str | None = None,
-                 timeout_s: float = 30.0, max_attempts: int = 3, max_tokens: int = 2048) -> None:
+    def __init__(self, client: "anthropic.Anthropic | None" = None, model: str | None = None,
+                 api_key: str | None = None, timeout_s: float = 30.0, max_attempts: int = 3,
+                 max_tokens: int = 2048) -> None:
         super().__init__(max_attempts)
         if client is None:
             api_key = api_key or os.environ.get("ANTHROPIC_API_KEY")

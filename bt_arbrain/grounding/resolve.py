@@ -30,6 +30,8 @@ def resolve_task(spec: TaskSpec, command: str, scene: SceneState, workspace: Wor
         family = "pyramid"
     elif relations <= {"clean"}:
         family = "clean-board"
+    elif relations == {"in"} and not any(g.choices for g in goals) and len({g.params["region"] for g in goals}) == 1:
+        family = "pick-place"  # the paper's family: named objects into one container
     elif relations <= {"in", "on", "at"}:
         family = "tabletop"
     else:
@@ -63,8 +65,9 @@ def _goal(spec: GoalSpec, scene: SceneState, workspace: Workspace) -> GroundedGo
     elif relation == "on":
         params["support"] = _objects(spec.roles["support"], f"{spec.path}.support", scene, _support,
                                      choices, "support")
-        if target and params["support"] == target:
-            raise GroundingError(f"{spec.path}: {target} cannot be on itself")
+        support = spec.roles["support"]
+        if target and params["support"] == target or obj is not None and obj.var and obj.var == support.var:
+            raise GroundingError(f"{spec.path}: {target or obj.var} cannot be on itself")
     elif relation == "at":
         _places(spec.roles["place"], f"{spec.path}.place", scene, workspace, params, choices)
     elif relation == "at_slot":
@@ -72,7 +75,8 @@ def _goal(spec: GoalSpec, scene: SceneState, workspace: Workspace) -> GroundedGo
             raise GroundingError(f"{spec.path}.object: a slot's brick is either named or left out (any brick)")
         target = str(obj.value) if obj is not None else ""
         if target:
-            _check(scene, target, f"{spec.path}.object", lambda o: "a brick" if o.concept != "brick" else "")
+            _check(scene, target, f"{spec.path}.object", lambda o: f"a {o.concept}, not a brick" if o.concept != "brick"
+                   else "")
         params["slot"] = str(spec.roles["slot"].value)
     else:  # clean
         target = str(obj.value) if obj is not None else ""

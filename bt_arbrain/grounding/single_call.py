@@ -5,9 +5,10 @@ whole action sequence, without the staged grounding -> composition -> selection.
     sequence = make_single_call_planner("anthropic").plan("put the red block in the bowl", scene)
 
 The prompt states the conventions (base frame, m, rad, top-down grasp poses [x, y, z, yaw]
-of the grasp frame, table at z = 0), the action library (`skills.describe()`) and the
-compact scene (`describe_scene`, plus object sizes and the hand state). The reply is data,
-checked by `sequence_from_json` against schema, skills and scene; an invalid reply is fed
+of the grasp frame, table at z = 0; how to read bowls, stacks and places), the action
+library (`skills.describe()`) and the compact scene (`describe_scene`: bowls by id, named
+places, the workspace, relations such as stacks; plus object sizes and the hand state).
+The reply is data, checked by `sequence_from_json` against schema, skills and scene; an invalid reply is fed
 back with the error, at most `max_attempts` calls in all (the grounders' policy). Timeouts,
 HTTP errors and replies cut off at the token limit are one clean GroundingError at once.
 
@@ -44,6 +45,12 @@ Frames and units: the robot base frame (x forward, y left, z up; origin on the t
 the robot base, so the table top is z = 0), metres, radians. Poses are [x, y, z, yaw] of the grasp
 frame (between the fingertips); the hand only works top-down, yaw is about the base z axis.
 Scene object positions are centres; sizes are full side lengths along the object's own axes.
+The scene: "objects" lists every object (id, concept, color, state, position, yaw, size); "regions" lists every
+bowl by its id with "center" [x, y, z of its rim] and inner "radius": release with
+xi.region = that id to leave an object in the bowl; "relations" lists what holds now, e.g.
+["on", "red_block", "green_block"]: red rests on green, so green cannot be grasped before red is moved.
+"places" names nine points [x, y] 5 cm inside the "workspace" rectangle: top = away from the robot (+x),
+left = the robot's left (+y), as in an overhead image with the robot at the bottom ("the top left corner").
 Each action is {"kind": <skill>, "target": <scene object id acted on, or "">, "xi": {...}, "kappa": {...}}
 with only the parameters its skill lists below, in the units given. Never invent object ids or regions.
 If the command is already achieved in the scene, reply with "actions": []."""
@@ -119,7 +126,8 @@ class SingleCallPlanner:
         system = system_prompt()
         conversation: list[dict[str, Any]] = [{"role": "user", "content": user_message(command, scene, record)}]
         return ask_until_valid(conversation, lambda turns: self.backend.ask(system, turns), accept,
-                               self.backend.feedback, self.backend.max_attempts, f"{self.name}: no valid action sequence")
+                               self.backend.feedback, self.backend.max_attempts,
+                               f"{self.name}: no valid action sequence")
 
 
 class AnthropicBackend(Backend):

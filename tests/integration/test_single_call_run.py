@@ -42,7 +42,8 @@ def reply_for(request: httpx2.Request) -> httpx2.Response:
 def test_single_call_sequence_runs_with_guards_and_is_judged_by_the_referee():
     scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
     try:
-        client = anthropic.Anthropic(api_key="test", http_client=httpx2.Client(transport=httpx2.MockTransport(reply_for)))
+        http_client = httpx2.Client(transport=httpx2.MockTransport(reply_for))
+        client = anthropic.Anthropic(api_key="test", http_client=http_client)
         config = BrainConfig(planner="anthropic", ablation="single-call", llm_options={"client": client})
         brain = Brain(scene.robot, scene.camera, "put the red block in the bowl", config, grounder=None)
         brain.perceive_scene()

@@ -127,7 +127,7 @@ def test_no_cost_selection_gives_a_feasible_but_costlier_plan(mode):
     scene = scenes.pyramid("irregular")
     full = plan("build a pyramid", scene)
     ablated = plan("build a pyramid", scene, mode=mode, seed=4)
-    assert ablated.sequence.cost >= full.sequence.cost - 1e-9
+    assert ablated.sequence.cost > full.sequence.cost * 1.01  # strictly costlier on this scene, by more than 1 %
     assert ablated.report.method in ("first-feasible", "random(seed=4)")
     assert sum(a.kind == "close" for a in ablated.sequence.actions) >= 6
 

@@ -9,7 +9,7 @@ import httpx
 import httpx2
 import pytest
 import reasoning_scenes as scenes
-from test_reasoning_llm import Server
+from test_reasoning_llm import Server, assert_scene_described, sent_message
 
 from bt_arbrain import skills
 from bt_arbrain.grounding import GroundingError
@@ -57,6 +57,26 @@ def test_anthropic_valid_reply_is_a_validated_sequence_with_verification():
     assert user["scene"]["hand"] == {"pose": [0.4, 0.0, 0.35, 0.0], "gripper": "open", "holding": ""}
 
 
+def test_tabletop_request_has_bowls_by_id_places_and_stacks():
+    """On a tabletop (coloured bowls, a stack), the model sees each bowl as a region by id
+    with centre and radius, the named places and workspace, and the stack as a relation,
+    and the prompt says how to read them; a reply that releases into a bowl by its id passes."""
+    green = scenes.block("green", 0.58, 0.05)
+    scene = scenes.tabletop([scenes.block("red", 0.45, -0.08, 0.3), green, scenes.stacked("blue", green)],
+                            [("red", 0.45, 0.18)])
+    planner, server = claude("anthropic_single_call_tabletop.json")
+    sequence = planner.plan("put the red block in the red bowl", scene)
+    assert [a.kind for a in sequence.actions] == KINDS
+    assert sequence.actions[-1].verify[-1].args == {"object": "red_block", "region": "red_bowl"}
+    (request,) = server.requests
+    assert all(word in request["system"] for word in ('"regions"', '"relations"', '"places"', '"workspace"'))
+    described = sent_message(request)["scene"]
+    assert described["regions"]["red_bowl"] == {"center": [0.45, 0.18, 0.045], "radius": 0.085}
+    assert described["relations"] == [["on", "blue_block", "green_block"]]
+    assert_scene_described(described, scene)
+    assert {o["id"]: o["size"] for o in described["objects"]}["blue_block"] == [0.04, 0.04, 0.04]
+
+
 def test_openai_not_json_is_fed_back_then_a_fenced_reply_with_think_passes():
     planner, server = qwen("openai_single_call_not_json.json", "openai_single_call_valid.json")
     sequence = planner.plan(COMMAND, one_block())
@@ -77,7 +97,8 @@ def test_unknown_skill_is_fed_back_then_fixed():
 
 def test_bad_parameter_until_attempts_run_out():
     planner, server = claude(*["anthropic_single_call_missing_z.json"] * 2, max_attempts=2)
-    with pytest.raises(GroundingError, match=r"after 2 attempts \(action 1 \(descend\): descend: missing parameter xi\.z"):
+    with pytest.raises(GroundingError,
+                       match=r"after 2 attempts \(action 1 \(descend\): descend: missing parameter xi\.z"):
         planner.plan(COMMAND, one_block())
     assert len(server.requests) == 2
 
