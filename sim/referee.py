@@ -15,6 +15,7 @@ import math
 from typing import Any, Sequence
 
 import numpy as np
+import pybullet as p
 
 from bt_arbrain.geometry import yaw_distance, yaw_of
 
@@ -56,9 +57,21 @@ def ink_progress(ink: InkBoard) -> float:
     return 100.0 * (1.0 - left / initial)
 
 
+def arm_clear(world: SimWorld, ids: Sequence[str]) -> bool:
+    """No part of the robot touches an object of `ids`: a structure the hand props up does
+    not stand by itself."""
+    if world.robot_uid is None:
+        return True
+    return not any(p.getContactPoints(bodyA=world.robot_uid, bodyB=world.uid(k), physicsClientId=world.cid)
+                   for k in ids)
+
+
 def stable(world: SimWorld, ids: Sequence[str]) -> bool:
-    """No object of `ids` moves more than STABLE_MOTION over STABLE_SECONDS of further
-    physics, simulated on a saved state (the world is left exactly as it was)."""
+    """The objects stand by themselves: the arm touches none of them, and none moves more
+    than STABLE_MOTION over STABLE_SECONDS of further physics, simulated on a saved state
+    (the world is left exactly as it was)."""
+    if not arm_clear(world, ids):
+        return False
     before = {k: world.pose(k)[:3, 3] for k in ids}
     after = world.positions_after(list(ids), STABLE_SECONDS)
     return all(np.linalg.norm(after[k] - before[k]) <= STABLE_MOTION for k in ids)

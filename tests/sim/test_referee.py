@@ -66,6 +66,39 @@ def test_unstable_pyramid_fails(scene_factory):
     assert not s.referee.success()
 
 
+def test_a_full_pyramid_that_then_falls_is_not_a_success(scene_factory):
+    """Every brick on its slot, 9 mm high (inside the 1 cm tolerance) and at rest for an
+    instant: full progress, but the structure drops onto the table: only stability fails it."""
+    s = scene_factory("pyramid-flat", 1)
+    for k, (slot, T) in enumerate(s.referee.area.slots().items()):
+        lifted = T.copy()
+        lifted[2, 3] += 0.009
+        s.world.set_pose(f"brick_{k}", lifted)
+    assert s.referee.progress() == 100.0
+    assert not s.referee.stable() and not s.referee.success()
+
+
+def test_a_pyramid_the_hand_touches_does_not_stand_by_itself(scene_factory):
+    s = scene_factory("pyramid-flat", 1)
+    _build_pyramid(s)
+    assert s.referee.success()
+    top = s.referee.area.slots()["L2_0"][:3, 3]
+    s.robot.gripper_grasp(0.0)
+    move_hand(s.robot, (top[0], top[1], top[2] + 0.02, 0.0), seconds=3.0)  # closed fingertips resting on the top brick
+    assert p.getContactPoints(bodyA=s.world.robot_uid, bodyB=s.world.uid("brick_5"), physicsClientId=s.world.cid)
+    assert s.referee.progress() == 100.0 and not s.referee.success()
+
+
+def test_a_block_still_moving_in_the_bowl_is_not_in_yet(scene_factory):
+    s = scene_factory("pick-place", 2)
+    c = s.regions()["bowl"]["center"]
+    s.world.set_pose("red_block", object_pose((c[0], c[1], BOWL.floor_thickness + BLOCK.size[2] / 2 + 0.002), 0.0))
+    s.world.settle(1.0)
+    assert s.referee.subgoals()["red_block"]
+    p.resetBaseVelocity(s.world.uid("red_block"), [0.3, 0.0, 0.0], [0.0, 0.0, 0.0], physicsClientId=s.world.cid)
+    assert not s.referee.subgoals()["red_block"]  # inside, but moving: not placed
+
+
 def test_blocks_in_bowl_and_required_set(scene_factory):
     s = scene_factory("pick-place", 2)
     ref = s.referee
