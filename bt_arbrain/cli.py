@@ -109,6 +109,9 @@ def build_parser() -> argparse.ArgumentParser:
                     help="seeds run from here (default 0); e.g. 20 with --trials 20 for held-out scenes 20-39")
     ev.add_argument("--workers", type=int, default=1, help="parallel worker processes")
     ev.add_argument("--out", required=True, help="output folder (trials.jsonl, summary.md/csv/json, plots)")
+    ev.add_argument("--append", action="store_true",
+                    help="add to a folder holding records of other code or trial definitions (they stay as they are)")
+    ev.add_argument("--retry-errors", action="store_true", help="run again the trials whose record is a crash")
 
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
     bench.add_argument("which", choices=("controller", "perception", "planning", "trial"))
@@ -238,7 +241,8 @@ def cmd_eval(args: argparse.Namespace) -> int:
     try:
         result = run_campaign(scenes=args.scene or list(PAPER_SCENES), variants=args.variant or ["full"],
                               faults=args.fault or ["none"], planner=args.planner, trials=args.trials,
-                              out_dir=args.out, workers=args.workers, first_seed=args.first_seed)
+                              out_dir=args.out, workers=args.workers, first_seed=args.first_seed,
+                              append=args.append, retry_errors=args.retry_errors)
     except ValueError as exc:
         raise CliError(str(exc)) from None
     paths = write_reports(args.out)

@@ -10,17 +10,19 @@ module state leaks from one trial into the next; `workers=0` runs them in this p
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import multiprocessing as mp
 import multiprocessing.connection
 import time
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable
 
 from bt_arbrain.eval.progress import Progress
 from bt_arbrain.sim.tasks import tabletop_trial
 from bt_arbrain.eval.protocol import DEFAULT_TRIALS, FAULTS, PLANNERS, SCENES, VARIANTS, check_names
+from bt_arbrain.eval.version import code_version
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
 from bt_arbrain.eval.trial import TrialSpec, run_trial, validate_spec
 
@@ -72,17 +74,50 @@ def failure_record(key: TrialKey, reason: str, wall_time_s: float) -> dict[str, 
             "error": True}
 
 
-def execute_trial(run_trial: TrialFn, key: TrialKey) -> dict[str, Any]:
+def execute_trial(run_trial: TrialFn, key: TrialKey, stamp: dict[str, str] | None = None) -> dict[str, Any]:
     """Run one trial; an exception becomes a failed record. The key's fields overwrite the
-    record's so that the store always keys it as planned."""
+    record's so that the store always keys it as planned; `stamp` (the trial's definition
+    and the code version) is added to it."""
     start = time.monotonic()
     try:
         record = dict(run_trial(key))
     except Exception as exc:  # a crashing trial is a result (a failure), not a campaign error
-        return failure_record(key, f"error: {type(exc).__name__}: {exc}", time.monotonic() - start)
+        record = failure_record(key, f"error: {type(exc).__name__}: {exc}", time.monotonic() - start)
     record.setdefault("wall_time_s", time.monotonic() - start)
     record.update(key.fields())
+    record.update(stamp or {})
     return record
+
+
+class StoreMismatch(ValueError):
+    """The output folder holds records another definition of a trial or another code
+    version produced (exit 2): mixing them would make the report mean nothing."""
+
+
+def definition(key: TrialKey, real: bool) -> str:
+    """A digest of everything that defines a trial: for the project's trials the whole
+    TrialSpec its key expands to (command, scene options, goals, expectation, planner,
+    variant, fault, seed), for another trial function the key itself."""
+    fields = asdict(trial_spec(key)) if real else key.fields()
+    return hashlib.sha256(json.dumps(fields, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def _stale(stored: dict[TrialKey, dict[str, Any]], stamps: dict[TrialKey, dict[str, str]]) -> list[str]:
+    """Why stored records do not belong with this campaign (empty when all do)."""
+    out = []
+    for key, record in stored.items():
+        stamp = stamps.get(key)
+        if stamp is None:
+            continue  # another condition of the same folder: kept, not judged here
+        if record.get("code_version") != stamp["code_version"]:
+            out.append(f"{_label(key)} was run by code version {record.get('code_version', 'unknown')}")
+        elif record.get("definition") != stamp["definition"]:
+            out.append(f"{_label(key)} was defined differently (command, scene options or expectation)")
+    return out
+
+
+def _label(key: TrialKey) -> str:
+    return f"{key.scene} {key.variant} {key.fault} seed {key.seed}"
 
 
 def trial_spec(key: TrialKey) -> TrialSpec:
@@ -112,15 +147,15 @@ def validate_real_trials(keys: Iterable[TrialKey]) -> None:
         validate_spec(trial_spec(key))
 
 
-def _child(conn: mp.connection.Connection, run_trial: TrialFn, key: TrialKey) -> None:
+def _child(conn: mp.connection.Connection, run_trial: TrialFn, key: TrialKey, stamp: dict[str, str]) -> None:
     try:
-        conn.send(execute_trial(run_trial, key))
+        conn.send(execute_trial(run_trial, key, stamp))
     finally:
         conn.close()
 
 
 def _run_in_processes(keys: list[TrialKey], run_trial: TrialFn, workers: int,
-                      on_record: Callable[[dict[str, Any]], None]) -> None:
+                      on_record: Callable[[dict[str, Any]], None], stamps: dict[TrialKey, dict[str, str]]) -> None:
     """Run each trial in its own spawned process, at most `workers` at a time."""
     ctx = mp.get_context("spawn")
     pending = list(keys)
@@ -130,7 +165,7 @@ def _run_in_processes(keys: list[TrialKey], run_trial: TrialFn, workers: int,
             while pending and len(running) < workers:
                 key = pending.pop(0)
                 receiver, sender = ctx.Pipe(duplex=False)
-                proc = ctx.Process(target=_child, args=(sender, run_trial, key), name=f"trial-{key.seed}")
+                proc = ctx.Process(target=_child, args=(sender, run_trial, key, stamps[key]), name=f"trial-{key.seed}")
                 proc.start()
                 sender.close()  # the child holds the only write end: its exit makes recv() see EOF
                 running[receiver] = (proc, key, time.monotonic())
@@ -143,8 +178,8 @@ def _run_in_processes(keys: list[TrialKey], run_trial: TrialFn, workers: int,
                 conn.close()
                 proc.join()
                 if record is None:
-                    record = failure_record(key, f"error: trial process exited with code {proc.exitcode}",
-                                            time.monotonic() - started)
+                    record = {**failure_record(key, f"error: trial process exited with code {proc.exitcode}",
+                                               time.monotonic() - started), **stamps[key]}
                 on_record(record)
     finally:
         for proc, _, _ in running.values():
@@ -155,7 +190,8 @@ def _run_in_processes(keys: list[TrialKey], run_trial: TrialFn, workers: int,
 def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | None, out_dir: str | Path,
                  workers: int = 1, faults: Iterable[str] = ("none",),
                  planner: str = "rules", run_trial: TrialFn | None = None,
-                 progress: bool = True, first_seed: int = 0) -> CampaignResult:
+                 progress: bool = True, first_seed: int = 0, append: bool = False,
+                 retry_errors: bool = False) -> CampaignResult:
     """Run (or resume) a campaign into out_dir and return its records.
 
     scenes/variants/faults: names from `protocol`; trials: N per condition (None: the paper's),
@@ -166,6 +202,12 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
     Raises ValueError for unknown names or, with the default run_trial, trials it would refuse
     (before any trial runs); KeyboardInterrupt stops the campaign with every
     finished trial stored.
+
+    Resuming: a stored record stands for its trial when it was made by the same code
+    version and the same trial definition (`definition`); a folder holding records of
+    another version or definition is refused (StoreMismatch) unless `append` (then those
+    records stand as they are, and only trials with no record run). Records of trials that
+    crashed (`error`) stand as failures unless `retry_errors`.
     """
     if workers < 0:
         raise ValueError(f"workers must be >= 0, got {workers}")
@@ -174,7 +216,14 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
     out.mkdir(parents=True, exist_ok=True)
     path = out / TRIALS_FILE
     stored = load_records(path)
-    todo = [k for k in keys if k not in stored]
+    version = code_version()
+    stamps = {k: {"definition": definition(k, run_trial is None), "code_version": version} for k in keys}
+    stale = _stale(stored, stamps)
+    if stale and not append:
+        raise StoreMismatch(f"{out} holds records of other code or trial definitions ({stale[0]}"
+                            + (f", and {len(stale) - 1} more" if len(stale) > 1 else "")
+                            + "): use a new --out, or --append to add to them")
+    todo = [k for k in keys if k not in stored or (retry_errors and stored[k].get("error"))]
     if run_trial is None:
         validate_real_trials(todo)
     trial_fn = run_trial or run_real_trial
@@ -189,9 +238,9 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
     try:
         if workers == 0:
             for key in todo:
-                on_record(execute_trial(trial_fn, key))
+                on_record(execute_trial(trial_fn, key, stamps[key]))
         else:
-            _run_in_processes(todo, trial_fn, workers, on_record)
+            _run_in_processes(todo, trial_fn, workers, on_record, stamps)
     finally:
         bar.close()
     return CampaignResult(out, [stored[k] for k in keys], ran=len(todo), skipped=len(keys) - len(todo),

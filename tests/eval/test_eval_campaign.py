@@ -8,7 +8,9 @@ from collections import Counter
 import pytest
 from eval_fakes import InterruptAfter, crashing_trial, fake_trial
 
-from bt_arbrain.eval.campaign import plan_trials, run_campaign
+from bt_arbrain.eval import campaign
+from bt_arbrain.eval.campaign import StoreMismatch, plan_trials, run_campaign
+from bt_arbrain.eval.version import code_version
 from bt_arbrain.eval.progress import Progress, format_duration
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
 
@@ -83,7 +85,9 @@ def test_two_workers_run_every_trial_once_and_survive_a_dead_process(tmp_path):
     keys = stored_keys(tmp_path)
     assert len(keys) == len(set(keys)) == 8 and result.ran == 8
     by_seed = {(r["scene"], r["seed"]): r for r in result.records}
-    assert by_seed[("pick-place", 0)] == fake_trial(TrialKey("pick-place", "full", "rules", "none", 0))
+    ok = dict(by_seed[("pick-place", 0)])
+    assert {ok.pop("code_version"), len(ok.pop("definition"))} == {code_version(), 16}
+    assert ok == fake_trial(TrialKey("pick-place", "full", "rules", "none", 0))
     assert by_seed[("clean-board", 1)]["failure_reason"] == "error: RuntimeError: synthetic crash"
     assert by_seed[("clean-board", 2)]["failure_reason"] == "error: trial process exited with code 3"
 
@@ -128,3 +132,36 @@ def test_trials_the_runner_would_refuse_stop_the_campaign_before_it_starts(tmp_p
     with pytest.raises(ValueError, match="single-call"):
         run_campaign(["pick-place"], ["single-call"], 1, tmp_path, planner="rules", progress=False)
     assert not (tmp_path / TRIALS_FILE).exists()
+
+
+def test_a_folder_of_another_code_version_is_refused_unless_appending(tmp_path, monkeypatch):
+    args = dict(scenes=["pick-place"], variants=["full"], trials=2, out_dir=tmp_path, workers=0, progress=False,
+                run_trial=fake_trial)
+    run_campaign(**args)
+    monkeypatch.setattr(campaign, "code_version", lambda: "0.1.0+differentcode")
+    with pytest.raises(StoreMismatch, match="pick-place full none seed 0 was run by code version 0.1.0"):
+        run_campaign(**args)
+    appended = run_campaign(**args, append=True)
+    assert (appended.ran, appended.skipped) == (0, 2)  # appending keeps the old records as they are
+    more = run_campaign(**{**args, "trials": 3}, append=True)
+    assert more.ran == 1 and {r["code_version"] for r in more.records} == {code_version(), "0.1.0+differentcode"}
+
+
+def test_a_record_of_another_trial_definition_is_refused(tmp_path):
+    args = dict(scenes=["pick-place"], variants=["full"], trials=1, out_dir=tmp_path, workers=0, progress=False,
+                run_trial=fake_trial)
+    run_campaign(**args)
+    record = json.loads((tmp_path / TRIALS_FILE).read_text())
+    (tmp_path / TRIALS_FILE).write_text(json.dumps({**record, "definition": "0" * 16}) + "\n")
+    with pytest.raises(StoreMismatch, match="was defined differently"):
+        run_campaign(**args)
+
+
+def test_crashed_trials_stand_as_failures_unless_retried(tmp_path):
+    args = dict(scenes=["pick-place"], variants=["full"], trials=2, out_dir=tmp_path, workers=0, progress=False)
+    run_campaign(**args, run_trial=crashing_trial)
+    again = run_campaign(**args, run_trial=crashing_trial)
+    assert again.ran == 0 and again.records[1]["error"]
+    retried = run_campaign(**args, run_trial=fake_trial, retry_errors=True)
+    assert retried.ran == 1 and not retried.records[1].get("error")
+    assert len(load_records(tmp_path / TRIALS_FILE)) == 2  # the retry's record supersedes the crash

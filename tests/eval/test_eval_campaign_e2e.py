@@ -19,9 +19,11 @@ def test_real_two_trial_campaign(tmp_path):
     result = run_campaign(["pick-place"], ["full"], 2, tmp_path, workers=2, progress=False)
     assert result.ran == 2 and len(result.records) == 2
     for r in result.records:
-        assert not r.get("error"), r["failure_reason"]  # the trial ran; it may still fail the task
+        assert not r.get("error"), r["failure_reason"]
         assert CONTRACT_FIELDS <= set(r)
-        assert isinstance(r["success"], bool) and 0.0 <= r["task_progress"] <= 100.0
+        # Pick-and-place seeds 0 and 1 succeed (docs/evaluation.md): a failure here is a regression.
+        assert r["success"] is True and r["task_progress"] == 100.0, r["failure_reason"]
+        assert r["judged_against"] == "scene"
         assert r["actions_executed"] == len(r["actions"]) > 0
         assert all({"kind", "sim_time_s", "terms"} <= set(a) for a in r["actions"])
 
