@@ -1,10 +1,18 @@
-"""Controller benchmark: the standard motion on the kinematic model at 1 kHz.
+"""Controller benchmark on the kinematic model at 1 kHz: speed on the standard motion, and
+the limits held where they bind.
 
-Standard motion: a 20 cm straight line along base y with a 30 deg yaw, grasp frame pointing
-down at z = 0.25 m (LinearTrajectory, 0.25 m/s, 1 rad/s), then up to 0.5 s of settling at the
-goal. Kinematic model: q <- q_next, no physics. Timed: `CartesianQPController.step` alone
-(kinematics + QP + checks), with the garbage collector paused so that its pauses do not
-land in the percentiles.
+- Standard motion: a 20 cm straight line along base y with a 30 deg yaw, grasp frame
+  pointing down at z = 0.25 m (LinearTrajectory, 0.25 m/s, 1 rad/s), then up to 0.5 s of
+  settling at the goal. Timed: `CartesianQPController.step` alone (kinematics + QP +
+  checks), with the garbage collector paused so that its pauses do not land in the
+  percentiles. Its joints stay far from every bound, so its limit figure proves little.
+- Limit cases, where the bounds are active: an unreachable target (1.2 m away, wrist
+  twisted) that drives joints into their position and speed bounds, and a wrist turn that
+  runs joint 7 into its position bound. Each reports the largest violation beside the
+  closest approach to each kind of bound: position margin (rad, min over joints and steps
+  of the distance to the nearer bound; about 0 where a bound was reached) and speed margin
+  (rad/s, min of bound - |speed|; about 0 where the speed bound bound).
+Kinematic model throughout: q <- q_next, no physics.
 
     python -m bt_arbrain.eval.bench_controller        # prints the JSON of run(compare=True)
 """
@@ -33,6 +41,11 @@ GOAL = (0.4, 0.1, 0.25, math.radians(30.0))
 SETTLE_S = 0.5
 #: Out of reach (1.2 m away, wrist twisted): drives joints into position and speed bounds.
 UNREACHABLE = (1.2, 0.3, 0.4, 3.0)
+#: A wrist turn past joint 7's range at a reachable position: the yaw keeps asking for more
+#: than the joint has (the controller may only approach its bound).
+GRAZE_START = (0.45, 0.0, 0.3, 0.0)
+GRAZE_YAW_RATE = 1.0  # rad/s of commanded yaw, held for GRAZE_S
+GRAZE_S = 6.0
 #: Backends compared by `run(compare=True)`; the first is the controller's default.
 SOLVERS = ("daqp", "osqp", "qpsolvers+daqp", "qpsolvers+osqp")
 URDF = os.path.join(pybullet_data.getDataPath(), "franka_panda", "panda.urdf")
@@ -52,15 +65,37 @@ def _quiet_stdout() -> Iterator[None]:
             os.close(saved)
 
 
+class _Bounds:
+    """Running limit figures of a joint trajectory: the largest violation (rad, of a
+    position bound or of speed x DT) and the closest approach to each kind of bound."""
+
+    def __init__(self, kin: PandaKinematics) -> None:
+        self.lim = kin.limits
+        self.violation = 0.0
+        self.position_margin = math.inf
+        self.speed_margin = math.inf
+
+    def add(self, q: np.ndarray, q_next: np.ndarray) -> None:
+        lim = self.lim
+        speed = np.abs(q_next - q) / DT
+        self.violation = max(self.violation, lim.violation(q_next), float(np.max(speed - lim.velocity)) * DT)
+        self.position_margin = min(self.position_margin, float(np.min(np.minimum(q_next - lim.lower,
+                                                                                    lim.upper - q_next))))
+        self.speed_margin = min(self.speed_margin, float(np.min(lim.velocity - speed)))
+
+    def figures(self, prefix: str = "") -> dict:
+        return {f"{prefix}max_limit_violation": self.violation, f"{prefix}position_margin_rad": self.position_margin,
+                f"{prefix}speed_margin_rad_s": self.speed_margin}
+
+
 def _standard_run(kin: PandaKinematics, solver: str) -> dict:
     ctrl = CartesianQPController(kin, DT, solver=solver)
     T_start, T_goal = pose_from_xyzyaw(START), pose_from_xyzyaw(GOAL)
     q = kin.ik(T_start, kin.nominal, tol_pos=1e-6, tol_rot=1e-6)
     traj = LinearTrajectory(T_start, T_goal, v_max=0.25, w_max=1.0)
-    lim = kin.limits
     n = int(round((traj.duration + SETTLE_S) / DT))
     times = np.empty(n)
-    violation = 0.0
+    bounds = _Bounds(kin)
     gc_was_enabled = gc.isenabled()
     gc.disable()
     try:
@@ -69,8 +104,7 @@ def _standard_run(kin: PandaKinematics, solver: str) -> dict:
             t0 = time.perf_counter_ns()
             q_next = ctrl.step(q, T, twist)
             times[k] = time.perf_counter_ns() - t0
-            step_over = float(np.max(np.abs(q_next - q) - lim.velocity * DT))
-            violation = max(violation, lim.violation(q_next), step_over)
+            bounds.add(q, q_next)
             q = q_next
     finally:
         if gc_was_enabled:
@@ -81,7 +115,7 @@ def _standard_run(kin: PandaKinematics, solver: str) -> dict:
         "steps": n,
         "step_us_median": float(np.median(times) / 1e3),
         "step_us_p99": float(np.percentile(times, 99) / 1e3),
-        "max_limit_violation": violation,
+        **bounds.figures(),
         "final_pos_err_mm": float(np.linalg.norm(T_end[:3, 3] - T_goal[:3, 3]) * 1e3),
         "final_rot_err_deg": math.degrees(rotation_angle(T_end[:3, :3], T_goal[:3, :3])),
     }
@@ -103,28 +137,54 @@ class _RecordingSolver:
 
 
 def _unreachable_run(kin: PandaKinematics, solver: str, steps: int = 2000) -> dict:
-    """Drive at an unreachable target (position and velocity bounds active): the backend's
-    raw box violation (rad per step) and whether the controller had to refuse a step."""
+    """Drive at an unreachable target (position and velocity bounds active): the limit
+    figures, the backend's raw box violation (rad per step) and the steps the controller
+    had to refuse."""
     rec = _RecordingSolver(make_solver(solver))
     ctrl = CartesianQPController(kin, DT, solver=rec)
     q, T = kin.nominal.copy(), pose_from_xyzyaw(UNREACHABLE)
-    refused = 0
+    bounds, refused = _Bounds(kin), 0
     for _ in range(steps):
         try:
-            q = ctrl.step(q, T)
+            q_next = ctrl.step(q, T)
         except ControlError:
             refused += 1  # hold q, as a caller would, and try again next period
-    return {"unreachable_raw_violation": rec.worst * DT, "unreachable_refused_steps": refused}
+            continue
+        bounds.add(q, q_next)
+        q = q_next
+    return {**bounds.figures("unreachable_"), "unreachable_raw_violation": rec.worst * DT,
+            "unreachable_refused_steps": refused}
+
+
+def _grazing_run(kin: PandaKinematics, solver: str) -> dict:
+    """Turn the wrist at GRAZE_YAW_RATE for GRAZE_S from GRAZE_START: joint 7 reaches its
+    bound and must stay on it while the target yaw runs on."""
+    ctrl = CartesianQPController(kin, DT, solver=solver)
+    x, y, z, yaw = GRAZE_START
+    q = kin.ik(pose_from_xyzyaw(GRAZE_START), kin.nominal, tol_pos=1e-6, tol_rot=1e-6)
+    bounds, refused = _Bounds(kin), 0
+    for k in range(int(round(GRAZE_S / DT))):
+        T = pose_from_xyzyaw((x, y, z, yaw + GRAZE_YAW_RATE * k * DT))
+        try:
+            q_next = ctrl.step(q, T)
+        except ControlError:
+            refused += 1
+            continue
+        bounds.add(q, q_next)
+        q = q_next
+    return {**bounds.figures("grazing_"), "grazing_refused_steps": refused}
 
 
 def run(solver: str = "daqp", compare: bool = False) -> dict:
-    """Benchmark the controller with `solver`: {"step_us_median", "step_us_p99",
-    "max_limit_violation" (rad), "final_pos_err_mm", "final_rot_err_deg", "solver", "steps"};
-    with compare=True also {"comparison": {solver name: the same dict plus the unreachable-
-    target run}} over SOLVERS ("qpsolvers+osqp" is OSQP with its default tolerances)."""
+    """Benchmark the controller with `solver`: the standard motion {"step_us_median",
+    "step_us_p99", "max_limit_violation" (rad), "position_margin_rad", "speed_margin_rad_s",
+    "final_pos_err_mm", "final_rot_err_deg", "solver", "steps"}, the limit cases
+    ("unreachable_*", "grazing_*": the same limit figures, refused steps); with
+    compare=True also {"comparison": {solver name: the standard and unreachable runs}} over
+    SOLVERS ("qpsolvers+osqp" is OSQP with its default tolerances)."""
     kin = PandaKinematics(URDF)
     _standard_run(kin, solver)  # warm-up: imports, first-call allocations
-    result = _standard_run(kin, solver)
+    result = _standard_run(kin, solver) | _unreachable_run(kin, solver) | _grazing_run(kin, solver)
     if compare:
         result["comparison"] = {}
         for name in SOLVERS:

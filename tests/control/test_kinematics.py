@@ -1,7 +1,6 @@
 """PandaKinematics: FK against pybullet, Jacobian against finite differences, IK."""
 from __future__ import annotations
 
-import time
 
 import numpy as np
 import pinocchio as pin
@@ -78,11 +77,15 @@ def test_ik_returns_none_when_unreachable(kin, xyzyaw):
     assert kin.ik(pose_from_xyzyaw(xyzyaw), kin.nominal) is None
 
 
-def test_ik_is_fast(kin):
-    """Plan selection calls IK per candidate: a few ms even when it fails."""
-    t0 = time.perf_counter()
-    kin.ik(pose_from_xyzyaw((1.3, 0.0, 0.2, 0.0)), kin.nominal)
-    assert time.perf_counter() - t0 < 0.05  # generous: a loaded CI machine; typical ~3 ms
+def test_ik_gives_up_after_a_bounded_search(kin, monkeypatch):
+    """Plan selection calls IK per candidate, so an unreachable pose must cost a bounded
+    search: two starts (the given posture, then the seeded one), max_iter iterations each.
+    (Its speed is a benchmark figure, not a test: `arbrain bench planning` latencies.)"""
+    calls = []
+    dls = kin._dls
+    monkeypatch.setattr(kin, "_dls", lambda T, q, tp, tr, it: calls.append(it) or dls(T, q, tp, tr, it))
+    assert kin.ik(pose_from_xyzyaw((1.3, 0.0, 0.2, 0.0)), kin.nominal, max_iter=50) is None
+    assert calls == [50, 50]
 
 
 def test_tighter_limits_bind_ik():
