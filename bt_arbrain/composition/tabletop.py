@@ -32,14 +32,23 @@ import numpy as np
 
 from bt_arbrain import verification
 from bt_arbrain.catalog import BOWL, BRICK
-from bt_arbrain.geometry import bottom_z, half_extent_along, object_pose, top_z, yaw_of
+from bt_arbrain.geometry import half_extent_along, object_pose, top_z, yaw_of
 from bt_arbrain.grounding.goals import bind_goal
 from bt_arbrain.hand import HandState, hand_state_of
 from bt_arbrain.places import DIRECTION_VECTORS, WORKSPACE, offset_point
 from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
 
-from .common import (CompositionError, approach, chain, closest_yaw, grasp_z, pick_body, place_body, safe_height,
-                     symmetric_yaws)
+from .common import (
+    CompositionError,
+    approach,
+    chain,
+    closest_yaw,
+    grasp_z,
+    pick_body,
+    place_body,
+    safe_height,
+    symmetric_yaws,
+)
 from .pick_place import DROP_LIFT, block_pickups, drop_spots, grasp_axes
 from .problem import Option, Pickup, PlanProblem, Slot
 from .pyramid import brick_pickups, outlines_of
@@ -221,13 +230,63 @@ class _Composer:
             support = self._support_of(base)
             if tower.base_goal is None and support is not None and support in keep_free:
                 self._set_aside(base, f"the tower's base rests on {support}, which must move")
+        contested: dict[tuple[str, ...], list[GroundedGoal]] = {}
         for goal in self.goals:
-            if goal.relation == "at" and not goal.choices.get("place"):
-                xy = self._point(goal.params)
-                for other in self._blocking(xy, goal):
-                    if other in goal_of:
-                        continue  # its goal moves it (the at goal needs it gone: see _options)
-                    self._set_aside(other, f"it stands on {goal.params['place']}")
+            if goal.relation != "at":
+                continue
+            choice = goal.choices.get("place")
+            if choice:
+                contested.setdefault(tuple(sorted(choice.options)), []).append(goal)
+                continue
+            xy = self._point(goal.params)
+            for other in self._blocking(xy, goal):
+                if other in goal_of:
+                    continue  # its goal moves it (the at goal needs it gone: see _options)
+                self._set_aside(other, f"it stands on {goal.params['place']}")
+        for labels, members in contested.items():
+            self._make_room(labels, members, set(goal_of))
+
+    def _make_room(self, labels: tuple[str, ...], members: list[GroundedGoal], movers: set[str]) -> None:
+        """Goals choosing among the same places each take a different one (a point holds one
+        object): when fewer of them are free than goals want one, set aside what stands on
+        the blocked places with the fewest objects in the way, until enough are free. A
+        place under a bowl never frees (bowls stay put); one beside a reference is left to
+        the options (its point moves with the reference)."""
+        goal = members[0]
+        free, blocked, covered = 0, [], []
+        for label in labels:
+            spec = goal.params["points"][label]
+            if "point" not in spec:
+                free += 1
+                continue
+            xy = self._point(spec)
+            bowl = self._bowl_over(xy, goal)
+            if bowl:
+                covered.append(f"the {label} is under {bowl}")
+                continue
+            in_way = [b for b in self._blocking(xy, goal) if b not in movers]
+            if in_way:
+                blocked.append((len(in_way), label, in_way))
+            else:
+                free += 1
+        if free + len(blocked) < len(members):
+            raise CompositionError(f"{len(members)} goals need a place each among {len(labels)}, but "
+                                   + ", ".join(covered))
+        for _, label, in_way in sorted(blocked)[:max(len(members) - free, 0)]:
+            for other in in_way:
+                if other in self.objects and other not in movers:
+                    self._set_aside(other, f"it stands on the {label}, which {len(members)} goals need one of")
+
+    def _bowl_over(self, xy: tuple[float, float], goal: GroundedGoal) -> str:
+        """The bowl whose footprint covers the point for the goal's objects ("" if none)."""
+        size = max((float(np.max(self.objects[o].extent[:2])) for o in self._candidates(goal, "object")), default=0.04)
+        for obj in self.objects.values():
+            region = self.scene.regions.get(obj.id)
+            if obj.concept == "bowl" and region is not None and "radius" in region:
+                reach = float(region["radius"]) + BOWL.wall_thickness + size / 2.0
+                if math.dist(obj.position[:2], xy) < reach:
+                    return obj.id
+        return ""
 
     def _is_level_one(self, top: str, below: str) -> bool:
         """`top` is where a goal wants it: on `below`, the base of its tower."""
@@ -269,7 +328,8 @@ class _Composer:
         safe_z = safe_height(self.objects.values(), _height(obj), also=max(
             [0.0, *(float(r["center"][2]) for r in self.scene.regions.values() if "radius" in r)]))
         yaw, width, order = grasp_axes(obj)
-        grasp_yaw = min(symmetric_yaws(yaw, order), key=lambda y: abs(math.remainder(y - self.hand.pose[3], 2 * math.pi)))
+        grasp_yaw = min(symmetric_yaws(yaw, order),
+                        key=lambda y: abs(math.remainder(y - self.hand.pose[3], 2 * math.pi)))
         above = (float(obj.position[0]), float(obj.position[1]), safe_z, grasp_yaw)
         z = _height(obj) / 2.0
         actions = [approach(self.hand, above, safe_z, obj_id)]
@@ -279,7 +339,8 @@ class _Composer:
         self.prefix += actions
         self.hand = chain(self.hand, actions)
         self.objects[obj_id] = replace(obj, pose=object_pose((spot[0], spot[1], z), yaw_of(obj.pose)), state="on_table")
-        self.scene = replace(self.scene, relations=[r for r in self.scene.relations if obj_id not in (r.subject, r.object)])
+        kept = [r for r in self.scene.relations if obj_id not in (r.subject, r.object)]
+        self.scene = replace(self.scene, relations=kept)
         self.notes.append(f"set {obj_id} aside to ({spot[0]:.3f}, {spot[1]:.3f}): {why}")
 
     def _free_spot(self, obj: ObjectDescriptor) -> tuple[float, float]:
@@ -353,7 +414,8 @@ class _Composer:
                 return [_Dest((x, y, floor + _height(obj) / 2.0), f"{name} centre", STACK_GAP, {"region": name},
                               binding=self._bound(goal, "container", name))]
             for k, spot in enumerate(drop_spots(region, users, occupied)):
-                out.append(_Dest((spot[0], spot[1], spot[2] - DROP_LIFT), f"{name} spot {k}", DROP_LIFT, {"region": name},
+                out.append(_Dest((spot[0], spot[1], spot[2] - DROP_LIFT), f"{name} spot {k}", DROP_LIFT,
+                                 {"region": name},
                                  consumes=frozenset({f"{name}#{k}"}) | self._distinct(goal, "container", name),
                                  needs=frozenset({f"{name}#{k - 1}"}) if k else frozenset(),
                                  binding=self._bound(goal, "container", name)))
@@ -370,13 +432,18 @@ class _Composer:
                 raise CompositionError(f"the tower's base goes to one of several places ({goal.id}): name the place")
             if not WORKSPACE.contains(xy, margin=float(np.max(obj.extent[:2])) / 2.0):
                 continue  # beside an object near the edge: off the reachable table
+            bowl = self._bowl_over(xy, goal)
+            if bowl and not choice:
+                raise CompositionError(f"{goal.id}: the {label} is under {bowl}, which stays where it is")
+            if bowl:
+                continue
             blockers = [b for b in self._blocking(xy, goal) if b in self.objects]
             needs = frozenset(blockers)  # objects standing there must have been moved by their goals
             out.append(_Dest((xy[0], xy[1], _height(obj) / 2.0), label, TABLE_DROP, consumes=frozenset({f"at:{label}"})
                              | self._distinct(goal, "place", label), needs=needs,
                              binding=self._bound(goal, "place", label)))
         if not out:
-            raise CompositionError(f"{goal.id}: no place of the goal lies on the reachable table")
+            raise CompositionError(f"{goal.id}: no place of the goal lies free on the reachable table")
         return out
 
     def _point(self, spec: dict) -> tuple[float, float]:
@@ -470,7 +537,8 @@ class _Composer:
             else:
                 binding_from["support"] = tower.levels[k - 1].id
         base = self.base_of[tower.base]
-        in_the_way = frozenset(t for t in _on_top(self.scene, base) if k == 0 and any(g.target == t for g in self.goals))
+        in_the_way = frozenset(t for t in _on_top(self.scene, base)
+                               if k == 0 and any(g.target == t for g in self.goals))
         return _Dest((x, y, top + _height(obj) / 2.0), f"level {k + 1} on {(support_term or '?').lstrip('$')}",
                      STACK_GAP, yaws=symmetric_yaws(yaw, grasp_axes(obj)[2]), needs=in_the_way, binding=binding,
                      binding_from=binding_from)
@@ -504,7 +572,6 @@ class _Composer:
         return self.pickup_cache[key]
 
     def _options(self, goal: GroundedGoal, obj_id: str, dest: _Dest) -> list[Option]:
-        obj = self.objects[obj_id]
         needs = set(dest.needs) - {obj_id}
         # What rests on the object must have been taken off it by its own goal.
         needs |= {t for t in _on_top(self.scene, obj_id) if any(g.target == t for g in self.goals)}

@@ -1,10 +1,17 @@
-"""Planning benchmark: latency, candidate count and optimality gap of compose -> select
-(grounding excepted) on hand-built SceneStates (no simulator): pick-and-place with 3, 6,
-10 and 20 blocks, the 6-brick pyramid flat and irregular, and tabletop tasks on 6 blocks
-and 3 bowls (matching colours, 4 blocks in different corners, a 4-tower with a named top,
-the Sussman anomaly). The gap is measured against brute force
-(every order x assignment) where that is feasible (n <= 7), else bounded by the search's
-lower bound. Reachability uses the Panda's IK (pinocchio), as on the robot.
+"""Planning benchmark: latency, candidate count and optimality gaps of compose -> select
+(grounding excepted) on hand-built SceneStates (no simulator), each case over INSTANCES
+seeded scenes: pick-and-place with 3, 4, 6, 10 and 20 blocks, the 6-brick pyramid flat and
+irregular, and tabletop tasks on 6 blocks and 3 bowls (matching colours, 4 blocks in
+different corners, a 4-tower with a named top, the Sussman anomaly). Reachability uses the
+Panda's IK (pinocchio), as on the robot.
+
+Two gaps, both signed (J_plan - J_ref) / J_ref, min / mean / max over the instances:
+- `gap_composed`: against plain enumeration of the same composed candidates with the same
+  cost tables (n <= 7): 0 everywhere says the search is optimal over the composed
+  candidates, not that the plan is optimal; beyond n = 7 the search's own bound instead;
+- `gap_independent` (pick-and-place, <= 4 blocks): against `reference_pick_place`, which
+  enumerates orders, grasp yaws and drop spots on a grid by itself and costs plans with its
+  own statement of the cost, so it measures what the composer's candidate list leaves out.
 
     arbrain bench planning --json
     python -m bt_arbrain.eval.bench_planning
@@ -16,10 +23,10 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict
 import os
 import statistics
 import time
+from dataclasses import asdict
 from typing import Any, Callable
 
 import numpy as np
@@ -28,6 +35,7 @@ import pybullet_data
 from bt_arbrain.catalog import BLOCK, BOARD, BOWL, BRICK, ERASER, PYRAMID
 from bt_arbrain.composition import compose
 from bt_arbrain.control import PandaKinematics
+from bt_arbrain.eval.reference_pick_place import cost_of_actions, reference_optimum
 from bt_arbrain.geometry import object_pose, pose_from_xyzyaw, rot_z
 from bt_arbrain.goal_language import parse_task
 from bt_arbrain.grounding import GivenTaskGrounder, RulesGrounder
@@ -46,7 +54,8 @@ def robot(pose=HAND, width: float = 0.08) -> RobotState:
     return RobotState(q=np.zeros(7), gripper_width=width, ee_pose=pose_from_xyzyaw(pose))
 
 
-def block(color: str, x: float, y: float, yaw: float = 0.0, suffix: str = "", state: str = "on_table") -> ObjectDescriptor:
+def block(color: str, x: float, y: float, yaw: float = 0.0, suffix: str = "",
+          state: str = "on_table") -> ObjectDescriptor:
     return ObjectDescriptor(f"{color}_block{suffix}", "block", object_pose((x, y, BLOCK.size[2] / 2), yaw),
                             BLOCK.extent, state, attrs={"color": color})
 
@@ -106,10 +115,11 @@ def pyramid_region() -> dict:
     return {"pose": object_pose((*PYRAMID_XY, 0.0), 0.0), "size": list(PYRAMID.area_size)}
 
 
-def pyramid(layout: str = "flat", n_bricks: int = 6, with_area: bool = True) -> SceneState:
-    """Six bricks: "flat" all lying flat; "irregular": one side, one vertical, one stacked."""
-    spots = [(0.40, 0.05, 0.2), (0.50, 0.12, -0.4), (0.62, 0.08, 1.0), (0.42, 0.22, 0.6), (0.58, 0.22, -1.2),
-             (0.68, -0.02, 0.1), (0.35, -0.10, 0.0)]
+def pyramid(layout: str = "flat", n_bricks: int = 6, with_area: bool = True, seed: int | None = None) -> SceneState:
+    """Six bricks: "flat" all lying flat; "irregular": one side, one vertical, one stacked.
+    With `seed`, each brick's spot moves up to JITTER_XY and turns up to JITTER_YAW."""
+    spots = _jittered([(0.40, 0.05, 0.2), (0.50, 0.12, -0.4), (0.62, 0.08, 1.0), (0.42, 0.22, 0.6),
+                       (0.58, 0.22, -1.2), (0.68, -0.02, 0.1), (0.35, -0.10, 0.0)], seed)
     bricks = [brick(k, *spots[k]) for k in range(n_bricks)]
     relations = []
     if layout == "irregular":
@@ -120,6 +130,24 @@ def pyramid(layout: str = "flat", n_bricks: int = 6, with_area: bool = True) -> 
         relations.append(Relation("on", "brick_4", "brick_3"))
     regions = {"pyramid_area": pyramid_region()} if with_area else {}
     return SceneState({b.id: b for b in bricks}, relations, robot(), regions)
+
+
+JITTER_XY = 0.01  # m: how far a seeded instance moves each nominal spot (per axis)
+JITTER_YAW = 0.3  # rad: and how far it turns it
+
+
+def _jittered(spots: list[tuple[float, ...]], seed: int | None) -> list[tuple[float, ...]]:
+    """The nominal (x, y[, yaw]) spots, or with `seed` each moved and turned at random.
+    Nominal spots lie >= 0.117 m apart and move <= 0.028 m closer, more than a brick's
+    diagonal (0.089 m), so jittered objects never overlap."""
+    if seed is None:
+        return spots
+    rng = np.random.default_rng(seed)
+    out = []
+    for spot in spots:
+        x, y = (v + rng.uniform(-JITTER_XY, JITTER_XY) for v in spot[:2])
+        out.append((x, y, *(v + rng.uniform(-JITTER_YAW, JITTER_YAW) for v in spot[2:])))
+    return out
 
 
 def clean_board(residual: np.ndarray | None = None, held: bool = False) -> SceneState:
@@ -173,20 +201,28 @@ def tabletop(objects: list[ObjectDescriptor], bowls: list[tuple[str, float, floa
 # ---- the benchmark ------------------------------------------------------------------------
 URDF = os.path.join(pybullet_data.getDataPath(), "franka_panda", "panda.urdf")
 BRUTE_FORCE_MAX = 7
-REPEATS = 5
+REPEATS = 3
 
 TABLETOP_COLORS = ("red", "green", "blue", "yellow", "orange", "purple")
-TABLETOP_SPOTS = ((0.40, 0.10), (0.47, -0.14), (0.55, 0.06), (0.63, -0.05), (0.66, 0.17), (0.42, -0.02))
+TABLETOP_SPOTS = ((0.40, 0.10), (0.50, -0.10), (0.55, 0.06), (0.63, -0.05), (0.66, 0.17), (0.42, -0.02))
+#: Bowls (colour, x, y): clear of the blocks and of the workspace's corners, which are places.
+TABLETOP_BOWLS = (("red", 0.525, 0.24), ("green", 0.525, -0.24), ("blue", 0.76, 0.05))
 CORNERS = ("top left corner", "top right corner", "bottom left corner", "bottom right corner")
 
 
-def tabletop_six(stacks: int = 0) -> SceneState:
+def tabletop_six(stacks: int = 0, seed: int | None = None) -> SceneState:
     """Six blocks and three bowls (red, green, blue) within reach; with `stacks`, that many
-    blocks start on top of the one before them in TABLETOP_COLORS."""
+    blocks start on top of the one before them in TABLETOP_COLORS; with `seed`, the blocks'
+    spots are jittered (see `_jittered`) and their yaws drawn at random."""
+    rng = np.random.default_rng(seed)
+    yaws = [0.2 * k if seed is None else rng.uniform(-math.pi, math.pi) for k in range(len(TABLETOP_COLORS))]
     blocks: list[ObjectDescriptor] = []
-    for k, (color, (x, y)) in enumerate(zip(TABLETOP_COLORS, TABLETOP_SPOTS)):
-        blocks.append(stacked(color, blocks[-1]) if 0 < k <= stacks else block(color, x, y, 0.2 * k))
-    return tabletop(blocks, [("red", 0.42, 0.24), ("green", 0.60, 0.25), ("blue", 0.58, -0.22)])
+    for k, (color, (x, y)) in enumerate(zip(TABLETOP_COLORS, _jittered(list(TABLETOP_SPOTS), seed))):
+        if 0 < k <= stacks:
+            blocks.append(stacked(color, blocks[-1], yaw=0.0 if seed is None else yaws[k]))
+        else:
+            blocks.append(block(color, x, y, yaws[k]))
+    return tabletop(blocks, TABLETOP_BOWLS)
 
 
 def _goals(*goals: dict) -> dict:
@@ -200,31 +236,36 @@ def _tower_named_top(top: str, n: int, candidates: list[str]) -> dict:
 
 
 _BLOCKS = [f"{c}_block" for c in TABLETOP_COLORS]
-#: Planning cases: (name, scene, command for the rules grounder or a task in the goal language).
-CASES: list[tuple[str, Callable[[], SceneState], str | dict]] = [
-    ("pick-place-3", lambda: random_blocks(3, seed=1), "put all blocks in the bowl"),
-    ("pick-place-6", lambda: random_blocks(6, seed=1), "put all blocks in the bowl"),
-    ("pick-place-10", lambda: random_blocks(10, seed=1), "put all blocks in the bowl"),
-    ("pick-place-20", lambda: random_blocks(20, seed=1), "put all blocks in the bowl"),
-    ("pyramid-flat", lambda: pyramid("flat"), "build a pyramid"),
-    ("pyramid-irregular", lambda: pyramid("irregular"), "build a pyramid"),
-    ("tabletop-matching-3", tabletop_six, _goals(*({"relation": "in", "object": f"{c}_block", "container": f"{c}_bowl"}
-                                                   for c in ("red", "green", "blue")))),
-    ("tabletop-corners-4", tabletop_six, _goals(*({"relation": "at", "object": b, "place": {"one_of": list(CORNERS),
-                                                                                           "distinct": "c"}}
-                                                  for b in _BLOCKS[:4]))),
-    ("tabletop-tower-4-named-top", tabletop_six, _tower_named_top("blue_block", 4,
-                                                                  [b for b in _BLOCKS if b != "blue_block"])),
-    ("tabletop-sussman", lambda: tabletop_six(stacks=1), _goals(
+Builder = Callable[[int | None], SceneState]
+#: Planning cases: (name, scene builder taking a seed, command for the rules grounder or a
+#: task in the goal language).
+CASES: list[tuple[str, Builder, str | dict]] = [
+    ("pick-place-3", lambda s: random_blocks(3, seed=s), "put all blocks in the bowl"),
+    ("pick-place-4", lambda s: random_blocks(4, seed=s), "put all blocks in the bowl"),
+    ("pick-place-6", lambda s: random_blocks(6, seed=s), "put all blocks in the bowl"),
+    ("pick-place-10", lambda s: random_blocks(10, seed=s), "put all blocks in the bowl"),
+    ("pick-place-20", lambda s: random_blocks(20, seed=s), "put all blocks in the bowl"),
+    ("pyramid-flat", lambda s: pyramid("flat", seed=s), "build a pyramid"),
+    ("pyramid-irregular", lambda s: pyramid("irregular", seed=s), "build a pyramid"),
+    ("tabletop-matching-3", lambda s: tabletop_six(seed=s), _goals(
+        *({"relation": "in", "object": f"{c}_block", "container": f"{c}_bowl"} for c in ("red", "green", "blue")))),
+    ("tabletop-corners-4", lambda s: tabletop_six(seed=s), _goals(
+        *({"relation": "at", "object": b, "place": {"one_of": list(CORNERS), "distinct": "c"}} for b in _BLOCKS[:4]))),
+    ("tabletop-tower-4-named-top", lambda s: tabletop_six(seed=s),
+     _tower_named_top("blue_block", 4, [b for b in _BLOCKS if b != "blue_block"])),
+    ("tabletop-sussman", lambda s: tabletop_six(stacks=1, seed=s), _goals(
         {"relation": "on", "object": "red_block", "support": "blue_block"},
         {"relation": "on", "object": "blue_block", "support": "green_block"})),
 ]
+INSTANCES = 5  # seeded instances per case (seeds 0 .. INSTANCES-1)
+INDEPENDENT_MAX = 4  # blocks: pick-and-place cases this small are also checked against the independent reference
 
 
 def _reference(problems: list, model: CostModel, feasibility: Feasibility) -> float:
-    """The optimum J (s) over every plan problem by plain enumeration, every unit IK-checked
-    up front: every order x assignment for the paper's families (brute force), every
-    sequence of units for tabletop tasks, whose options consume tokens (exhaustive)."""
+    """The optimum J (s) over every composed plan problem by plain enumeration, every unit
+    IK-checked up front: every order x assignment for the paper's families (brute force),
+    every sequence of units for tabletop tasks, whose options consume tokens (exhaustive).
+    Same candidates and cost tables as the search: this checks the search, not the composer."""
     best = math.inf
     for problem in problems:
         ev = EvaluatedProblem(problem, model, feasibility)
@@ -236,39 +277,77 @@ def _reference(problems: list, model: CostModel, feasibility: Feasibility) -> fl
     return best
 
 
-def run(repeats: int = REPEATS) -> dict[str, Any]:
-    """{"cases": [{"case", "n_objects", "latency_ms", "candidates", "optimality_gap", ...}]}:
-    latency is the median over `repeats` of one plan() (ground + compose + select, IK cache
-    cleared each time)."""
-    kin = PandaKinematics(URDF)
-    model = CostModel()
-    cases = []
-    for name, build, command in CASES:
-        scene = build()
+def _signed(values: list[float]) -> dict[str, float]:
+    """min / mean / max of signed relative gaps, rounded (not clamped: a negative gap is a
+    finding, the reference or the plan is wrong)."""
+    # + 0.0 turns the -0.0 of rounding noise (1e-16) into 0.0; a real negative gap stays.
+    return {"min": round(min(values), 6) + 0.0, "mean": round(statistics.fmean(values), 6) + 0.0,
+            "max": round(max(values), 6) + 0.0}
+
+
+def run_case(name: str, build: Builder, command: str | dict, kin: PandaKinematics, model: CostModel,
+             instances: int = INSTANCES, repeats: int = REPEATS) -> dict[str, Any]:
+    """One case over `instances` seeded scenes: latency (median of compose + select, IK cache
+    cleared each time), candidates, plan cost, and the signed gaps described in `run`."""
+    times, costs, actions, candidates, composed_gaps, bounds = [], [], [], [], [], []
+    independent_gaps, disagreement = [], 0.0
+    method, n = "", 0
+    for seed in range(instances):
+        scene = build(seed)
         grounder = RulesGrounder() if isinstance(command, str) else GivenTaskGrounder(parse_task(command))
-        text = command if isinstance(command, str) else name
-        task = grounder.ground(text, scene)
-        times = []
+        task = grounder.ground(command if isinstance(command, str) else name, scene)
         for _ in range(repeats):
             feasibility = Feasibility(ik_reachable(kin))
             t0 = time.perf_counter()  # grounding excepted: composition and selection
             problems = compose(task, scene)
             best, report = select(problems, model=model, feasibility=feasibility)
             times.append((time.perf_counter() - t0) * 1000.0)
-        n = len(problems[0].resources)
-        row: dict[str, Any] = {"case": name, "n_objects": n, "latency_ms": round(statistics.median(times), 2),
-                               "candidates": report.candidates or None, "method": report.method,
-                               "plan_cost_s": round(best.cost, 3), "actions": len(best.actions)}
+        n, method = len(problems[0].resources), report.method
+        costs.append(best.cost)
+        actions.append(len(best.actions))
+        candidates.append(report.candidates or 0)
         if n <= BRUTE_FORCE_MAX:
             ref = _reference(problems, model, feasibility)
-            row["optimality_gap"] = round(max(best.cost - ref, 0.0) / ref, 6)  # no "-0.0" from rounding noise
-            row["gap_reference"] = "exhaustive over unit sequences" if problems[0].family == "tabletop" else "brute force"
+            composed_gaps.append((best.cost - ref) / ref)
         else:
-            row["optimality_gap"] = None
-            row["optimality_gap_bound"] = round(report.gap_bound, 4)
-            row["gap_reference"] = "lower bound (relaxation)"
-        cases.append(row)
-    return {"cases": cases, "cost_model": asdict(model), "reachability": "Panda IK (pinocchio)"}
+            bounds.append(report.gap_bound)
+        if problems[0].family == "pick-place" and n <= INDEPENDENT_MAX:
+            independent = reference_optimum(scene, "bowl", model)
+            independent_gaps.append((best.cost - independent.cost_s) / independent.cost_s)
+            disagreement = max(disagreement, abs(cost_of_actions(scene, "bowl", best.actions, model) - best.cost))
+    row: dict[str, Any] = {"case": name, "n_objects": n, "instances": instances,
+                           "latency_ms": round(statistics.median(times), 2),
+                           "latency_max_ms": round(max(times), 2), "method": method,
+                           "candidates": int(statistics.median(candidates)) or None,
+                           "plan_cost_s": round(statistics.fmean(costs), 3), "actions": max(actions)}
+    if composed_gaps:
+        row["gap_composed"] = _signed(composed_gaps)
+        row["gap_composed_reference"] = ("optimal over the composed candidates: exhaustive over unit sequences"
+                                         if problems[0].family == "tabletop" else
+                                         "optimal over the composed candidates: brute force over orders x options")
+    else:
+        row["gap_bound"] = round(max(bounds), 4)
+        row["gap_composed_reference"] = "upper bound from the search's relaxation (too large to enumerate)"
+    if independent_gaps:
+        row["gap_independent"] = _signed(independent_gaps)
+        row["cost_disagreement_s"] = round(disagreement, 9)
+    return row
+
+
+def run(repeats: int = REPEATS, instances: int = INSTANCES) -> dict[str, Any]:
+    """{"cases": [...]} with, per case over seeded instances: latency (median and worst, ms),
+    candidates, mean plan cost (s), and signed gaps (J_plan - J_ref) / J_ref as min/mean/max:
+    `gap_composed` against plain enumeration of the same composed candidates (n <= 7; the
+    search is then optimal over the composed candidates when every gap is 0), or the
+    search's own bound beyond that; for pick-and-place with <= 4 blocks `gap_independent`
+    against `reference_pick_place` (every order, grasp yaw and grid drop spot, its own cost
+    statement), with `cost_disagreement_s`, the largest difference between the planner's J
+    of its plan and the reference's J of the same plan."""
+    kin = PandaKinematics(URDF)
+    model = CostModel()
+    cases = [run_case(name, build, command, kin, model, instances, repeats) for name, build, command in CASES]
+    return {"cases": cases, "cost_model": asdict(model), "reachability": "Panda IK (pinocchio)",
+            "instances": instances, "repeats": repeats}
 
 
 if __name__ == "__main__":

@@ -23,6 +23,10 @@ def three_blocks(bowls=(("yellow", 0.45, -0.2),)):
                             scenes.block("blue", 0.62, 0.15)], list(bowls))
 
 
+#: Three bowls, none covering a corner of the workspace (corners are places).
+BOWLS_CLEAR_OF_CORNERS = [("yellow", 0.525, -0.23), ("red", 0.78, -0.02), ("green", 0.525, 0.25)]
+
+
 def planned(scene, *goals, record=None):
     return plan("test", scene, record, GivenTaskGrounder(parse_task({"goals": list(goals)})))
 
@@ -104,6 +108,31 @@ def test_a_block_standing_on_a_target_point_is_moved_out_of_the_way():
     assert math.dist(released(result, "gray_block")[:2], corner) > 0.08
 
 
+def test_a_distractor_on_one_of_the_places_everyone_needs_is_set_aside():
+    """Three blocks to three different corners of three: the gray block standing on the
+    free one must go, and only it (the blocks' own goals do not count as in the way)."""
+    corner = (0.40, -0.23)  # bottom right
+    scene = scenes.tabletop([scenes.block("red", 0.45, 0.1), scenes.block("green", 0.55, -0.1),
+                             scenes.block("blue", 0.62, 0.15), scenes.block("gray", *corner)])
+    goals = [{"relation": "at", "object": b, "place": {"one_of": CORNERS[1:], "distinct": "c"}}
+             for b in ("red_block", "green_block", "blue_block")]
+    result = planned(scene, *goals)
+    assert picks(result)[0] == "gray_block"
+    assert math.dist(released(result, "gray_block")[:2], corner) > 0.08
+    assert sorted(v["place"] for v in result.sequence.bindings.values()) == sorted(CORNERS[1:])
+
+
+def test_a_place_under_a_bowl_is_not_offered_and_a_named_one_is_refused():
+    scene = three_blocks([("green", 0.62, 0.20)])  # covers the top left corner (0.65, 0.23)
+    with pytest.raises(CompositionError, match="the top left corner is under green_bowl"):
+        planned(scene, {"relation": "at", "object": "red_block", "place": "top left corner"})
+    result = planned(scene, {"relation": "at", "object": "red_block", "place": {"one_of": CORNERS[:2]}})
+    assert list(result.sequence.bindings.values())[0]["place"] == "top right corner"
+    with pytest.raises(CompositionError, match="2 goals need a place each among 2, but the top left corner is under"):
+        planned(scene, *({"relation": "at", "object": b, "place": {"one_of": CORNERS[:2], "distinct": "c"}}
+                         for b in ("red_block", "blue_block")))
+
+
 def test_a_block_on_one_to_be_moved_goes_first_when_it_has_its_own_goal():
     red = scenes.block("red", 0.45, 0.1)
     green = scenes.stacked("green", red)
@@ -115,19 +144,20 @@ def test_a_block_on_one_to_be_moved_goes_first_when_it_has_its_own_goal():
 
 @pytest.mark.parametrize("case", ["corners", "any two in the bowl", "mismatched bowls"])
 def test_open_roles_are_assigned_at_the_optimum(case):
-    scene = three_blocks([("yellow", 0.45, -0.2), ("red", 0.62, -0.2), ("green", 0.5, 0.22)])
+    scene = three_blocks(BOWLS_CLEAR_OF_CORNERS)
     blocks = ["red_block", "green_block", "blue_block"]
     if case == "corners":
         goals = [{"relation": "at", "object": b, "place": {"one_of": CORNERS, "distinct": "c"}} for b in blocks]
     elif case == "any two in the bowl":
         goals = [{"relation": "in", "object": {"one_of": blocks, "distinct": "b"}, "container": "yellow_bowl"}] * 2
     else:
-        goals = [{"relation": "in", "object": b, "container": {"one_of": [f"{c}_bowl" for c in ("yellow", "red", "green")
-                                                                      if c != b.split("_")[0]], "distinct": "bowl"}}
+        others = {b: [f"{c}_bowl" for c in ("yellow", "red", "green") if c != b.split("_")[0]] for b in blocks}
+        goals = [{"relation": "in", "object": b, "container": {"one_of": others[b], "distinct": "bowl"}}
                  for b in blocks]
     result = planned(scene, *goals)
     task = GivenTaskGrounder(parse_task({"goals": goals})).ground("test", scene)
-    reference = min(search.exhaustive(EvaluatedProblem(p, CostModel(), Feasibility())).cost for p in compose(task, scene))
+    reference = min(search.exhaustive(EvaluatedProblem(p, CostModel(), Feasibility())).cost
+                    for p in compose(task, scene))
     assert result.sequence.cost == pytest.approx(reference, rel=1e-9)
     values = [list(b.values())[0] for b in result.sequence.bindings.values()] if case != "any two in the bowl" else \
         [b["object"] for b in result.sequence.bindings.values()]
