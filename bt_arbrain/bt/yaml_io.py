@@ -7,6 +7,7 @@ child. Format: docs/trees.md.
 """
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -54,7 +55,7 @@ def _load_file(path: Path, depth: int) -> NodeSpec:
             raise TreeError(f"{_where(path, knode)}: {key}: unknown top-level key (known: {', '.join(_FILE_KEYS)})")
     root = _node(top["root"][1], path, depth)
     if "ports" in top:
-        ports = _construct(top["ports"][1])
+        ports = _construct(top["ports"][1], path, "ports")
         if not isinstance(ports, dict) or not all(isinstance(k, str) and k.isidentifier() for k in ports):
             raise TreeError(f"{_where(path, top['ports'][1])}: ports: a mapping of input port names to descriptions")
         root.ports = {k: str(v or "") for k, v in ports.items()}
@@ -75,10 +76,10 @@ def _node(ynode: yaml.Node, path: Path, depth: int) -> NodeSpec:
         fields[k.value] = (k, v)
     if "type" not in fields:
         raise TreeError(f"{_where(path, ynode)}: type: missing node type")
-    type_name = _construct(fields["type"][1])
+    type_name = _construct(fields["type"][1], path, "type")
     source = _where(path, ynode)
-    params = {key: _construct(v) for key, (_, v) in fields.items() if key not in _STRUCTURE_KEYS}
-    name = _construct(fields["name"][1]) if "name" in fields else ""
+    params = {key: _construct(v, path, key) for key, (_, v) in fields.items() if key not in _STRUCTURE_KEYS}
+    name = _construct(fields["name"][1], path, "name") if "name" in fields else ""
     if type_name == "SubTree":
         if "children" in fields or "child" in fields:
             raise TreeError(f"{source}: child: a SubTree's child is the file it includes")
@@ -110,10 +111,17 @@ def _include(params: dict[str, Any], path: Path, source: str, depth: int, name: 
 _CONSTRUCTOR = yaml.SafeLoader("")
 
 
-def _construct(node: yaml.Node) -> Any:
-    """A YAML node as plain Python data, built by the safe constructor (tags such as
-    !!python/object are refused: a tree file is data)."""
-    return _CONSTRUCTOR.construct_object(node, deep=True)
+def _construct(node: yaml.Node, path: Path, key: str) -> Any:
+    """A YAML node as plain Python data, built by the safe constructor: a tag it does not
+    know (!!python/object, ...) is a TreeError naming it, for a tree file is data."""
+    try:
+        return _CONSTRUCTOR.construct_object(node, deep=True)
+    except yaml.constructor.ConstructorError as exc:
+        mark = exc.problem_mark or node.start_mark
+        found = re.search(r"tag '([^']+)'", exc.problem or "")
+        tag = (found.group(1) if found else node.tag).replace("tag:yaml.org,2002:", "!!")
+        raise TreeError(f"{path}:{mark.line + 1}: {key}: the tag {tag} is not allowed: a tree file is plain data "
+                        f"(numbers, strings, lists, mappings)") from None
 
 
 def dump_tree(spec: NodeSpec, command: str = "") -> str:

@@ -52,6 +52,13 @@ def test_a_task_that_fails_exits_1():
     (("run", "build a pyramid", "--scene", "pyramid-flat", "--scene-opt", "bricks=banana"), "bricks"),
     (("run", "build a pyramid", "--scene", "pyramid-flat", "--scene-opt", "oops"), "KEY=VALUE"),
     (("run", "build a pyramid", "--scene", "pyramid-flat", "--variant", "single-call"), "single-call"),
+    (("run", "build a pyramid", "--scene", "pyramid-flat", "--planner", "gpt9"), "unknown planner 'gpt9'"),
+    (("run", "build a pyramid", "--scene", "pyramid-flat", "--fault", "earthquake"), "unknown fault 'earthquake'"),
+    (("run", "build a pyramid", "--scene", "pyramid-flat", "--variant", "psychic"), "unknown variant 'psychic'"),
+    (("eval", "--scene", "moon", "--out", "/tmp/never"), "unknown scene 'moon'"),
+    (("eval", "--scene", "pick-place", "--trials", "0", "--out", "/tmp/never"), "trials must be at least 1"),
+    (("eval", "--scene", "pick-place", "--fault", "earthquake", "--out", "/tmp/never"), "unknown fault"),
+    (("calibrate", "/nonexistent/trials.jsonl"), "No such file"),
 ])
 def test_bad_input_exits_2_with_one_line(args, reason):
     out = arbrain(*args)
@@ -59,6 +66,37 @@ def test_bad_input_exits_2_with_one_line(args, reason):
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("arbrain: ") and reason in lines[0]
     assert "Traceback" not in out.stderr
+
+
+def test_gui_without_a_display_exits_2(monkeypatch):
+    env = {k: v for k, v in __import__("os").environ.items() if k != "DISPLAY"}
+    out = subprocess.run([sys.executable, "-m", "bt_arbrain.cli", "run", "build a pyramid", "--scene", "pyramid-flat",
+                          "--gui"], capture_output=True, text=True, timeout=300, env=env)
+    assert out.returncode == 2 and out.stderr.strip() == ("arbrain: --gui needs a display (DISPLAY is not set); "
+                                                          "drop --gui to run headless")
+
+
+def test_a_python_tag_in_a_tree_file_is_refused_by_name(tmp_path: Path):
+    bad = tmp_path / "tag.yaml"
+    bad.write_text("root:\n  type: Sequence\n  memory: !!python/object:os.system true\n  children:\n"
+                   "    - type: TaskComplete\n")
+    out = arbrain("tree", "validate", str(bad))
+    assert out.returncode == 2 and out.stderr.strip() == (
+        f"arbrain: {bad}:3: memory: the tag !!python/object:os.system is not allowed: a tree file is plain data "
+        "(numbers, strings, lists, mappings)")
+
+
+def test_exec_of_a_root_tree_runs_it_around_the_plan(tmp_path: Path):
+    """A file with a PlanSlot is run as the root tree: here one without a replanning
+    subtree, whose plan (the grounded command's) fills the slot."""
+    root = tmp_path / "root.yaml"
+    root.write_text("root:\n  type: Selector\n  memory: false\n  children:\n    - type: TaskComplete\n"
+                    "    - type: PlanSlot\n      name: Plan\n")
+    out = arbrain("exec", str(root), "--scene", "pick-place", "--scene-opt", "blocks=1", "--command",
+                  "put all blocks in the bowl", "--json")
+    assert out.returncode == 0, out.stderr
+    rec = json.loads(out.stdout.strip().splitlines()[-1])
+    assert rec["success"] and rec["replans"] == 0
 
 
 def test_invalid_tree_file_exits_2_with_file_line(tmp_path: Path):

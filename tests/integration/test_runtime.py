@@ -5,12 +5,15 @@ from __future__ import annotations
 import io
 import json
 import re
+from pathlib import Path
 
 import numpy as np
+import pybullet as p
 import pytest
 from py_trees.common import Status
 
 from bt_arbrain import sim
+from bt_arbrain.bt import trees_dir
 from bt_arbrain.bt.brain import Brain, BrainConfig
 from bt_arbrain.bt.nodes import SkillNode
 from bt_arbrain.bt.runner import Runner
@@ -99,3 +102,74 @@ def test_live_view_prints_snapshots_on_change_and_log_records_transitions(tmp_pa
     assert {"t", "node", "from", "to", "feedback"} <= set(lines[0])
     assert any(r["node"] == "Root" and r["to"] == "SUCCESS" for r in lines)
     assert all(r["from"] != r["to"] for r in lines)
+
+
+def brain_for(scene, command="put the red block in the bowl", **config) -> Brain:
+    brain = Brain(scene.robot, scene.camera, command, BrainConfig(**config), make_grounder("rules"))
+    brain.perceive_scene()
+    return brain
+
+
+def test_the_replanning_budget_runs_out_with_the_last_failure_as_the_reason(tmp_path):
+    """A block fixed to the table can be grasped but never lifted: every plan fails the
+    same way, and a root tree allowing one replan ends after it."""
+    root = tmp_path / "root.yaml"
+    shipped = (Path(trees_dir()) / "root.yaml").read_text()
+    root.write_text(shipped.replace("max_replans: 8", "max_replans: 1"))
+    scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
+    try:
+        p.changeDynamics(scene.world.uid("red_block"), -1, mass=0.0, physicsClientId=scene.world.cid)
+        brain = brain_for(scene)
+        outcome = Runner(brain, brain.make_plan(), root_file=root).run()
+        assert not outcome.success and brain.record.replans == 1
+        assert outcome.reason.startswith("replanning budget of 1 spent; last failure: ")
+    finally:
+        scene.close()
+
+
+def test_replanning_that_finds_no_plan_ends_the_run_with_its_reason():
+    """The block disappears while the hand closes on it: the replan's grounding finds no
+    red block and the run ends there, with that reason."""
+    scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
+    try:
+        brain = brain_for(scene)
+        runner = Runner(brain, brain.make_plan())
+
+        def person(_tree) -> None:
+            if any(a.kind == "descend" for a in brain.record.actions) and scene.world.pose("red_block")[2, 3] > 0:
+                scene.world.set_xyzyaw("red_block", (2.0, 2.0, -1.0, 0.0))  # off the table, out of view
+
+        runner.observe(person)
+        outcome = runner.run()
+        assert not outcome.success and brain.record.replans == 1
+        assert outcome.reason == "replanning failed: there is no red block in the scene"
+    finally:
+        scene.close()
+
+
+def test_the_time_limit_stops_the_run():
+    scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
+    try:
+        brain = brain_for(scene, time_limit_s=3.0)
+        outcome = Runner(brain, brain.make_plan()).run()
+        assert not outcome.success and outcome.reason == "time limit of 3 s reached"
+        assert 3.0 < scene.robot.time() < 3.5
+    finally:
+        scene.close()
+
+
+def test_a_skills_inner_steps_and_the_recovery_are_nodes_of_the_tree():
+    """Every behaviour that runs is a node: a push's two steps, the recovery's motions."""
+    scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
+    try:
+        brain = brain_for(scene)
+        runner = Runner(brain, brain.make_plan())
+        names = {n.name for n in runner.root.iterate()}
+        assert {"replans left?", "recover", "recover: open", "recover: rise", "recover: clear view",
+                "replan: perceive", "plan again"} <= names
+        skill = next(n for n in runner.root.iterate() if isinstance(n, SkillNode))
+        runner.tree.tick()
+        assert skill.status == Status.RUNNING and skill.decorated.status == Status.RUNNING
+        assert skill.decorated.name == skill.action.kind
+    finally:
+        scene.close()
