@@ -1,5 +1,5 @@
-"""Task regions from their segments: the bowl (circle fit on its rim) and the pyramid's
-marked target area (rectangle fit). Base frame, metres."""
+"""Task regions from their segments: the pyramid's marked target area (rectangle fit);
+bowls have their own module (bowls.py). Base frame, metres."""
 from __future__ import annotations
 
 import math
@@ -9,41 +9,6 @@ import numpy as np
 
 from .. import catalog
 from ..geometry import object_pose, wrap_angle
-
-
-def fit_circle(xy: np.ndarray) -> tuple[np.ndarray, float]:
-    """Algebraic least-squares circle (Kasa) through points (N, 2): centre (2,), radius (m).
-    Works on partial arcs, e.g. a rim partly hidden behind a block."""
-    A = np.c_[2.0 * xy, np.ones(len(xy))]
-    b = (xy ** 2).sum(1)
-    (cx, cy, c), *_ = np.linalg.lstsq(A, b, rcond=None)
-    return np.array([cx, cy]), math.sqrt(max(c + cx * cx + cy * cy, 0.0))
-
-
-def bowl_region(points: np.ndarray, heights: np.ndarray, model: catalog.BowlModel = catalog.BOWL) -> dict | None:
-    """regions["bowl"] = {"center": [x, y, z_rim], "radius": inner radius} from the bowl's
-    points (N, 3) and heights (N,); None when too little of the wall is seen.
-
-    Only the upper wall is used (the floor looks like the table from above); the rim
-    height is measured, the inner radius is the catalog's (the fit checks it).
-    """
-    wall = heights > model.wall_height * 0.5
-    if wall.sum() < 20:
-        return None
-    center, r = fit_circle(points[wall, :2])
-    if abs(r - (model.inner_radius + model.wall_thickness / 2.0)) > model.wall_thickness * 2:
-        return None
-    top = heights[wall]
-    z_rim = float(np.median(top[top > np.percentile(top, 90) - 0.005]))
-    return {"center": [float(center[0]), float(center[1]), z_rim], "radius": model.inner_radius,
-            "fit_radius": r}
-
-
-def bowl_pose(region: dict, model: catalog.BowlModel = catalog.BOWL) -> tuple[np.ndarray, np.ndarray]:
-    """Pose (centre of its bounding cylinder) and extent (m) of the bowl object."""
-    x, y, z_rim = region["center"]
-    outer = 2.0 * (model.inner_radius + model.wall_thickness)
-    return object_pose((x, y, z_rim / 2.0), 0.0), np.array([outer, outer, z_rim])
 
 
 def rectangle_pose(xy: np.ndarray, z: float = 0.0) -> tuple[np.ndarray, np.ndarray]:

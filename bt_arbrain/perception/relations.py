@@ -2,8 +2,8 @@
 
 on(a, b): a rests on b (a's bottom at b's top, footprints overlapping); supports(b, a) is
 its converse for objects that bear others (the pyramid's support relations); in(a, bowl)
-for objects inside the bowl region; near(a, b), both directions, for objects whose
-footprints are closer than NEAR_GAP.
+for objects resting inside a bowl's region, with the bowl's id, and for what stands on
+them; near(a, b), both directions, for objects whose footprints are closer than NEAR_GAP.
 """
 from __future__ import annotations
 
@@ -13,6 +13,7 @@ import cv2
 import numpy as np
 
 from ..types import ObjectDescriptor, Relation
+from .bowls import inside
 
 #: Height mismatch (m) still counted as contact between a bottom and a top.
 CONTACT_TOL = 0.012
@@ -63,9 +64,15 @@ def footprint_gap(a: ObjectDescriptor, b: ObjectDescriptor) -> float:
     return max(d, 0.0) * 1e-3
 
 
-def infer_relations(objects: dict[str, ObjectDescriptor], bowl: dict | None = None,
+def containing_bowl(obj: ObjectDescriptor, bowls: dict[str, dict]) -> str | None:
+    """Id of the bowl whose inner radius holds an object's centre (xy), if any."""
+    return next((bowl_id for bowl_id, region in sorted(bowls.items()) if inside(region, obj.position)), None)
+
+
+def infer_relations(objects: dict[str, ObjectDescriptor], bowls: dict[str, dict] | None = None,
                     bearers: tuple[str, ...] = ("brick", "block", "board")) -> list[Relation]:
-    """R_t over the objects; `bowl` is regions["bowl"] (in is decided by the block states)."""
+    """R_t over the objects; `bowls` are the bowl regions by bowl id: in(a, bowl) for the
+    objects in state in_bowl, in the bowl that holds them, and for what stands on them."""
     rels: list[Relation] = []
     movable = [o for o in objects.values() if o.concept not in ("bowl",)]
     for a, b in combinations(sorted(movable, key=lambda o: o.id), 2):
@@ -76,8 +83,29 @@ def infer_relations(objects: dict[str, ObjectDescriptor], bowl: dict | None = No
                     rels.append(Relation("supports", bottom.id, top.id))
         if footprint_gap(a, b) < NEAR_GAP:
             rels += [Relation("near", a.id, b.id), Relation("near", b.id, a.id)]
-    if bowl is not None:
-        rels += [Relation("in", o.id, "bowl") for o in sorted(objects.values(), key=lambda o: o.id)
-                 if o.state == "in_bowl"]
-    return rels
+    inside = {o.id: bowl for o in sorted(objects.values(), key=lambda o: o.id)
+              if o.state == "in_bowl" and (bowl := containing_bowl(o, bowls or {})) is not None}
+    # What stands on something in a bowl is in it too (a tower standing in it), as the goal
+    # language's in() reads.
+    on = [(r.subject, r.object) for r in rels if r.kind == "on"]
+    grew = True
+    while grew:
+        grew = False
+        for top, bottom in on:
+            if bottom in inside and top not in inside:
+                inside[top] = inside[bottom]
+                grew = True
+    return rels + [Relation("in", o, bowl) for o, bowl in sorted(inside.items())]
 
+
+def support_of(obj: ObjectDescriptor, objects: dict[str, ObjectDescriptor], relations: list[Relation],
+               bowls: dict[str, dict]) -> str | None:
+    """What an object rests on, by id: its bowl (in_bowl, on the bowl's floor), the object
+    it is on with the most footprint overlap (a brick across two), "table" for the table,
+    None for an object resting on nothing seen (held)."""
+    if obj.state == "in_bowl":
+        return next((r.object for r in relations if r.kind == "in" and r.subject == obj.id), None)
+    under = [objects[r.object] for r in relations if r.kind == "on" and r.subject == obj.id]
+    if under:
+        return max(under, key=lambda b: (overlap_fraction(obj, b), b.id)).id
+    return "table" if obj.attrs.get("support_height") is not None else None

@@ -3,9 +3,11 @@
 A Segmenter turns one RGB-D frame and a list of concept names into instance masks. The
 default, ColorDepthSegmenter, needs nothing but colour and registered depth (so it runs
 on a real RGB-D camera): table-plane removal, per-concept HSV colour models from
-concepts.yaml, and instance separation in a top-down height map (separation.py). A
-learned segmenter (e.g. SAM 3 prompted with the concept names) implements the same
-protocol; see docs/perception.md.
+concepts.yaml, bowls found by their floor and rim (bowls.py), and instance separation of
+boxes in a top-down height map (separation.py). Bowls go first and claim their pixels, so
+a block of a bowl's colour inside or beside it is segmented apart from it. A learned
+segmenter (e.g. SAM 3 prompted with the concept names) implements the same protocol; see
+docs/perception.md.
 """
 from __future__ import annotations
 
@@ -17,6 +19,7 @@ import numpy as np
 
 from ..types import RGBD
 from .backprojection import FrameGeometry, frame_geometry, pixels
+from .bowls import find_bowls, may_hold_bowl, ring_members
 from .concepts import ConceptModel, PerceptionConfig, load_config
 from .errors import PerceptionError
 from .separation import separate
@@ -40,7 +43,9 @@ class Segmenter(Protocol):
 
     Concepts are the names of concepts.yaml; a segmenter raises PerceptionError for a
     name it cannot handle and returns [] when nothing is seen. Region concepts ("board",
-    "ink", "pyramid_area") come back as one segment each.
+    "ink", "pyramid_area") come back as one segment each; every bowl and box as its own,
+    with attrs["color"], and a bowl's mask holds its floor and wall only (not a block of
+    its colour inside it).
     """
 
     def segment(self, rgbd: RGBD, concepts: Sequence[str]) -> list[Segment]: ...
@@ -54,6 +59,39 @@ def color_mask(hsv: np.ndarray, ranges: np.ndarray) -> np.ndarray:
     return out > 0
 
 
+_last_hsv: tuple[RGBD, np.ndarray] | None = None
+
+
+def frame_hsv(rgbd: RGBD) -> np.ndarray:
+    """The frame's OpenCV HSV image (uint8 (H, W, 3)), cached for the last frame object
+    (the segmenter and the hidden-block colour evidence share it)."""
+    global _last_hsv
+    if _last_hsv is None or _last_hsv[0] is not rgbd:
+        _last_hsv = (rgbd, cv2.cvtColor(np.ascontiguousarray(rgbd.rgb), cv2.COLOR_RGB2HSV))
+    return _last_hsv[1]
+
+
+def _opened(rows: np.ndarray, cols: np.ndarray, shape: tuple[int, int], kernel: np.ndarray) -> np.ndarray:
+    """bool mask (shape) of the pixels (rows, cols) after a morphological opening, which
+    drops speckle and anti-aliased edge pixels of other colours; computed in the pixels'
+    bounding box (plus a margin), the rest of the frame being empty."""
+    pad = kernel.shape[0]
+    r0, c0 = max(int(rows.min()) - pad, 0), max(int(cols.min()) - pad, 0)
+    r1, c1 = min(int(rows.max()) + pad + 1, shape[0]), min(int(cols.max()) + pad + 1, shape[1])
+    sub = np.zeros((r1 - r0, c1 - c0), np.uint8)
+    sub[rows - r0, cols - c0] = 1
+    out = np.zeros(shape, bool)
+    out[r0:r1, c0:c1] = cv2.morphologyEx(sub, cv2.MORPH_OPEN, kernel) > 0
+    return out
+
+
+#: Concept kinds segmented first: their pixels are taken from the boxes' masks.
+CLAIMING_KINDS = ("bowl",)
+#: A concept's height band covering less than this share of the frame has its colours
+#: tested on its pixels alone (see ColorDepthSegmenter.segment).
+SPARSE_SHARE = 0.25
+
+
 class ColorDepthSegmenter:
     """Colour + depth segmentation (the default; no simulator internals)."""
 
@@ -61,30 +99,60 @@ class ColorDepthSegmenter:
         self.config = config or load_config()
 
     def segment(self, rgbd: RGBD, concepts: Sequence[str]) -> list[Segment]:
-        models = self.config.resolve(concepts)
+        models = sorted(self.config.resolve(concepts), key=lambda m: m.kind not in CLAIMING_KINDS)
         geom = frame_geometry(rgbd, self.config.plane)
-        hsv = cv2.cvtColor(np.ascontiguousarray(rgbd.rgb), cv2.COLOR_RGB2HSV)
+        hsv = frame_hsv(rgbd)
         height = np.nan_to_num(geom.height, nan=-1.0)
         kernel = np.ones((3, 3), np.uint8)
+        claimed = np.zeros(height.shape, bool)
         segments: list[Segment] = []
+        min_pixels = self.config.segmentation["min_pixels"]
+        flat_hsv = hsv.reshape(-1, 1, 3)
         for model in models:
-            in_band = geom.valid & (height > model.height[0]) & (height < model.height[1])
+            # One pass over the frame (invalid pixels are at -1 m, below every band).
+            in_band = cv2.inRange(height, model.height[0], model.height[1]) > 0
+            if model.kind == "box":
+                in_band &= ~claimed
+            # The colour test runs on the pixels of the concept's height band only where
+            # that is a small part of the frame (objects above the table): ten colours on
+            # whole frames cost more than the rest of perception. A band that is mostly
+            # table (the marked area's) is tested on the whole frame, which is cheaper then.
+            n_band = cv2.countNonZero(in_band.view(np.uint8))
+            if n_band < min_pixels:
+                continue
+            sparse = n_band < SPARSE_SHARE * in_band.size
+            if sparse:
+                rows, cols = pixels(in_band)
+                idx = rows * hsv.shape[1] + cols
+                band_hsv = flat_hsv[idx]
             for color, ranges in model.colors.items():
-                mask = color_mask(hsv, ranges) & in_band
-                # Opening drops speckle and anti-aliased edge pixels of other colours.
-                mask = cv2.morphologyEx(mask.astype(np.uint8), cv2.MORPH_OPEN, kernel) > 0
-                if cv2.countNonZero(mask.view(np.uint8)) < self.config.segmentation["min_pixels"]:
+                if sparse:
+                    hit = color_mask(band_hsv, ranges)[:, 0]
+                    if np.count_nonzero(hit) < min_pixels:
+                        continue
+                    mask = _opened(rows[hit], cols[hit], height.shape, kernel)
+                else:
+                    # Opening drops speckle and anti-aliased edge pixels of other colours.
+                    mask = cv2.morphologyEx((color_mask(hsv, ranges) & in_band).view(np.uint8), cv2.MORPH_OPEN,
+                                            kernel) > 0
+                if cv2.countNonZero(mask.view(np.uint8)) < min_pixels:
                     continue
-                segments += self._instances(mask, geom, height, model, color)
+                found = self._instances(mask, geom, height, model, color)
+                if model.kind in CLAIMING_KINDS:
+                    for f in found:
+                        claimed |= f.mask
+                segments += found
         return segments
 
     def _instances(self, mask: np.ndarray, geom: FrameGeometry, height: np.ndarray, model: ConceptModel,
                    color: str) -> list[Segment]:
         """Split one concept colour's mask into instance segments."""
         attrs = {"color": color}
-        if model.kind in ("ink", "board", "area", "bowl"):
-            # Regions and the bowl are single entities; keep the largest blob (plus, for
-            # ink, every blob: residual ink is scattered by nature).
+        if model.kind == "bowl":
+            return self._bowls(mask, geom, height, model, color)
+        if model.kind in ("ink", "board", "area"):
+            # Regions are single entities; keep the largest blob (for ink, every blob:
+            # residual ink is scattered by nature).
             if model.kind != "ink":
                 mask = largest_component(mask)
             return [Segment(mask, model.name, 1.0, attrs)]
@@ -104,6 +172,24 @@ class ColorDepthSegmenter:
             m = np.zeros(mask.shape, bool)
             m[rows[sel], cols[sel]] = True
             out.append(Segment(m, model.name, 1.0, dict(attrs)))
+        return out
+
+    @staticmethod
+    def _bowls(mask: np.ndarray, geom: FrameGeometry, height: np.ndarray, model: ConceptModel,
+               color: str) -> list[Segment]:
+        """One segment per bowl of this colour: the pixels its floor and wall explain; the
+        ring found comes along in attrs["ring"] (bowls.Ring), so it is not fitted twice."""
+        rows, cols = pixels(mask)
+        h = height[rows, cols]
+        if not may_hold_bowl(h, geom.pixel_size):  # blocks of a bowl colour, no bowl
+            return []
+        xy = geom.rays.points(geom.depth[rows, cols], rows, cols)[:, :2]
+        out = []
+        for ring in find_bowls(xy, h):
+            sel = ring_members(xy, h, ring)
+            m = np.zeros(mask.shape, bool)
+            m[rows[sel], cols[sel]] = True
+            out.append(Segment(m, model.name, 1.0, {"color": color, "ring": ring}))
         return out
 
 

@@ -33,13 +33,17 @@ def rasterise(xy: np.ndarray, h: np.ndarray, cell: float) -> tuple[np.ndarray, n
     return grid.reshape(gh, gw), flat, origin
 
 
+#: Cells on a height jump join a region at most this many cells away.
+MAX_ATTACH = 3
+
+
 def layer_labels(grid: np.ndarray, step: float) -> np.ndarray:
     """Connected regions of occupied cells whose neighbours differ by less than `step` (m).
 
     Regions grow from cells that hold points: closing (for the holes between sparse
     samples) would bridge the few millimetres between bricks laid end to end. Cells on a
-    height jump and the closed holes are given to the nearest region so no object loses
-    its border. Returns int32 labels (0 = empty).
+    height jump and the closed holes are given to the nearest region within MAX_ATTACH
+    cells so no object loses its border. Returns int32 labels (0 = empty or unattached).
     """
     seen = grid > 0
     occ = seen.astype(np.uint8)
@@ -58,11 +62,13 @@ def layer_labels(grid: np.ndarray, step: float) -> np.ndarray:
     n, labels = cv2.connectedComponents(core.astype(np.uint8), connectivity=4)
     if n <= 1:
         return labels
-    # Nearest labelled cell for every cell (distance transform to the labelled set).
-    _, nearest = cv2.distanceTransformWithLabels((labels == 0).astype(np.uint8), cv2.DIST_L2, 3,
-                                                 labelType=cv2.DIST_LABEL_PIXEL)
+    # Nearest labelled cell for every cell (distance transform to the labelled set), within
+    # a few cells: a strip of jump cells alone (the side face of a block hidden in a tower)
+    # belongs to no region, however far the nearest one.
+    dist, nearest = cv2.distanceTransformWithLabels((labels == 0).astype(np.uint8), cv2.DIST_L2, 3,
+                                                    labelType=cv2.DIST_LABEL_PIXEL)
     lut = np.concatenate([[0], labels.ravel()[labels.ravel() > 0]])
-    return np.where(occ > 0, lut[nearest], 0).astype(np.int32)
+    return np.where((occ > 0) & (dist <= MAX_ATTACH), lut[nearest], 0).astype(np.int32)
 
 
 def rect_distance(xy: np.ndarray, center: np.ndarray, yaw: float, size: tuple[float, float]) -> np.ndarray:
@@ -99,12 +105,61 @@ def split_rectangles(xy: np.ndarray, n: int, size: tuple[float, float], iters: i
     return labels
 
 
+#: Two parts of one face: their union's rectangle may exceed the face by this (m) (cells
+#: on its border hold side faces and pixel noise; about three 2 mm cells),
+#: and their convex hull must fill this much of it (two ends of a brick under a block do;
+#: two opposite corners sticking out from under a turned box do not).
+JOIN_TOL = 0.008
+JOIN_FILL = 0.85
+
+
+def _fits_face(pts: np.ndarray, face: tuple[float, float]) -> bool:
+    """Whether points (N, 2) fill one rectangle of the known face (long, short, m)."""
+    (_, _), (w, h), _ = cv2.minAreaRect(pts.astype(np.float32))
+    long, short = max(w, h), min(w, h)
+    if long > face[0] + JOIN_TOL or short > face[1] + JOIN_TOL:
+        return False
+    hull = cv2.convexHull(pts.astype(np.float32))
+    return float(cv2.contourArea(hull)) >= JOIN_FILL * max(w * h, 1e-12)
+
+
+def join_parts(cells: np.ndarray, grid: np.ndarray, centers: np.ndarray, cell: float, step: float,
+               face_of: FaceOf) -> np.ndarray:
+    """Relabel, in place, regions that are parts of one face cut apart by something on top
+    (a block across the middle of a brick leaves its two ends): regions at one height
+    (within `step`, m), each smaller than the face, whose union fits the face."""
+    flat_grid = grid.ravel()
+    groups: list[tuple[int, float, tuple[float, float], np.ndarray]] = []  # label, top, face, cells
+    for region in range(1, int(cells.max(initial=0)) + 1):
+        idx = np.flatnonzero(cells == region)
+        heights = flat_grid[idx]
+        heights = heights[heights > 0]
+        if heights.size == 0:
+            continue
+        top = float(np.median(heights))
+        face = face_of(top)
+        area = face[0] * face[1]
+        if idx.size * cell * cell >= area:
+            continue
+        for k, (label, g_top, g_face, g_idx) in enumerate(groups):
+            union = np.concatenate([g_idx, idx])
+            if (abs(g_top - top) <= step and union.size * cell * cell < area
+                    and _fits_face(centers[union], g_face)):
+                cells[idx] = label
+                groups[k] = (label, g_top, g_face, union)
+                break
+        else:
+            groups.append((region, top, face, idx))
+    return cells
+
+
 def separate(xy: np.ndarray, h: np.ndarray, cell: float, step: float, face_of: FaceOf | None,
              min_face_fraction: float) -> np.ndarray:
     """Instance label (0 = dropped, 1..n) for each point of one colour (xy (N, 2), h (N,) m).
 
-    With face_of (boxes of known size), regions holding several faces are split and
-    regions much smaller than a face are dropped as fragments.
+    With face_of (boxes of known size), parts of one face cut apart are joined, regions
+    holding several faces are split and regions much smaller than a face are dropped as
+    fragments.
     """
     grid, flat, origin = rasterise(xy, h, cell)
     cells = layer_labels(grid, step).ravel()
@@ -112,6 +167,8 @@ def separate(xy: np.ndarray, h: np.ndarray, cell: float, step: float, face_of: F
     next_label = 1
     ys, xs = np.divmod(np.arange(cells.size), grid.shape[1])
     centers = origin + (np.stack([xs, ys], 1) + 0.5) * cell
+    if face_of is not None:
+        cells = join_parts(cells, grid, centers, cell, step, face_of)
     for region in range(1, int(cells.max()) + 1):
         idx = np.flatnonzero(cells == region)
         if idx.size == 0:

@@ -9,10 +9,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Sequence
 
 import numpy as np
 
 from .. import catalog
+from .bowls import inside
 
 #: Brick orientation name per vertical body axis (catalog axes: x long, y width, z thick).
 ORIENTATIONS = {2: "flat", 1: "side", 0: "vertical"}
@@ -99,13 +101,20 @@ def box_rotation(orientation: Orientation, yaw: float) -> np.ndarray:
     return R
 
 
-def block_state(position: np.ndarray, bowl: dict | None, ee_position: np.ndarray | None,
-                gripper_width: float | None, block_size: float) -> str:
-    """Block state: held (between the closed fingers), in_bowl (centre inside the bowl's
-    inner radius), else on_table. Positions in m, base frame."""
+def block_state(position: np.ndarray, support_height: float | None, bowls: Sequence[dict],
+                ee_position: np.ndarray | None, gripper_width: float | None, block_size: float) -> str:
+    """Block state z: held (between the closed fingers), in_bowl (resting on the floor of
+    a bowl: low support, centre inside its inner radius), stacked (resting on a box:
+    support higher than SUPPORT_MIN), on_table (resting on the table or the board), else
+    unknown (resting on nothing seen). Positions in m, base frame; support_height in m
+    above the table (None: none); bowls: bowl regions."""
     if ee_position is not None and gripper_width is not None and gripper_width < block_size + 0.01:
         if np.linalg.norm(position - ee_position) < block_size:
             return "held"
-    if bowl is not None and np.linalg.norm(position[:2] - np.asarray(bowl["center"])[:2]) < bowl["radius"]:
+    if support_height is None:
+        return "unknown"
+    if support_height > SUPPORT_MIN:
+        return "stacked"
+    if any(inside(b, position) for b in bowls):
         return "in_bowl"
     return "on_table"

@@ -28,11 +28,16 @@ def test_cube_has_one_orientation():
 
 
 def test_block_states():
-    bowl = {"center": [0.5, 0.0, 0.045], "radius": 0.085}
+    bowls = [{"center": [0.5, 0.0, 0.045], "radius": 0.085}, {"center": [0.5, 0.3, 0.045], "radius": 0.085}]
     ee = np.array([0.3, 0.2, 0.1])
-    assert block_state(np.array([0.52, 0.01, 0.026]), bowl, None, None, 0.04) == "in_bowl"
-    assert block_state(np.array([0.3, 0.2, 0.1]), bowl, ee, 0.039, 0.04) == "held"
-    assert block_state(np.array([0.3, 0.2, 0.1]), bowl, ee, 0.08, 0.04) == "on_table"
+    floor = catalog.BOWL.floor_thickness
+    assert block_state(np.array([0.52, 0.01, 0.026]), floor, bowls, None, None, 0.04) == "in_bowl"
+    assert block_state(np.array([0.5, 0.28, 0.026]), floor, bowls, None, None, 0.04) == "in_bowl"
+    assert block_state(np.array([0.52, 0.01, 0.066]), 0.046, bowls, None, None, 0.04) == "stacked"
+    assert block_state(np.array([0.3, 0.2, 0.06]), 0.04, bowls, None, None, 0.04) == "stacked"
+    assert block_state(np.array([0.3, 0.2, 0.1]), None, bowls, ee, 0.039, 0.04) == "held"
+    assert block_state(np.array([0.3, 0.2, 0.02]), 0.0, bowls, ee, 0.08, 0.04) == "on_table"
+    assert block_state(np.array([0.3, 0.2, 0.1]), None, bowls, ee, 0.08, 0.04) == "unknown"
 
 
 def test_new_ids_follow_the_contract():
@@ -60,10 +65,12 @@ def test_bench_summary_keys():
     pytest.importorskip("sim")
     from bt_arbrain.eval.bench_perception import run
 
-    r = run(n_scenes=4, n_stages=1)
-    assert set(r) >= {"scenes", "recall", "precision", "pos_err_mm_median", "pos_err_mm_p95", "yaw_err_deg_median",
-                      "state_accuracy", "residual_area_err_pts", "ms_per_frame"}
+    r = run(n_scenes=4, n_stages=1, n_tabletop=4)
+    keys = {"recall", "precision", "pos_err_mm_median", "pos_err_mm_p95", "yaw_err_deg_median", "state_accuracy",
+            "residual_area_err_pts", "id_accuracy", "support_accuracy", "ms_per_frame"}
+    assert set(r) >= keys | {"scenes", "tabletop_scenes", "groups"}
     assert r["recall"] == r["precision"] == 1.0
+    assert len(r["groups"]) == 4 + 1 + 4 and all(set(g) >= keys for g in r["groups"].values())
 
 
 def test_fragment_completed_under_its_occluder_and_support_test():
@@ -80,3 +87,113 @@ def test_fragment_completed_under_its_occluder_and_support_test():
     left, right = Rect(np.array([-0.044, 0.0]), 0.0, face), Rect(np.array([0.044, 0.0]), 0.0, face)
     assert unsupported_part(Rect(np.zeros(2), 0.0, face), [left, right]) is None
     assert unsupported_part(Rect(np.zeros(2), 0.0, face), [left]) is not None
+
+
+# -- tabletop: colours, bowls, towers ---------------------------------------------------
+
+def _block(obj_id: str, color: str, xyz, **attrs) -> ObjectDescriptor:
+    return ObjectDescriptor(obj_id, "block", object_pose(xyz, 0.0), catalog.BLOCK.extent.copy(), "on_table",
+                            attrs={"color": color, **attrs})
+
+
+def _frame_seeing(height: float):
+    """A frame of the overhead camera whose depth shows a flat surface `height` (m) up."""
+    from bt_arbrain.types import RGBD
+
+    K = np.array([[800.0, 0, 319.5], [0, 800.0, 239.5], [0, 0, 1]])
+    T = np.eye(4)
+    T[:3, :3] = [[0, -1, 0], [-1, 0, 0], [0, 0, -1]]
+    T[:3, 3] = (0.6, 0.0, 1.2)
+    return RGBD(np.zeros((480, 640, 3), np.uint8), np.full((480, 640), 1.2 - height, np.float32), K, T)
+
+
+def test_palette_shared_by_blocks_and_bowls():
+    from bt_arbrain.perception import load_config
+
+    cfg = load_config()
+    ten = {"red", "green", "blue", "yellow", "orange", "purple", "pink", "cyan", "brown", "gray"}
+    assert set(cfg.concepts["block"].colors) == ten
+    assert set(cfg.concepts["bowl"].colors) == ten | {"white"}
+    assert cfg.concepts["bowl"].template("white") == "bowl" and cfg.concepts["bowl"].template("red") == "{color}_bowl"
+    assert cfg.concepts["block"].stack == 3  # a 4-high tower hides three
+
+
+def test_unknown_palette_colour_is_an_error(tmp_path):
+    from bt_arbrain.perception import PerceptionError, load_config
+    from bt_arbrain.perception.concepts import CONCEPTS_FILE
+
+    text = CONCEPTS_FILE.read_text().replace("colors: [red, orange,", "colors: [crimson, orange,", 1)
+    (tmp_path / "c.yaml").write_text(text)
+    with pytest.raises(PerceptionError, match="crimson"):
+        load_config(tmp_path / "c.yaml")
+
+
+def test_hidden_block_of_unseen_colour_takes_the_identity_that_stood_there():
+    from bt_arbrain.perception import load_config
+    from bt_arbrain.perception.tracking import assign_ids
+
+    models = load_config().concepts
+    previous = {o.id: o for o in (_block("green_block", "green", (0.5, 0.0, 0.02)),
+                                  _block("red_block", "red", (0.4, 0.2, 0.02)))}
+    # The red block now stands on the green one, which is inferred, colour unseen.
+    hidden = _block("", "unknown", (0.503, 0.002, 0.02), inferred=True)
+    top = _block("", "red", (0.503, 0.002, 0.06))
+    out = assign_ids([hidden, top], models, previous, _frame_seeing(0.08))
+    assert set(out) == {"green_block", "red_block"}
+    green = out["green_block"]
+    assert green.attrs["color"] == "green" and green.attrs["occluded"] and green.attrs["inferred"]
+    assert np.allclose(green.position[:2], [0.5, 0.0])  # where it was seen, not the coarser inference
+
+
+def test_block_seen_again_in_its_colour_replaces_the_unknown_one():
+    from bt_arbrain.perception import load_config
+    from bt_arbrain.perception.tracking import assign_ids
+
+    previous = {"unknown_block": _block("unknown_block", "unknown", (0.5, 0.0, 0.02), inferred=True)}
+    out = assign_ids([_block("", "blue", (0.5, 0.001, 0.02))], load_config().concepts, previous, _frame_seeing(0.04))
+    assert set(out) == {"blue_block"}
+
+
+def test_a_block_lifted_off_leaves_no_ghost():
+    """Where a block stood on a tower the block below is seen now: not hidden, gone."""
+    from bt_arbrain.perception.tracking import occluded
+
+    was_on_top = _block("red_block", "red", (0.6, 0.0, 0.06))
+    assert not occluded(was_on_top, _frame_seeing(0.04))  # the block below's top is seen
+    assert occluded(was_on_top, _frame_seeing(0.12))  # something stands on it
+    assert not occluded(was_on_top, _frame_seeing(0.08))  # its own top
+
+
+def test_ring_fit_ignores_a_block_of_the_bowls_colour_inside():
+    from bt_arbrain.perception.bowls import find_bowls, ring_members
+
+    rng = np.random.default_rng(0)
+    b = catalog.BOWL
+    r_in, r_out = b.inner_radius, b.inner_radius + b.wall_thickness
+    c = np.array([0.5, 0.1])
+    a = rng.uniform(0, 2 * np.pi, 4000)
+    r = np.sqrt(rng.uniform(0, 1, 4000)) * r_in
+    floor = np.c_[c + np.c_[r * np.cos(a), r * np.sin(a)], np.full(4000, b.floor_thickness)]
+    a = rng.uniform(0, 2 * np.pi, 1500)
+    r = rng.uniform(r_in, r_out, 1500)
+    rim = np.c_[c + np.c_[r * np.cos(a), r * np.sin(a)], np.full(1500, b.wall_height)]
+    block = np.c_[c + (0.05, 0.0) + rng.uniform(-0.02, 0.02, (600, 2)), np.full(600, 0.046)]  # against the wall
+    pts = np.vstack([floor[floor[:, 0] < c[0] + 0.03], rim, block])  # the block hides part of the floor
+    (ring,) = find_bowls(pts[:, :2], pts[:, 2])
+    assert np.linalg.norm(ring.center - c) < 0.002 and abs(ring.z_rim - b.wall_height) < 0.001
+    members = ring_members(pts[:, :2], pts[:, 2], ring)
+    assert members[-600:].mean() < 0.1 and members[:-600].mean() > 0.95
+
+
+def test_two_ends_of_a_brick_under_a_block_are_one_brick():
+    from bt_arbrain.perception.separation import separate
+    from bt_arbrain.perception.states import face_for_height
+
+    g = np.mgrid[-0.04:0.04:0.0015, -0.02:0.02:0.0015].reshape(2, -1).T
+    ends = g[np.abs(g[:, 0]) > 0.02]  # a 4 cm block covers the middle
+    labels = separate(ends, np.full(len(ends), 0.03), 0.002, 0.006, lambda t: face_for_height(catalog.BRICK, t), 0.3)
+    assert set(labels) == {1}
+    # Two bricks end to end (8 mm apart) stay two.
+    two = np.vstack([g + (0.044, 0.0), g - (0.044, 0.0)])
+    labels = separate(two, np.full(len(two), 0.03), 0.002, 0.006, lambda t: face_for_height(catalog.BRICK, t), 0.3)
+    assert len(set(labels)) == 2
