@@ -95,8 +95,9 @@ class Relation:
 class SceneState:
     """S_t = (D_t, R_t, q_t) plus task regions.
 
-    regions holds named task regions in the base frame, e.g.
-    "bowl": {"center": (3,), "radius": m}, "pyramid_area": {"pose": 4x4, "size": (2,)},
+    regions holds named task regions in the base frame, e.g. one per bowl keyed by its id
+    ("bowl", "red_bowl", ...): {"center": (3,) rim centre, "radius": inner radius m},
+    "pyramid_area": {"pose": 4x4, "size": (2,)},
     "board": {"pose": 4x4, "size": (2,), "residual": bool mask in board coordinates,
     "residual_area": fraction of the board in [0, 1]}.
     """
