@@ -41,7 +41,11 @@ VARIANTS: tuple[str, ...] = tuple(VARIANT_LABELS)
 FAULT_LABELS: dict[str, str] = {
     "none": "none",
     "human-disturbance": "human disturbance",
+    "human-takes-back": "placed object taken back",
+    "human-knocks-pyramid": "pyramid's upper level knocked off",
+    "human-moves-eraser": "eraser taken mid-wipe",
     "grasp-slip": "grasp slip",
+    "double-slip": "two grasp slips",
     "perception-noise": "perception noise",
     "actuation-noise": "actuation noise",
 }

@@ -25,7 +25,7 @@ from bt_arbrain.grounding import GivenTaskGrounder, Grounder, make_grounder, tas
 from bt_arbrain.selection import PlanResult
 from bt_arbrain.types import GroundedTask
 
-from .fault_schedule import FaultSchedule
+from .faults import FaultSchedule
 from .protocol import FAULTS, PLANNERS, SCENES, VARIANTS
 
 #: The command each scene's family is run with when none is given.

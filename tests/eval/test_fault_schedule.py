@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from bt_arbrain.eval.fault_schedule import SPOT_CLEARANCE, free_spot
+from bt_arbrain.eval.faults import SPOT_CLEARANCE, free_spot
 from bt_arbrain.geometry import footprint, footprint_gap, rot_z, yaw_of
 
 sim = pytest.importorskip("sim")
