@@ -6,7 +6,9 @@ every node stays a thin adapter. It sees the world only through `Robot` and `Cam
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Sequence
+
+import numpy as np
 
 from bt_arbrain import verification
 from bt_arbrain.composition import CompositionError
@@ -20,6 +22,12 @@ from bt_arbrain.selection.cost import CostModel, sequence_cost
 from bt_arbrain.skills.context import SkillContext
 from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, RobotState, RunState, SceneState
 
+#: A verified pyramid slot is undone only when plainly empty: no brick centre within
+#: SLOT_GONE (m) of it, and nothing within SLOT_COVER (m, xy) of it more than SLOT_COVER_Z
+#: (m) higher, which could hide one (a brick of the next level).
+SLOT_GONE = 0.03
+SLOT_COVER = 0.06
+SLOT_COVER_Z = 0.02
 #: The ablations a run may be asked for (`arbrain run --variant`).
 ABLATIONS = ("full", "no-state-inference", "no-cost-selection", "open-loop", "single-call")
 
@@ -187,14 +195,24 @@ class Brain:
     def recheck_verified(self) -> list[str]:
         """Un-verify, and return, the verified goals the latest scene plainly contradicts:
         their object is seen (not inferred or occluded) and the goal's check fails, e.g. a
-        block knocked back out of the bowl. Goals without a named object (a pyramid slot,
-        whose brick may be hidden under the next level) are kept."""
+        block knocked back out of the bowl; a goal without a named object (a pyramid slot)
+        when its spot is plainly empty (`_slot_plainly_empty`), e.g. the upper level
+        knocked off. A slot merely out of view or a little off stays verified."""
         undone = []
         scene = self.state.scene
         for goal_id in list(self.state.record.verified_goals):
             goal = self.bound_goal(goal_id)
-            obj = scene.objects.get(goal.target) if goal is not None and scene is not None else None
-            if obj is None or goal.verify is None or obj.attrs.get("inferred") or obj.attrs.get("occluded"):
+            if goal is None or goal.verify is None or scene is None:
+                continue
+            if not goal.target and goal.verify.name == "at_slot":
+                if self._slot_plainly_empty(goal.verify.args["pose"]):
+                    reason = f"no brick within {SLOT_GONE * 1000:.0f} mm of {goal.verify.args.get('slot', goal_id)}"
+                    self.state.record.unmark_verified(goal_id)
+                    self.note_failure(f"goal {goal_id} undone: {reason}")
+                    undone.append(goal_id)
+                continue
+            obj = scene.objects.get(goal.target)
+            if obj is None or obj.attrs.get("inferred") or obj.attrs.get("occluded"):
                 continue
             ok, reason = verification.evaluate(goal.verify, self.condition_context())
             if not ok:
@@ -202,6 +220,19 @@ class Brain:
                 self.note_failure(f"goal {goal_id} undone: {reason}")
                 undone.append(goal_id)
         return undone
+
+    def _slot_plainly_empty(self, pose: Sequence[float]) -> bool:
+        """No brick's centre within SLOT_GONE of the slot's [x, y, z], and nothing seen above
+        the slot that could hide one (an object within SLOT_COVER (m, xy) of it, higher)."""
+        assert self.state.scene is not None
+        target = np.asarray(pose[:3], dtype=float)
+        for obj in self.state.scene.objects.values():
+            if obj.concept == "brick" and float(np.linalg.norm(obj.position - target)) < SLOT_GONE:
+                return False
+            if (float(np.linalg.norm(obj.position[:2] - target[:2])) < SLOT_COVER
+                    and obj.position[2] > target[2] + SLOT_COVER_Z):
+                return False
+        return True
 
     def note_failure(self, message: str) -> None:
         """Remember why the latest check or action failed (the replan's reason)."""

@@ -60,7 +60,7 @@ def guarded_action(action: AtomicAction, index: int) -> list[NodeSpec]:
     return out
 
 
-VERIFICATION_TYPES = ("Guard", "Observe", "VerifyGoal")
+VERIFICATION_TYPES = ("Guard", "Observe", "VerifyGoal", "GoalsStillHold")
 
 
 def without_verification(spec: NodeSpec) -> NodeSpec:
@@ -94,6 +94,8 @@ def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path |
                for goal_id in goals if goal_id not in acted_on]
     if not blocks:
         blocks.append(NodeSpec("TaskComplete", "nothing left to do"))
+    else:  # what was verified early may have been undone since: the last observation decides
+        blocks.append(NodeSpec("GoalsStillHold", "goals still hold?"))
     plan = NodeSpec("Sequence", "Plan", {"memory": True}, blocks)
     return plan if verify else without_verification(plan)
 

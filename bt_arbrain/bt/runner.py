@@ -17,7 +17,7 @@ from .brain import Brain
 from .builder import build
 from .compiler import compile_plan, trees_dir, without_verification
 from .context import BuildContext
-from .nodes import PlanSlot
+from .nodes import PlanSlot, Replan
 from .ports import Ports
 from .spec import NodeSpec, TreeError
 from .validation import check_flow, validate
@@ -104,6 +104,12 @@ class Runner:
         if self._pending is not None:
             self.plan_spec = self._install(self._pending)
             self._pending = None
+            # The replanning subtree is done once its plan is in: reset it, so the next
+            # failure (even of a plan that fails on its first tick) starts it from the top
+            # and spends a replan from the budget, never re-planning in a loop for free.
+            for node in self.root.iterate():
+                if isinstance(node, Replan) and node.status == Status.RUNNING:
+                    node.stop(Status.INVALID)
 
     def run(self) -> RunOutcome:
         """Tick until the root succeeds or fails, or the robot-clock time limit passes."""

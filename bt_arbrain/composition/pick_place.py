@@ -17,6 +17,7 @@ from bt_arbrain.catalog import BLOCK, BOWL
 from bt_arbrain.geometry import yaw_of
 from bt_arbrain.hand import HandState, hand_state_of
 from bt_arbrain.types import ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
+from bt_arbrain import verification
 from bt_arbrain.verification import in_region
 
 from .common import CompositionError, chain, grasp_z, pick_body, place_body, safe_height, symmetric_yaws
@@ -115,6 +116,13 @@ def _option(slot: str, goal: GroundedGoal, obj: str, pickup: Pickup, spot: tuple
 
 
 def _satisfied(goal: GroundedGoal, scene: SceneState) -> bool:
-    """Already in its region (and not held): nothing to do for this goal."""
+    """Already met (and not held): nothing to do for this goal. Judged by the goal's own
+    verification condition where it has one (the check that will verify it, margins and
+    all), so a block at a bowl's edge that the check would reject is placed again."""
     obj = scene.objects[goal.target]
-    return obj.state != "held" and in_region(obj.position, scene.regions[goal.params["region"]])
+    if obj.state == "held":
+        return False
+    if goal.verify is not None and scene.robot is not None:
+        ok, _ = verification.evaluate(goal.verify, verification.ConditionContext(robot=scene.robot, scene=scene))
+        return ok
+    return in_region(obj.position, scene.regions[goal.params["region"]])

@@ -89,25 +89,26 @@ def test_compiled_plan_round_trip(small_plan, tmp_path: Path) -> None:
 
 GOLDEN = """\
 Sequence "Plan" [memory=True]
-`-- Sequence "red_block in bowl" [memory=True]
-    +-- Guard "scene as planned?" [condition=scene_as_planned]
-    +-- Skill "01 move red_block to (0.500, 0.100, 0.120, +0.00)" [kind=move target=red_block goal=red_block_in_bowl]
-    +-- Guard "ee_at_pose?" [condition=ee_at_pose]
-    +-- Skill "02 descend red_block z=0.020" [kind=descend target=red_block goal=red_block_in_bowl]
-    +-- Guard "depth_reached_or_contact?" [condition=depth_reached_or_contact]
-    +-- Skill "03 close red_block width=0.040" [kind=close target=red_block goal=red_block_in_bowl]
-    +-- Guard "object_held?" [condition=object_held]
-    +-- Skill "04 lift red_block z=0.150" [kind=lift target=red_block goal=red_block_in_bowl]
-    +-- Guard "object_lifted?" [condition=object_lifted]
-    +-- Skill "05 move bowl to (0.450, -0.150, 0.150, +0.00)" [kind=move target=bowl goal=red_block_in_bowl]
-    +-- Guard "ee_at_pose?" [condition=ee_at_pose]
-    +-- Skill "06 descend bowl z=0.070" [kind=descend target=bowl goal=red_block_in_bowl]
-    +-- Guard "depth_reached_or_contact?" [condition=depth_reached_or_contact]
-    +-- Skill "07 release red_block width=0.080" [kind=release target=red_block goal=red_block_in_bowl]
-    +-- Guard "gripper_open?" [condition=gripper_open]
-    +-- Guard "object_released?" [condition=object_released]
-    +-- Observe "observe red_block"
-    `-- VerifyGoal "red_block in bowl?" [goal=red_block_in_bowl]"""
++-- Sequence "red_block in bowl" [memory=True]
+|   +-- Guard "scene as planned?" [condition=scene_as_planned]
+|   +-- Skill "01 move red_block to (0.500, 0.100, 0.120, +0.00)" [kind=move target=red_block goal=red_block_in_bowl]
+|   +-- Guard "ee_at_pose?" [condition=ee_at_pose]
+|   +-- Skill "02 descend red_block z=0.020" [kind=descend target=red_block goal=red_block_in_bowl]
+|   +-- Guard "depth_reached_or_contact?" [condition=depth_reached_or_contact]
+|   +-- Skill "03 close red_block width=0.040" [kind=close target=red_block goal=red_block_in_bowl]
+|   +-- Guard "object_held?" [condition=object_held]
+|   +-- Skill "04 lift red_block z=0.150" [kind=lift target=red_block goal=red_block_in_bowl]
+|   +-- Guard "object_lifted?" [condition=object_lifted]
+|   +-- Skill "05 move bowl to (0.450, -0.150, 0.150, +0.00)" [kind=move target=bowl goal=red_block_in_bowl]
+|   +-- Guard "ee_at_pose?" [condition=ee_at_pose]
+|   +-- Skill "06 descend bowl z=0.070" [kind=descend target=bowl goal=red_block_in_bowl]
+|   +-- Guard "depth_reached_or_contact?" [condition=depth_reached_or_contact]
+|   +-- Skill "07 release red_block width=0.080" [kind=release target=red_block goal=red_block_in_bowl]
+|   +-- Guard "gripper_open?" [condition=gripper_open]
+|   +-- Guard "object_released?" [condition=object_released]
+|   +-- Observe "observe red_block"
+|   `-- VerifyGoal "red_block in bowl?" [goal=red_block_in_bowl]
+`-- GoalsStillHold "goals still hold?\""""
 
 
 def test_golden_outline_of_a_small_plan(small_plan) -> None:
@@ -119,7 +120,7 @@ def test_open_loop_plan_has_no_guards(small_plan) -> None:
     sequence, task = small_plan
     spec = compile_plan(sequence, task, verify=False)
     types = {n.type for n in spec.walk()}
-    assert "Skill" in types and not types & {"Guard", "Observe", "VerifyGoal"}
+    assert "Skill" in types and not types & {"Guard", "Observe", "VerifyGoal", "GoalsStillHold"}
 
 
 def test_a_goal_that_needs_no_action_is_still_verified(small_plan) -> None:
@@ -128,6 +129,6 @@ def test_a_goal_that_needs_no_action_is_still_verified(small_plan) -> None:
                         Condition("in_region", {"object": "blue_block", "region": "bowl"}))
     task = GroundedTask(task.command, task.family, [*task.goals, done])
     blocks = compile_plan(sequence, task).children
-    assert [b.name for b in blocks] == ["red_block in bowl", "blue_block_in_bowl already?"]
+    assert [b.name for b in blocks] == ["red_block in bowl", "blue_block_in_bowl already?", "goals still hold?"]
     assert [(n.type, n.params.get("goal")) for n in blocks[1].children] == [
         ("Observe", None), ("VerifyGoal", "blue_block_in_bowl")]

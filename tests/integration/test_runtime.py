@@ -147,6 +147,44 @@ def test_replanning_that_finds_no_plan_ends_the_run_with_its_reason():
         scene.close()
 
 
+def test_a_plan_failing_on_its_first_tick_spends_the_replan_budget(monkeypatch):
+    """A composer that wrongly thinks the block is already in the bowl plans nothing: each
+    new plan fails on the tick it is installed (its goal check, the arm already out of
+    view). Every such failure must go through the budget, not loop in place."""
+    from bt_arbrain.composition import pick_place
+    monkeypatch.setattr(pick_place, "_satisfied", lambda goal, scene: True)
+    scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
+    try:
+        brain = brain_for(scene)
+        runner = Runner(brain, brain.make_plan())
+        ticks = []
+
+        def bounded(_tree) -> None:
+            ticks.append(1)
+            assert len(ticks) < 1000, "replanning loops without spending its budget"  # it takes < 100
+
+        runner.observe(bounded)
+        outcome = runner.run()
+        assert not outcome.success and brain.record.replans == 8
+        assert outcome.reason.startswith("replanning budget of 8 spent; last failure: goal in:red_block:bowl")
+    finally:
+        scene.close()
+
+
+@pytest.mark.parametrize("fault, scene_name, opts", [
+    ("human-takes-back", "pick-place", (("blocks", "2"),)),
+    ("double-slip", "pick-place", (("blocks", "1"),)),
+    ("human-moves-eraser", "clean-board", ()),
+    ("human-knocks-pyramid", "pyramid-flat", ()),
+])
+def test_harder_faults_are_injected_and_recovered(fault, scene_name, opts):
+    rec = run_trial(TrialSpec(scene_name, seed=0, fault=fault, scene_opts=opts))
+    injected = [f for f in rec["faults_injected"] if f["fault"] == fault]
+    assert len(injected) == {"double-slip": 2, "human-knocks-pyramid": 2}.get(fault, 1)
+    assert rec["replans"] >= 1
+    assert rec["success"] and rec["task_progress"] == 100.0
+
+
 def test_the_time_limit_stops_the_run():
     scene = sim.make_scene("pick-place", seed=0, options={"blocks": "1"})
     try:
