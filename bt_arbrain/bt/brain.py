@@ -195,9 +195,9 @@ class Brain:
     def recheck_verified(self) -> list[str]:
         """Un-verify, and return, the verified goals the latest scene plainly contradicts:
         their object is seen (not inferred or occluded) and the goal's check fails, e.g. a
-        block knocked back out of the bowl; a goal without a named object (a pyramid slot)
-        when its spot is plainly empty (`_slot_plainly_empty`), e.g. the upper level
-        knocked off. A slot merely out of view or a little off stays verified."""
+        block knocked back out of the bowl, or it is not seen at all; a goal without a named
+        object (a pyramid slot) when its spot is plainly empty (`_slot_plainly_empty`), e.g.
+        the upper level knocked off. A slot merely out of view or a little off stays verified."""
         undone = []
         scene = self.state.scene
         for goal_id in list(self.state.record.verified_goals):
@@ -212,9 +212,12 @@ class Brain:
                     undone.append(goal_id)
                 continue
             obj = scene.objects.get(goal.target)
-            if obj is None or obj.attrs.get("inferred") or obj.attrs.get("occluded"):
+            if obj is not None and (obj.attrs.get("inferred") or obj.attrs.get("occluded")):
                 continue
-            ok, reason = verification.evaluate(goal.verify, self.condition_context())
+            # Not seen at all (perception keeps what something seen above could hide, flagged
+            # occluded): it is gone from where it was verified, e.g. pushed over a bowl's rim.
+            ok, reason = (False, f"{goal.target} is no longer seen") if obj is None else \
+                verification.evaluate(goal.verify, self.condition_context())
             if not ok:
                 self.state.record.unmark_verified(goal_id)
                 self.note_failure(f"goal {goal_id} undone: {reason}")

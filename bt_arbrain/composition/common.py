@@ -126,12 +126,20 @@ def pick_body(obj_id: str, z_grasp: float, width: float, safe_z: float, goal: st
     ]
 
 
+def release_opening(width: float) -> float:
+    """How far to open the fingers (m) to let go of an object `width` wide: as far as for
+    grasping it (PREGRASP_MARGIN beyond), not fully, so they do not sweep into neighbours."""
+    return min(GRIPPER_MAX_WIDTH, width + PREGRASP_MARGIN)
+
+
 def place_body(obj_id: str, above: Pose, z_release: float, goal: str, release_xi: dict[str, Any],
-               extra: Sequence[Condition] = ()) -> list[AtomicAction]:
-    """Move (above the target, rotating to its yaw) -> Descend (stops on contact) -> Release,
-    whose verification includes `extra` (the goal's condition)."""
+               extra: Sequence[Condition] = (), opening: float | None = None) -> list[AtomicAction]:
+    """Move (above the target, rotating to its yaw) -> Descend (stops on contact) -> Release
+    (opening the fingers to `opening` m, fully by default), whose verification includes
+    `extra` (the goal's condition)."""
     return [
         act("move", obj_id, {"pose": list(above)}, goal=goal),
         act("descend", obj_id, {"z": z_release}, goal=goal),
-        act("release", obj_id, release_xi, goal=goal, extra=extra),
+        act("release", obj_id, release_xi, {"width": opening} if opening is not None else None, goal=goal,
+            extra=extra),
     ]

@@ -13,38 +13,67 @@ import math
 
 import numpy as np
 
+from bt_arbrain import verification
 from bt_arbrain.catalog import BLOCK, BOWL
 from bt_arbrain.geometry import yaw_of
 from bt_arbrain.hand import HandState, hand_state_of
 from bt_arbrain.types import ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
-from bt_arbrain import verification
 from bt_arbrain.verification import in_region
 
-from .common import CompositionError, chain, grasp_z, pick_body, place_body, safe_height, symmetric_yaws
+from .common import (
+    CompositionError,
+    chain,
+    grasp_z,
+    pick_body,
+    place_body,
+    release_opening,
+    safe_height,
+    symmetric_yaws,
+)
 from .problem import Option, Pickup, PlanProblem, Slot
 
 DROP_MARGIN = 0.035  # m: drop spots' distance inside the bowl's inner radius
 DROP_LIFT = 0.01  # m: a block is released this far above where it comes to rest
 SPOTS_PER_LAYER = 5  # a ring of 4 and the centre, then the next layer up
+#: m: a drop spot beside a block already lying in the bowl keeps at least this much between
+#: the two centres (1 cm between their faces); the spots farthest from such blocks come first.
+OCCUPIED_GAP = BLOCK.size[0] + 0.01
+#: m: and two such spots keep this much between them (they are filled one after another).
+SPOT_GAP = BLOCK.size[0] + 0.02
 
 
 def drop_spots(region: dict, n: int, occupied: list[np.ndarray]) -> list[tuple[float, float, float]]:
     """n release points [x, y, z] (grasp frame, m) inside a bowl region, nearest to the robot
-    first, skipping spots an object already lying in the bowl takes."""
+    first: a ring of 4 and the centre, then the same points a layer up. With blocks already
+    lying in the bowl (`occupied`, their positions), the first layer's points come from a
+    ring of 8 and the centre instead, farthest from those blocks first (at least
+    OCCUPIED_GAP), each SPOT_GAP from the others, so letting go beside a neighbour never
+    pushes it up the wall."""
     c = np.asarray(region["center"], dtype=float)
     floor = c[2] - BOWL.wall_height + BOWL.floor_thickness
     ring = max(float(region["radius"]) - DROP_MARGIN, 0.0)
     toward_base = math.atan2(-c[1], -c[0])
-    planar = [c[:2] + ring * np.array([math.cos(toward_base + k * math.pi / 2), math.sin(toward_base + k * math.pi / 2)])
-              for k in range(SPOTS_PER_LAYER - 1)] + [c[:2]]
-    spots: list[tuple[float, float, float]] = []
-    layer = 0
+
+    def on_ring(k: int, of: int) -> np.ndarray:
+        angle = toward_base + 2.0 * math.pi * k / of
+        return c[:2] + ring * np.array([math.cos(angle), math.sin(angle)])
+
+    planar = [on_ring(k, SPOTS_PER_LAYER - 1) for k in range(SPOTS_PER_LAYER - 1)] + [c[:2]]
+    first = planar
+    if occupied:
+        candidates = [on_ring(k, 8) for k in (0, 2, 4, 6, 1, 3, 5, 7)] + [c[:2]]
+        clearance = [min(float(np.linalg.norm(xy - o[:2])) for o in occupied) for xy in candidates]
+        # Farthest from what lies there first (to the cm, so near-ties keep the ring-of-4 order).
+        order = sorted(range(len(candidates)), key=lambda i: (-round(clearance[i], 2), i))
+        first = []
+        for i in order:
+            if clearance[i] >= OCCUPIED_GAP - 1e-9 and all(np.linalg.norm(candidates[i] - f) >= SPOT_GAP for f in first):
+                first.append(candidates[i])
+    spots = [(float(xy[0]), float(xy[1]), float(floor + BLOCK.size[2] * 0.5 + DROP_LIFT)) for xy in first]
+    layer = 1
     while len(spots) < n:
-        for xy in planar:
-            if layer == 0 and any(np.linalg.norm(xy - o[:2]) < BLOCK.size[0] for o in occupied):
-                continue
-            z = floor + BLOCK.size[2] * (layer + 0.5) + DROP_LIFT
-            spots.append((float(xy[0]), float(xy[1]), float(z)))
+        z = floor + BLOCK.size[2] * (layer + 0.5) + DROP_LIFT
+        spots += [(float(xy[0]), float(xy[1]), float(z)) for xy in planar]
         layer += 1
     return spots[:n]
 
@@ -86,8 +115,9 @@ def compose_pick_place(task: GroundedTask, scene: SceneState, record: ExecutionR
         for k, spot in enumerate(spots):
             if start.holding and (k == 0) != (goal.target == start.holding):
                 continue  # a block already in the hand is placed first, in spot 0
+            opening = release_opening(grasp_axes(obj)[1])
             options[(slots[k].name, goal.target)] = [
-                _option(slots[k].name, goal, obj.id, p, spot, region_name, safe_z) for p in pickups]
+                _option(slots[k].name, goal, obj.id, p, spot, region_name, safe_z, opening) for p in pickups]
     period = 2.0 * math.pi / min(orders)
     return [PlanProblem("pick-place", f"{len(open_goals)} blocks into the {region_name}", start, slots, options,
                         safe_z, period, obstacles=list(scene.objects.values()))]
@@ -107,9 +137,9 @@ def block_pickups(obj: ObjectDescriptor, start: HandState, safe_z: float) -> tup
 
 
 def _option(slot: str, goal: GroundedGoal, obj: str, pickup: Pickup, spot: tuple[float, float, float], region: str,
-            safe_z: float) -> Option:
+            safe_z: float, opening: float) -> Option:
     place = place_body(obj, (spot[0], spot[1], safe_z, pickup.yaw), spot[2], goal.id, {"region": region},
-                       [goal.verify] if goal.verify else [])
+                       [goal.verify] if goal.verify else [], opening=opening)
     body = pickup.actions + tuple(place)
     return Option(slot, obj, f"{pickup.label} -> {slot}", pickup.entry_state, body,
                   chain(pickup.entry_state, body), goal.id, pickup)

@@ -46,6 +46,7 @@ from .common import (
     grasp_z,
     pick_body,
     place_body,
+    release_opening,
     safe_height,
     symmetric_yaws,
 )
@@ -588,7 +589,8 @@ class _Composer:
         for pickup in self._pickups(obj_id):
             yaw = closest_yaw(dest.yaws, pickup.yaw, (x, y)) if dest.yaws else pickup.yaw
             release = dest.release or {"place": [x, y, z]}
-            place = place_body(obj_id, (x, y, self.safe_z, yaw), z + dest.lift, goal.id, release, extra)
+            opening = release_opening(grasp_axes(self.objects[obj_id])[1]) if "region" in release else None
+            place = place_body(obj_id, (x, y, self.safe_z, yaw), z + dest.lift, goal.id, release, extra, opening)
             body = pickup.actions + tuple(place)
             out.append(Option(goal.id, obj_id, f"{pickup.label} -> {dest.label}", pickup.entry_state, body,
                               chain(pickup.entry_state, body), goal.id, pickup, tokens=dest.consumes,

@@ -7,7 +7,8 @@ import reasoning_scenes as scenes
 
 from bt_arbrain import skills
 from bt_arbrain.composition import CompositionError, compose
-from bt_arbrain.composition.common import top_z
+from bt_arbrain.composition.common import PREGRASP_MARGIN, top_z
+from bt_arbrain.composition.pick_place import OCCUPIED_GAP, SPOT_GAP, drop_spots
 from bt_arbrain.grounding import RulesGrounder
 from bt_arbrain.selection import CostModel, Feasibility, plan
 from bt_arbrain.selection.evaluate import EvaluatedProblem
@@ -58,10 +59,26 @@ def test_pick_place_is_the_nominal_seven_action_sequence():
     assert lower.xi["z"] < bowl["center"][2]  # released inside the bowl, below the rim
     names = {c.name for c in release.verify}
     assert {"gripper_open", "object_released", "in_region"} <= names
+    # It lets go opening only as far as for the grasp: the fingers do not sweep into neighbours.
+    assert release.kappa["width"] == pytest.approx(0.04 + PREGRASP_MARGIN)
     assert {c.name for c in close.verify} == {"object_held"} and {c.name for c in lift.verify} == {"object_lifted"}
     # 4-fold symmetry: the grasp yaw is the block's yaw turned by 90 deg steps, closest to the hand (yaw 0)
     assert abs(move.xi["pose"][3]) <= math.pi / 4 + 1e-9
     assert math.remainder(move.xi["pose"][3] - 0.3, math.pi / 2) == pytest.approx(0.0, abs=1e-9)
+
+
+def test_drop_spots_keep_clear_of_blocks_already_in_the_bowl():
+    region = scenes.bowl_region()
+    nominal = drop_spots(region, 5, [])
+    assert len({s[:2] for s in nominal}) == 5 and len({s[2] for s in nominal}) == 1  # ring of 4 + centre
+    lying = [np.array([*nominal[1][:2], 0.03]), np.array([*region["center"][:2], 0.03])]
+    spots = drop_spots(region, 3, lying)
+    floor_z = nominal[0][2]
+    for k, (x, y, z) in enumerate(spots):
+        assert z == pytest.approx(floor_z)  # still on the floor, beside them
+        assert all(math.dist((x, y), o[:2]) >= OCCUPIED_GAP - 1e-9 for o in lying)
+        assert all(math.dist((x, y), other[:2]) >= SPOT_GAP - 1e-9 for other in spots[:k])
+        assert math.dist((x, y), region["center"][:2]) < region["radius"] - 0.02  # inside the wall
 
 
 def test_second_unit_leaves_the_bowl_straight_up():
