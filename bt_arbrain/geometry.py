@@ -134,9 +134,14 @@ def half_extent_along(pose: np.ndarray, extent: Sequence[float], direction_xy: S
 
 def bottom_z(pose: np.ndarray, extent: Sequence[float]) -> float:
     """Lowest point (m) of an oriented box."""
-    return float(np.asarray(pose)[2, 3] - (np.abs(np.asarray(pose)[:3, :3]) @ (np.asarray(extent, dtype=float) / 2.0))[2])
+    return float(np.asarray(pose)[2, 3] - _half_height(pose, extent))
 
 
 def top_z(pose: np.ndarray, extent: Sequence[float]) -> float:
     """Highest point (m) of an oriented box."""
-    return float(np.asarray(pose)[2, 3] + (np.abs(np.asarray(pose)[:3, :3]) @ (np.asarray(extent, dtype=float) / 2.0))[2])
+    return float(np.asarray(pose)[2, 3] + _half_height(pose, extent))
+
+
+def _half_height(pose: np.ndarray, extent: Sequence[float]) -> float:
+    """Half the vertical extent (m) of an oriented box."""
+    return float((np.abs(np.asarray(pose)[:3, :3]) @ (np.asarray(extent, dtype=float) / 2.0))[2])

@@ -24,7 +24,8 @@ class Move(Skill):
     name: ClassVar[str] = "move"
     summary: ClassVar[str] = "move the end effector to a pose or along a path (free or in contact)"
     params: ClassVar[tuple[Param, ...]] = (
-        Param("pose", "pose", "xi", "m, rad", required=False, doc="target [x, y, z, yaw] of the grasp frame, base frame"),
+        Param("pose", "pose", "xi", "m, rad", required=False,
+              doc="target [x, y, z, yaw] of the grasp frame, base frame"),
         Param("path", "path", "xi", "m, rad", required=False, doc="waypoints [[x, y, z, yaw], ...] followed in order"),
         Param("speed", "float", "xi", "m/s", required=False, default=None, low=0.005, high=1.0,
               doc="peak translational speed (controller default when omitted)"),

@@ -90,7 +90,8 @@ def compile_plan(sequence: ActionSequence, task: GroundedTask, templates: Path |
     acted_on = {a.goal for a in sequence.actions}
     # A goal that needs no action (already true in the scene) is still verified from observation.
     blocks += [NodeSpec("Sequence", f"{goal_id} already?", {"memory": True},
-                        [NodeSpec("Observe", f"observe {goal_id}"), NodeSpec("VerifyGoal", f"{goal_id}?", {"goal": goal_id})])
+                        [NodeSpec("Observe", f"observe {goal_id}"),
+                         NodeSpec("VerifyGoal", f"{goal_id}?", {"goal": goal_id})])
                for goal_id in goals if goal_id not in acted_on]
     if not blocks:
         blocks.append(NodeSpec("TaskComplete", "nothing left to do"))

@@ -161,14 +161,18 @@ def read_command(path: str | Path) -> str:
     return command if isinstance(command, str) else ""
 
 
+#: The parameters an outline shows beside a node's type and name.
+OUTLINED_PARAMS = ("memory", "condition", "kind", "target", "goal", "seconds", "attempts", "max_replans", "policy",
+                   "include")
+
+
 def outline(spec: NodeSpec, unicode: bool = True) -> str:
     """A static view of a tree file: one line per node with its type and key parameters."""
     branch, last, pipe, gap = ("├── ", "└── ", "│   ", "    ") if unicode else ("+-- ", "`-- ", "|   ", "    ")
     lines: list[str] = []
 
     def visit(node: NodeSpec, prefix: str, tail: str) -> None:
-        shown = {k: v for k, v in node.params.items() if k in ("memory", "condition", "kind", "target", "goal", "seconds",
-                                                                "attempts", "max_replans", "policy", "include")}
+        shown = {k: v for k, v in node.params.items() if k in OUTLINED_PARAMS}
         extra = " ".join(f"{k}={v}" for k, v in shown.items())
         label = f"{node.type}" + (f" \"{node.name}\"" if node.name else "") + (f" [{extra}]" if extra else "")
         lines.append(prefix + tail + label)

@@ -34,7 +34,8 @@ CONTACT_FORCE = 5.0  # N: the descent's contact threshold
 SWATHS = {"wide": (ERASER.size[0], ERASER.size[1]), "narrow": (ERASER.size[1], ERASER.size[0])}  # (across, along)
 
 
-def compose_clean_board(task: GroundedTask, scene: SceneState, record: ExecutionRecord | None = None) -> list[PlanProblem]:
+def compose_clean_board(task: GroundedTask, scene: SceneState,
+                        record: ExecutionRecord | None = None) -> list[PlanProblem]:
     """One plan problem: the board is the only slot, the eraser its resource."""
     goal = task.goals[0]
     board = scene.regions[goal.target]

@@ -67,7 +67,8 @@ def drop_spots(region: dict, n: int, occupied: list[np.ndarray]) -> list[tuple[f
         order = sorted(range(len(candidates)), key=lambda i: (-round(clearance[i], 2), i))
         first = []
         for i in order:
-            if clearance[i] >= OCCUPIED_GAP - 1e-9 and all(np.linalg.norm(candidates[i] - f) >= SPOT_GAP for f in first):
+            apart = all(np.linalg.norm(candidates[i] - f) >= SPOT_GAP for f in first)
+            if clearance[i] >= OCCUPIED_GAP - 1e-9 and apart:
                 first.append(candidates[i])
     spots = [(float(xy[0]), float(xy[1]), float(floor + BLOCK.size[2] * 0.5 + DROP_LIFT)) for xy in first]
     layer = 1
@@ -88,7 +89,8 @@ def grasp_axes(obj: ObjectDescriptor) -> tuple[float, float, int]:
     return (yaw, wy, 2) if wy < wx else (yaw + math.pi / 2, wx, 2)
 
 
-def compose_pick_place(task: GroundedTask, scene: SceneState, record: ExecutionRecord | None = None) -> list[PlanProblem]:
+def compose_pick_place(task: GroundedTask, scene: SceneState,
+                       record: ExecutionRecord | None = None) -> list[PlanProblem]:
     """One plan problem: drop spots as a precedence chain, the goal blocks as resources."""
     start = hand_state_of(scene)
     open_goals = [g for g in task.goals if not _satisfied(g, scene)]

@@ -20,11 +20,11 @@ from pathlib import Path
 from typing import Any, Callable, Iterable
 
 from bt_arbrain.eval.progress import Progress
-from bt_arbrain.sim.tasks import tabletop_trial
 from bt_arbrain.eval.protocol import DEFAULT_TRIALS, FAULTS, PLANNERS, SCENES, VARIANTS, check_names
-from bt_arbrain.eval.version import code_version
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
 from bt_arbrain.eval.trial import TrialSpec, run_trial, validate_spec
+from bt_arbrain.eval.version import code_version
+from bt_arbrain.sim.tasks import tabletop_trial
 
 #: A trial function: takes a TrialSpec-like object (the attributes of `TrialKey`) and returns
 #: the trial's --json record.

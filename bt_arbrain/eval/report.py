@@ -16,8 +16,16 @@ from bt_arbrain.eval.calibrate import calibrate
 from bt_arbrain.eval.metrics import ConditionStats, GroupKey, group_key, protocol_order, summarize, with_faults
 from bt_arbrain.eval.plots import write_plots
 from bt_arbrain.eval.protocol import CONDITION_LABELS, FAULT_LABELS, SCENES, VARIANT_LABELS
-from bt_arbrain.eval.reference import (ABLATION_TABLE, COMPARISON_TABLE, PAPER_ALPHA, PUBLISHED_ABLATION,
-                                       PUBLISHED_COMPARISON, SOURCE_LABEL, PublishedRow, published)
+from bt_arbrain.eval.reference import (
+    ABLATION_TABLE,
+    COMPARISON_TABLE,
+    PAPER_ALPHA,
+    PUBLISHED_ABLATION,
+    PUBLISHED_COMPARISON,
+    SOURCE_LABEL,
+    PublishedRow,
+    published,
+)
 from bt_arbrain.eval.store import TRIALS_FILE, records_in
 
 OURS_LABEL = "this campaign (simulation)"

@@ -146,7 +146,8 @@ def make_goal(
     elif relation == "at_slot":
         slot = pyramid_slots(scene).get(str(params.get("slot", "")))
         if slot is None:
-            raise GroundingError(f"unknown pyramid slot {params.get('slot')!r} (known: {', '.join(PYRAMID.supports())})")
+            known = ", ".join(PYRAMID.supports())
+            raise GroundingError(f"unknown pyramid slot {params.get('slot')!r} (known: {known})")
         params.setdefault("pose", list(slot.pose))
         params.setdefault("supports", list(slot.supports))
     elif relation == "clean":

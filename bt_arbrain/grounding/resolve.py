@@ -85,7 +85,8 @@ def _goal(spec: GoalSpec, scene: SceneState, workspace: Workspace) -> GroundedGo
         tool = spec.term("tool")
         params["tool"] = str(tool.value) if tool is not None else next((o.id for o in scene.of_concept("eraser")), "")
         if params["tool"] not in scene.objects:
-            raise GroundingError(f"{spec.path}.tool: there is no {params['tool'] or 'eraser'} in the scene to clean with")
+            tool_name = params["tool"] or "eraser"
+            raise GroundingError(f"{spec.path}.tool: there is no {tool_name} in the scene to clean with")
     return make_goal(target, relation, params, scene, tolerance or None, choices)
 
 

@@ -7,9 +7,9 @@
   selection is about to return, with results cached;
 - collisions: the grasp point, the fingertips, the fingers (open or shut), the palm's
   underside and the bottom of what the hand holds are swept along each straight segment
-  of a unit and tested against the other objects' boxes (shrunk by a few mm, so resting on a support is not a collision). Hitting a
-  movable resource only means "after that one has been moved" (e.g. the lower brick of a
-  stack); hitting anything else rejects the unit.
+  of a unit and tested against the other objects' boxes (shrunk by a few mm, so resting on
+  a support is not a collision). Hitting a movable resource only means "after that one
+  has been moved" (e.g. the lower brick of a stack); hitting anything else rejects the unit.
 """
 from __future__ import annotations
 

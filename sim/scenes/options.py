@@ -130,7 +130,8 @@ def resolution(name: str, value: str) -> tuple[int, int]:
     return (w, h)
 
 
-def parse_options(scene: str, options: Mapping[str, str] | None, spec: Mapping[str, tuple[Parser, Any]]) -> dict[str, Any]:
+def parse_options(scene: str, options: Mapping[str, str] | None,
+                  spec: Mapping[str, tuple[Parser, Any]]) -> dict[str, Any]:
     """Typed options: spec maps name -> (parser, default); unknown names are an error."""
     given = dict(options or {})
     unknown = sorted(set(given) - set(spec))

@@ -38,8 +38,8 @@ def test_the_docs_examples_validate(doc_files: Path):
 
 @pytest.mark.slow
 def test_the_docs_examples_run_as_written(doc_files: Path):
-    record = run_trial(TrialSpec("pick-place", seed=0, command="put all blocks in the bowl",
-                                 scene_opts=(("blocks", "1"),)), RunOptions(tree_file=str(doc_files / "two_reaches.yaml")))
+    spec = TrialSpec("pick-place", seed=0, command="put all blocks in the bowl", scene_opts=(("blocks", "1"),))
+    record = run_trial(spec, RunOptions(tree_file=str(doc_files / "two_reaches.yaml")))
     assert [a["kind"] for a in record["actions"]] == ["move", "move", "lift", "move"]
     assert all(a["status"] == "SUCCESS" for a in record["actions"])
     assert record["failure_reason"] == "plan finished without verified goals"  # a plan with no goals: nothing verified

@@ -73,7 +73,8 @@ root:
     root = build(load_tree(outer), BuildContext.for_run(brain))
     assert tick_until_done(root) == Status.SUCCESS
     guards = [n for n in root.iterate() if n.name == "open enough?"]
-    assert [g.feedback_message.split(" (")[0] for g in guards] == ["gripper open", "gripper at 80.0 mm, expected 500.0 mm"]
+    assert [g.feedback_message.split(" (")[0] for g in guards] == [
+        "gripper open", "gripper at 80.0 mm, expected 500.0 mm"]
     # Each SubTree instance has its own scope: the two guards read different keys.
     keys = [next(iter(g.ports.client.remappings.values())) for g in guards]
     assert keys[0].endswith("/narrow") and keys[1].endswith("/wide") and keys[0] != keys[1]

@@ -17,7 +17,8 @@ from bt_arbrain.verification.run import SCENE_DRIFT
 def context(planned: SceneState, now: SceneState, touched=()) -> ConditionContext:
     """What scene_as_planned reads: the plan's scene, the latest, what the plan acted on."""
     robot = RobotState(q=np.zeros(7), gripper_width=0.08, ee_pose=np.eye(4))
-    return ConditionContext(robot=robot, scene=now, run=RunState(planned_scene=planned, scene=now, touched=set(touched)))
+    run = RunState(planned_scene=planned, scene=now, touched=set(touched))
+    return ConditionContext(robot=robot, scene=now, run=run)
 
 
 def scene_as_planned(ctx: ConditionContext) -> tuple[bool, str]:

@@ -2,9 +2,9 @@
 from __future__ import annotations
 
 import pytest
+from control_helpers import URDF
 
 from bt_arbrain.control import CartesianQPController, PandaKinematics
-from control_helpers import URDF
 from bt_arbrain.sim import SimRobot, make_scene
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from control_helpers import hold
 
 from bt_arbrain.control import (
     ContactController,
@@ -16,7 +17,6 @@ from bt_arbrain.control import (
 )
 from bt_arbrain.control.kinematics import wrist_friendly_yaw
 from bt_arbrain.geometry import pose_from_xyzyaw, yaw_of
-from control_helpers import hold
 from bt_arbrain.sim import make_scene
 
 

@@ -3,10 +3,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from control_helpers import hold
 
 from bt_arbrain.control import CartesianQPController, ControlError, LinearTrajectory, MotionExecutor, Tolerances
 from bt_arbrain.geometry import pose_from_xyzyaw
-from control_helpers import hold
 
 
 def test_one_command_per_step_and_stop_holds(pick_place, kin, sim_ctrl):

@@ -1,17 +1,16 @@
 """PandaKinematics: FK against pybullet, Jacobian against finite differences, IK."""
 from __future__ import annotations
 
-
 import numpy as np
 import pinocchio as pin
 import pybullet as p
 import pytest
+from control_helpers import URDF, random_q
 
 from bt_arbrain.control import JointLimits, PandaKinematics
 from bt_arbrain.control.kinematics import wrist_friendly_yaw
 from bt_arbrain.control.limits import FER_LOWER, FER_UPPER
 from bt_arbrain.geometry import pose_from_xyzyaw, rotation_angle
-from control_helpers import URDF, random_q
 
 
 def test_fk_matches_pybullet(kin):

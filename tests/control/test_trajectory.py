@@ -70,7 +70,8 @@ def test_zero_length_motion():
 
 
 def test_path_visits_every_waypoint_and_stops_there():
-    wps = [pose_from_xyzyaw(p) for p in [(0.4, 0.0, 0.1, 0.0), (0.5, 0.0, 0.1, 0.0), (0.5, 0.1, 0.1, 0.0), (0.4, 0.1, 0.1, 0.3)]]
+    corners = [(0.4, 0.0, 0.1, 0.0), (0.5, 0.0, 0.1, 0.0), (0.5, 0.1, 0.1, 0.0), (0.4, 0.1, 0.1, 0.3)]
+    wps = [pose_from_xyzyaw(p) for p in corners]
     path = PathTrajectory(wps, v_max=0.1)
     assert path.duration == pytest.approx(sum(seg.duration for seg in path.segments))
     t = 0.0

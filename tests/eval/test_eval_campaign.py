@@ -10,9 +10,9 @@ from eval_fakes import InterruptAfter, crashing_trial, fake_trial
 
 from bt_arbrain.eval import campaign
 from bt_arbrain.eval.campaign import StoreMismatch, plan_trials, run_campaign
-from bt_arbrain.eval.version import code_version
 from bt_arbrain.eval.progress import Progress, format_duration
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
+from bt_arbrain.eval.version import code_version
 
 
 def stored_keys(out_dir) -> list[TrialKey]:

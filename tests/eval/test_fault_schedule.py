@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from bt_arbrain.eval.faults import SPOT_CLEARANCE, free_spot
-from bt_arbrain.geometry import footprint, footprint_gap, rot_z, yaw_of
+from bt_arbrain.geometry import footprint, footprint_gap, yaw_of
 
 sim = pytest.importorskip("sim")
 

@@ -96,7 +96,10 @@ def test_block_out_of_reach_is_rejected_with_a_reason():
 
 def test_ik_rejection_steers_to_another_grasp_yaw():
     scene = scenes.pick_place([scenes.block("red", 0.45, 0.0, yaw=0.1)])
-    banned = lambda pose: abs(math.remainder(pose[3] - 0.1, 2 * math.pi)) > 1e-3  # only yaw 0.1 + k pi/2, k != 0
+
+    def banned(pose) -> bool:  # only yaw 0.1 + k pi/2, k != 0
+        return abs(math.remainder(pose[3] - 0.1, 2 * math.pi)) > 1e-3
+
     best, report = select(problems("put the red block in the bowl", scene), feasibility=Feasibility(banned))
     yaws = {round(a.xi["pose"][3], 6) for a in best.actions if a.kind == "move" and "pose" in a.xi}
     assert all(abs(math.remainder(y - 0.1, 2 * math.pi)) > 1e-3 for y in yaws)

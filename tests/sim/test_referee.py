@@ -166,7 +166,8 @@ def _eraser_on_board(s, push_n: float, steps: int) -> int:
     uid = s.world.uid("eraser")
     for _ in range(steps):
         if push_n:
-            p.applyExternalForce(uid, -1, [0, 0, -push_n], T[:3, 3].tolist(), p.WORLD_FRAME, physicsClientId=s.world.cid)
+            p.applyExternalForce(uid, -1, [0, 0, -push_n], T[:3, 3].tolist(), p.WORLD_FRAME,
+                                 physicsClientId=s.world.cid)
         s.world.step()
     return int(ink.cells.sum())
 

@@ -12,6 +12,6 @@ from .placeholders import GoalActions, PlanSlot
 from .replan import DEFAULT_MAX_REPLANS, Replan
 from .skill import SkillNode
 
-__all__ = ["DEFAULT_MAX_REPLANS", "GoalActions", "GoalsStillHold", "Guard", "Inverter", "Observe", "Parallel", "Perceive", "PlanSlot",
-           "Replan", "Retry", "Selector", "Sequence", "SetBlackboard", "SkillNode", "SubTree", "TaskComplete",
-           "Timeout", "VerifyGoal", "rise", "rise_to_clearance"]
+__all__ = ["DEFAULT_MAX_REPLANS", "GoalActions", "GoalsStillHold", "Guard", "Inverter", "Observe", "Parallel",
+           "Perceive", "PlanSlot", "Replan", "Retry", "Selector", "Sequence", "SetBlackboard", "SkillNode", "SubTree",
+           "TaskComplete", "Timeout", "VerifyGoal", "rise", "rise_to_clearance"]

@@ -87,5 +87,6 @@ class TaskComplete(TreeNode, py_trees.behaviour.Behaviour):
         """Whether the record holds every goal; the count as feedback."""
         done = self.brain.task_complete()
         task = self.brain.task
-        self.feedback_message = f"{len(self.brain.record.verified_goals)}/{len(task.goals) if task else 0} goals verified"
+        total = len(task.goals) if task else 0
+        self.feedback_message = f"{len(self.brain.record.verified_goals)}/{total} goals verified"
         return Status.SUCCESS if done else Status.FAILURE

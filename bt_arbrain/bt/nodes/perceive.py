@@ -74,7 +74,8 @@ class Observe(TreeNode, py_trees.composites.Sequence):
 
     manifest = NodeManifest(
         "Observe", "leaf", "Rise, move the arm out of the camera's view, then perceive afresh.",
-        (Param("pose", "pose", required=False, unit="m, rad", doc="[x, y, z, yaw] observe pose (default: configured)"),),
+        (Param("pose", "pose", required=False, unit="m, rad",
+               doc="[x, y, z, yaw] observe pose (default: configured)"),),
         outputs=(OBJECTS,), ports_allowed=("pose",))
 
     def __init__(self, name: str, brain: Brain, pose: object = None) -> None:

@@ -63,7 +63,8 @@ class SkillNode(TreeNode, py_trees.decorators.Decorator):
          Param("xi", "dict", required=False, doc="geometric parameters (the skill's xi)"),
          Param("kappa", "dict", required=False, doc="gripper / contact parameters (the skill's kappa)"),
          Param("goal", "str", required=False, default="", doc="grounded goal served")),
-        outputs=(Param("held", "str", required=False, doc="id of the object the hand holds after the action ('' for none)"),),
+        outputs=(Param("held", "str", required=False,
+                       doc="id of the object the hand holds after the action ('' for none)"),),
         ports_allowed=("target", "xi", "kappa"))
 
     def __init__(self, name: str, brain: Brain, action: AtomicAction, adapt: Adapt | None = None) -> None:

@@ -12,7 +12,8 @@ JOINT_SIGMA = 0.002  # rad
 
 class PerceptionNoise(Fault):
     name = "perception-noise"
-    summary = f"depth noise sigma = {DEPTH_SIGMA * 1000:.0f} mm and colour noise sigma = {COLOR_SIGMA:.0f} from the start"
+    summary = (f"depth noise sigma = {DEPTH_SIGMA * 1000:.0f} mm and colour noise sigma = {COLOR_SIGMA:.0f} "
+               "from the start")
 
     def start(self) -> list[dict[str, Any]]:
         self.scene.faults.set_camera_noise(DEPTH_SIGMA, COLOR_SIGMA)
