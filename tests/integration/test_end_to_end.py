@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import pytest
 
+from bt_arbrain.eval.campaign import trial_spec
+from bt_arbrain.eval.store import TrialKey
 from bt_arbrain.eval.trial import TrialSpec, run_trial
+from bt_arbrain.sim.tasks.tabletop import TARGET_CATEGORIES
 
 pytestmark = pytest.mark.slow
 
@@ -24,6 +27,17 @@ def test_family_end_to_end(scene: str, seed: int):
         assert "push" in kinds  # a standing brick was tipped flat before it was placed
     if scene == "clean-board":
         assert rec["referee"]["progress"] > 80.0
+
+
+@pytest.mark.parametrize("category", ["matching_colors", "different_corners", "tower_3_named_top"])
+def test_tabletop_command_end_to_end(category: str):
+    """A tabletop command from the family's command set (seed s is category s mod 13), judged
+    against the goals the set wrote beside the command, never against the brain's reading."""
+    seed = TARGET_CATEGORIES.index(category)
+    rec = run_trial(trial_spec(TrialKey("tabletop", "full", "rules", "none", seed)))
+    assert rec["judged_against"] == "command set" and rec["referee"]["expected"]["goals"]
+    assert rec["success"], rec["failure_reason"]
+    assert rec["task_progress"] == 100.0 and not rec["referee"]["subgoals"]["outside"]
 
 
 def test_record_writes_a_video(tmp_path):
