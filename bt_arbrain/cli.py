@@ -29,6 +29,9 @@ examples:
   arbrain skills
   arbrain eval --scene pick-place --trials 10 --workers 2 --out runs/pp
   arbrain bench controller --json
+  arbrain bench language --json
+  arbrain session --scene tabletop --scene-opt blocks=red,green,blue --scene-opt bowls=red,blue
+  arbrain session --scene tabletop --script commands.txt --json
 """
 
 
@@ -53,7 +56,8 @@ def _trial_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--seed", type=int, default=0, help="scene seed: same seed, same scene (default 0)")
     p.add_argument("--scene-opt", action="append", default=[], metavar="KEY=VALUE",
                    help="scene option, e.g. blocks=5, colors=red,blue, irregular=3 (docs/sim.md)")
-    p.add_argument("--planner", default="rules", help=f"grounding backend: {', '.join(PLANNERS)} (default rules, offline)")
+    p.add_argument("--planner", default="rules",
+                   help=f"grounding backend: {', '.join(PLANNERS)} (default rules, offline)")
     p.add_argument("--variant", default="full", help=f"ablation: {', '.join(VARIANTS)}")
     p.add_argument("--fault", default="none", help=f"injected disturbance: {', '.join(FAULTS)}")
     p.add_argument("--show-tree", action="store_true", help="draw the behaviour tree live as statuses change")
@@ -83,7 +87,8 @@ def build_parser() -> argparse.ArgumentParser:
     _trial_args(run)
     run.add_argument("--save-tree", metavar="FILE.yaml", help="save the first compiled plan as a tree file")
 
-    ex = sub.add_parser("exec", help="run a saved tree file", description="Execute TREE.yaml (e.g. from run --save-tree).")
+    ex = sub.add_parser("exec", help="run a saved tree file",
+                        description="Execute TREE.yaml (e.g. from run --save-tree).")
     ex.add_argument("tree", help="tree YAML file")
     ex.add_argument("--command", dest="command_text", default="", help="command to ground (default: the file's)")
     _trial_args(ex)
@@ -114,8 +119,27 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--retry-errors", action="store_true", help="run again the trials whose record is a crash")
 
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
-    bench.add_argument("which", choices=("controller", "perception", "planning", "trial"))
+    bench.add_argument("which", choices=("controller", "perception", "planning", "language", "trial"))
     bench.add_argument("--json", action="store_true", help="print one JSON object")
+    bench.add_argument("--planner", default="rules",
+                       help="language: the grounder over the corpus (rules; anthropic / openai live when configured)")
+    bench.add_argument("--replay", action="store_true",
+                       help="language: an LLM planner answers from the recorded replies (no network)")
+    bench.add_argument("--corpus", metavar="FILE.yaml",
+                       help="language: another corpus (default tests/language/corpus.yaml)")
+
+    ses = sub.add_parser("session", help="commands one after another on the same simulated world",
+                         description="Read commands one per line (a prompt on a terminal, stdin otherwise, or "
+                                     "--script FILE) and carry out each on the same world, never reset; print each "
+                                     "command's verdict (grounded goals, success by the referee, time).")
+    ses.add_argument("--scene", default="tabletop", help="scene (default tabletop)")
+    ses.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
+    ses.add_argument("--scene-opt", action="append", default=[], metavar="KEY=VALUE", help="scene option (docs/sim.md)")
+    ses.add_argument("--planner", default="rules", help="grounding backend: rules, anthropic, openai (default rules)")
+    ses.add_argument("--script", metavar="FILE", help="commands from a file (one per line; '#' comments; a JSON line "
+                                                      "{\"command\", \"expect\"} carries an expectation)")
+    ses.add_argument("--gui", action="store_true", help="open the pybullet GUI (needs a display)")
+    ses.add_argument("--json", action="store_true", help="one JSON record per command")
 
     cal = sub.add_parser("calibrate", help="fit the cost coefficients from logged executions")
     cal.add_argument("files", nargs="+", help="trials.jsonl files from arbrain eval")
@@ -235,8 +259,8 @@ def cmd_skills(_args: argparse.Namespace) -> int:
 
 def cmd_eval(args: argparse.Namespace) -> int:
     from bt_arbrain.eval.campaign import run_campaign
-    from bt_arbrain.eval.report import write_reports
     from bt_arbrain.eval.protocol import PAPER_SCENES
+    from bt_arbrain.eval.report import write_reports
 
     try:
         result = run_campaign(scenes=args.scene or list(PAPER_SCENES), variants=args.variant or ["full"],
@@ -256,9 +280,37 @@ def cmd_bench(args: argparse.Namespace) -> int:
     import importlib
 
     module = importlib.import_module(f"bt_arbrain.eval.bench_{args.which}")
-    result = module.run()
+    if args.which == "language":
+        try:
+            result = module.run(planner=args.planner, corpus=args.corpus, replay=args.replay)
+        except (OSError, ValueError) as exc:
+            raise CliError(str(exc)) from None
+        if "skipped" in result:
+            print(f"arbrain: bench language: {result['skipped']}", file=sys.stderr)
+    else:
+        result = module.run()
     print(json.dumps(result) if args.json else json.dumps(result, indent=2))
     return 0
+
+
+def cmd_session(args: argparse.Namespace) -> int:
+    from bt_arbrain.eval.session import interactive_lines, run_session
+    from bt_arbrain.eval.trial import BadInput
+
+    try:
+        if args.script:
+            try:
+                lines = Path(args.script).read_text().splitlines()
+            except OSError as exc:
+                raise CliError(f"{args.script}: cannot read the script ({exc.strerror})") from None
+        else:
+            lines = interactive_lines(sys.stdin)
+        records = run_session(args.scene, args.seed, _scene_opts(args.scene_opt), lines, planner=args.planner,
+                              as_json=args.json, gui=args.gui)
+    except BadInput as exc:
+        raise CliError(str(exc)) from None
+    ran = [r for r in records if r["grounded"] is not None]
+    return 0 if all(r["success"] for r in ran) else 1
 
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
@@ -273,7 +325,7 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
 
 
 COMMANDS = {"run": cmd_run, "exec": cmd_exec, "tree": cmd_tree, "skills": cmd_skills, "eval": cmd_eval,
-            "bench": cmd_bench, "calibrate": cmd_calibrate}
+            "bench": cmd_bench, "session": cmd_session, "calibrate": cmd_calibrate}
 
 if __name__ == "__main__":  # pragma: no cover
     sys.exit(main())

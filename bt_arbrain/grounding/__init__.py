@@ -17,6 +17,7 @@ from .sequence_schema import sequence_from_json, sequence_schema
 from .single_call import SingleCallPlanner, make_single_call_planner
 from .validate import validate_task
 
-__all__ = ["GROUNDERS", "TASK_SCHEMA", "GivenTaskGrounder", "Grounder", "GroundingError", "RulesGrounder", "SingleCallPlanner", "SlotSpec",
-           "bind_goal", "make_goal", "resolve_task", "make_grounder", "make_single_call_planner", "pyramid_slots", "sequence_from_json",
-           "sequence_schema", "task_from_json", "task_to_json", "validate_task"]
+__all__ = ["GROUNDERS", "TASK_SCHEMA", "GivenTaskGrounder", "Grounder", "GroundingError", "RulesGrounder",
+           "SingleCallPlanner", "SlotSpec", "bind_goal", "make_goal", "resolve_task", "make_grounder",
+           "make_single_call_planner", "pyramid_slots", "sequence_from_json", "sequence_schema", "task_from_json",
+           "task_to_json", "validate_task"]

@@ -1,66 +1,448 @@
-"""The vocabulary of the rules grounder's command language, and its tokeniser.
+"""The lexicon of the rules grounder: every word it knows, the word class (a terminal of
+the grammar, `grammar/commands.lark`) each belongs to, and what it means.
 
-Words are grouped by role, not by sentence: a command is a verb, object phrases
-(determiners, quantities, colours, nouns, conjunctions, exclusions) and prepositional
-phrases (destination, tool). docs/reasoning.md has the grammar.
+A command is read in three steps, each in its own place:
+
+1. here, `tokenize`: the text becomes a list of `Word`s. Spelling is normalised first
+   (case, contractions, "top-left", "5cm"), then multi-word expressions are matched
+   longest first ("on top of", "other than", "get rid of", "how many"), then single
+   words. Politeness and filler ("please", "could you", "go ahead and") are dropped here.
+   A word the lexicon does not know is a refusal that names it, before any parsing;
+2. the grammar arranges word classes into constructions (`grammar/commands.lark`);
+3. the semantics (`semantics.py`, with `phrases.py` for object phrases) turns a parse
+   into goals of the goal language, against the scene.
+
+To add a word, add it to the table of its class below (a synonym takes the meaning of the
+word it stands for: "violet" means "purple"). A new class needs a terminal in the grammar.
+Terminal names starting with "_" are connectors the parse tree leaves out.
 """
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
+from typing import Iterable
 
-#: Verb -> task family.
-VERBS: dict[str, str] = {
-    **dict.fromkeys(("put", "place", "move", "drop", "transfer", "bring", "carry", "pick", "load", "throw"), "pick-place"),
-    **dict.fromkeys(("build", "stack", "make", "assemble", "construct", "form", "create"), "pyramid"),
-    **dict.fromkeys(("clean", "wipe", "erase", "clear", "scrub"), "clean-board"),
+from .base import GroundingError
+
+
+class UnknownWord(GroundingError):
+    """A word the lexicon cannot place (`word`, as written); `first`: no other word came
+    before it (the command starts with it, so it has no action verb I know)."""
+
+    def __init__(self, word: str, first: bool) -> None:
+        hint = " (no action verb I know, e.g. put, stack, build, line up, sort, clean)" if first else ""
+        super().__init__(f"unknown word {word!r}{hint}")
+        self.word = word
+        self.first = first
+
+
+@dataclass(frozen=True)
+class Word:
+    """One token of a command: its grammar terminal, its meaning (a normalised value: the
+    concept of a noun, the colour, the number) and the text it was read from."""
+
+    terminal: str
+    meaning: str
+    text: str
+    plural: bool = False
+
+
+# ---- the open classes -------------------------------------------------------------------------
+#: The colours objects come in (tabletop blocks and bowls, the white pick-place bowl and board).
+COLORS = ("red", "green", "blue", "yellow", "orange", "purple", "pink", "cyan", "brown", "gray", "white", "black",
+          "tan")
+#: Colour words people use for them. Vague or figurative colours ("sun-coloured") are unknown
+#: words, refused by name.
+COLOR_SYNONYMS = {"grey": "gray", "violet": "purple", "lilac": "purple", "lavender": "purple", "magenta": "pink",
+                  "crimson": "red", "scarlet": "red", "navy": "blue", "azure": "blue", "turquoise": "cyan",
+                  "aqua": "cyan", "teal": "cyan", "golden": "yellow", "gold": "yellow", "beige": "tan"}
+#: The colour of a concept whose objects the scene reports without one (the pick-place bowl
+#: and the board are white; bricks are tan): what "the white bowl" can still refer to.
+CONCEPT_COLORS = {"bowl": "white", "board": "white", "brick": "tan"}
+
+#: Nouns (singular) -> concept. "thing" is any object that can be carried.
+NOUNS = {"block": "block", "cube": "block", "brick": "brick", "bowl": "bowl", "container": "bowl",
+         "board": "board", "whiteboard": "board", "eraser": "eraser", "cylinder": "cylinder", "sphere": "sphere",
+         "ball": "sphere", "object": "thing", "thing": "thing", "item": "thing", "piece": "thing", "toy": "thing"}
+#: Concepts that are places or fixtures, never "things" to carry (catalog.NOT_GRASPABLE and
+#: tools): what "everything" and "object" leave out.
+NOT_THINGS = ("bowl", "board", "table", "eraser")
+
+#: Verbs by the construction they head (the terminal); every form listed is an imperative.
+VERBS: dict[str, tuple[str, ...]] = {
+    "PUT": ("put", "place", "move", "set", "drop", "bring", "carry", "transfer", "relocate", "shift", "slide",
+            "push", "get", "throw", "toss", "deposit", "insert", "stick", "position", "lay", "return", "deliver",
+            "send"),
+    "TAKE": ("take", "pick", "grab", "lift", "fetch", "grasp", "hold", "collect"),
+    "STACK": ("stack", "pile", "heap"),
+    "BUILD": ("build", "make", "assemble", "construct", "form", "create", "erect"),
+    "CLEAN": ("clean", "wipe", "erase", "scrub", "clear", "rub", "polish", "wash"),
+    "REMOVE": ("remove", "eliminate"),
+    "LINE": ("line",),
+    "ARRANGE": ("arrange", "align", "organize", "organise"),
+    "SORT": ("sort", "group"),
+    "MATCH": ("match", "matches", "pair"),
+    "FILL": ("fill", "load"),
+    "SPREAD": ("spread", "scatter", "distribute", "disperse"),
+    "USE": ("use",),
+    "LEAVE": ("leave", "keep"),
+    "UNSTACK": ("unstack", "dismantle", "disassemble"),
+    "TOUCH": ("touch", "disturb"),
+    "COUNT": ("count",),
 }
-#: Noun (singular) -> object concept; scene concepts are nouns too (e.g. "cylinder").
-NOUNS: dict[str, str] = {"block": "block", "cube": "block", "brick": "brick", "eraser": "eraser",
-                         "board": "board", "whiteboard": "board", "bowl": "bowl"}
-COLORS = frozenset(("red", "green", "blue", "yellow", "orange", "purple", "pink", "white", "black",
-                    "brown", "grey", "gray", "cyan", "magenta", "violet"))
-NUMBERS: dict[str, int] = {w: i for i, w in enumerate(
-    ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"))}
-DEFINITE = frozenset(("the", "this", "that", "these", "those"))
-INDEFINITE = frozenset(("a", "an", "any", "some"))
-UNIVERSAL = frozenset(("all", "every", "each", "both"))
-PRONOUN = frozenset(("one", "ones"))  # "the green one"
-EXCEPT = "except"
-AND = "and"
-DESTINATION = frozenset(("in", "into", "inside", "to", "onto", "on"))
-TOOL = frozenset(("with", "using"))
-STRUCTURE = "pyramid"
-#: Words that carry no meaning for grounding.
-FILLER = frozenset(("please", "can", "could", "would", "you", "robot", "now", "then", "up", "off", "it", "them",
-                    "of", "together", "me", "kindly", "for", "from", "as", "out", "over", "there"))
+#: Superlatives -> what they order by (phrases.SUPERLATIVES).
+SUPERLATIVES = {"closest": "near", "nearest": "near", "farthest": "far", "furthest": "far", "leftmost": "left",
+                "rightmost": "right", "topmost": "top", "uppermost": "top", "bottommost": "bottom",
+                "lowermost": "bottom", "highest": "high", "lowest": "low"}
+#: Size words: every block has the same size, so an order by size is refused (semantics).
+SIZES = ("largest", "biggest", "smallest", "tallest", "shortest", "heaviest", "lightest", "big", "small", "large",
+         "little", "tiny", "huge", "bigger", "smaller", "larger")
+NUMBERS = {w: i for i, w in enumerate(("zero", "one", "two", "three", "four", "five", "six", "seven", "eight",
+                                       "nine", "ten", "eleven", "twelve"))}
+ORDINALS = {"second": 2, "third": 3, "fourth": 4, "fifth": 5, "sixth": 6, "2nd": 2, "3rd": 3, "4th": 4,
+            "5th": 5, "6th": 6}
+#: Length units -> metres.
+UNITS = {"cm": 0.01, "centimeter": 0.01, "centimetre": 0.01, "centimeters": 0.01, "centimetres": 0.01,
+         "mm": 0.001, "millimeter": 0.001, "millimetre": 0.001, "millimeters": 0.001, "millimetres": 0.001,
+         "m": 1.0, "meter": 1.0, "metre": 1.0, "meters": 1.0, "metres": 1.0, "inch": 0.0254, "inches": 0.0254}
+#: What is wiped off a board.
+INK = ("ink", "marker", "markers", "marking", "markings", "mark", "marks", "writing", "writings", "drawing",
+       "drawings", "scribble", "scribbles", "scribbling", "scribblings", "doodle", "doodles", "text", "stroke",
+       "strokes", "smudge", "smudges", "handwriting", "dirt", "mess")
 
-# Multi-word markers become one token before splitting ("other than" -> "except").
-_PHRASES = (
-    (r"\bwhite board\b", "whiteboard"), (r"\bwith the exception of\b", "except"), (r"\bexcept for\b", "except"),
-    (r"\bother than\b", "except"), (r"\bapart from\b", "except"), (r"\bbut not\b", "except"),
-    (r"\bbut\b", "except"), (r"\bexcluding\b", "except"), (r"\bin to\b", "into"), (r"\bon to\b", "onto"),
+# ---- the closed classes: terminal -> its words (the meaning is the word unless _MEANINGS says) ----
+_CLOSED: dict[str, tuple[str, ...]] = {
+    "THE": ("the", "this", "these", "those"),
+    "THAT": ("that", "which", "who"),
+    "A": ("a", "an"),
+    "ANY": ("any",),
+    "SOME": ("some",),
+    "ALL": ("all",),
+    "EVERY": ("every",),
+    "EACH": ("each",),
+    "BOTH": ("both",),
+    "ONLY": ("only",),
+    "FEW": ("few", "several", "many", "various"),
+    "FIRST": ("first",),
+    "LAST": ("last",),
+    "IT": ("it", "itself"),
+    "THEM": ("them", "they", "themselves"),
+    "EVERYTHING": ("everything",),
+    "REST": ("rest",),
+    "REMAINING": ("remaining", "leftover"),
+    "OTHER": ("other",),
+    "OTHERS": ("others",),
+    "DIFFERENT": ("different", "another", "separate", "distinct"),
+    "SAME": ("same",),
+    "OWN": ("own",),
+    "PER": ("per",),
+    "ITS": ("its", "their"),
+    "COLOUR": ("colour", "color", "colours", "colors", "coloured", "colored"),
+    "MATCHING": ("matching", "corresponding"),
+    "MISMATCHED": ("mismatched", "unmatched", "wrong"),
+    "DIFFERS": ("differs", "differ"),
+    "WHOSE": ("whose",),
+    "EMPTY": ("empty", "free", "unoccupied"),
+    "STACKED": ("stacked", "piled"),
+    "DESIRE": ("ensure",),
+    "SHOULDBE": ("should", "must", "goes", "go", "belongs", "belong"),
+    "_AND": ("and", "plus", "&"),
+    "_THEN": ("then", "afterwards", "afterward", "next", "finally", "lastly", "later", "subsequently"),
+    "EXCEPT": ("except", "but", "excluding", "besides", "minus"),
+    "NOT": ("not", "non"),
+    "DONT": ("dont",),
+    "NEVER": ("never",),
+    "_IN": ("in", "into", "inside", "within", "across"),
+    "_ON": ("on", "onto", "upon"),
+    "_AT": ("at",),
+    "_TO": ("to", "towards", "toward"),
+    "_FROM": ("from", "than"),
+    "_OF": ("of",),
+    "_WITH": ("with",),
+    "_USING": ("using",),
+    "_OFF": ("off",),
+    "_AS": ("as",),
+    "_BY": ("by",),
+    "_ALONG": ("along", "alongside"),
+    "BEHIND": ("behind",),
+    "ABOVE": ("above",),
+    "BELOW": ("below",),
+    "UNDER": ("under", "underneath", "beneath"),
+    "NEXTTO": ("beside", "near", "nearby"),
+    "BETWEEN": ("between",),
+    "TOP": ("top", "upper"),
+    "BOTTOM": ("bottom", "lower", "base"),
+    "LEFT": ("left",),
+    "RIGHT": ("right",),
+    "MIDDLE": ("middle", "center", "centre", "central"),
+    "CORNER": ("corner",),
+    "CORNERS": ("corners",),
+    "SIDE": ("side", "edge", "border"),
+    "SIDES": ("sides", "edges"),
+    "TABLE": ("table", "tabletop", "workspace"),
+    "AREA": ("area", "zone", "region"),
+    "TOWER": ("tower", "column"),
+    "TOWERS": ("towers", "stacks", "piles", "columns"),
+    "PYRAMID": ("pyramid",),
+    "ROW": ("row", "line"),
+    "ROWS": ("rows", "lines"),
+    "IS": ("is", "are", "be", "sits", "sit", "sitting", "lies", "lie", "lying", "rests", "resting", "stands",
+           "standing", "located", "placed", "positioned", "currently"),
+    "HAS": ("has", "have", "holds", "contains", "containing", "holding", "carrying", "having"),
+    "WITHOUT": ("without",),
+    "YOU": ("you", "robot", "arm", "yourself"),
+    "HAND": ("hand", "gripper", "claw", "fingers"),
+    "ME": ("me", "i", "myself", "us", "user"),
+    "_THERE": ("there",),
+    "SEE": ("see", "notice"),
+    "SOTHAT": ("so",),
+    "QWORD": ("what", "where", "why", "when", "how", "does", "do", "did", "whats", "can", "will", "am", "who"),
+    "_COMMA": (",",),
+    "QMARK": ("?",),
+    "ALONE": ("alone", "untouched", "unchanged", "unmoved"),
+    "WRITTEN": ("written", "drawn", "scribbled", "marked"),
+    "APART": ("apart",),
+    "UNIT": tuple(UNITS),
+    "ABIT": ("slightly",),
+    "ALOT": ("far",),
+    "SIZE": SIZES + ("size", "sizes", "height"),
+    "INK": INK,
+}
+#: Closed-class word -> meaning where it is not the word itself.
+_MEANINGS = {"into": "in", "inside": "in", "within": "in", "onto": "on", "upon": "on", "towards": "to",
+             "toward": "to", "upper": "top", "lower": "bottom", "base": "bottom", "center": "middle",
+             "centre": "middle", "central": "middle", "edge": "side", "border": "side", "edges": "sides",
+             "another": "different", "line": "row", "lines": "rows", "column": "tower", "stacks": "towers",
+             "piles": "towers", "columns": "towers", "they": "them", "their": "its", "which": "that",
+             "who": "that", "these": "the", "those": "the", "this": "the", "color": "colour", "colours": "colour",
+             "colors": "colour", "coloured": "colour", "colored": "colour", "tabletop": "table",
+             "workspace": "table", "corresponding": "matching", "near": "beside", "nearby": "beside"}
+#: Words dropped before parsing: politeness, filler, particles that add nothing here.
+FILLER = frozenset((
+    "please", "pls", "kindly", "now", "just", "simply", "hey", "ok", "okay", "thanks", "thank", "carefully",
+    "gently", "quickly", "slowly", "also", "too", "again", "back", "up", "down", "over", "out", "away", "around",
+    "together", "single", "whole", "entire", "well", "oh", "um", "uh", "actually", "really", "neatly", "nicely",
+    "properly", "completely", "fully", "thoroughly", "very", "individually", "respectively", "somewhere",
+))
+
+#: Multi-word expressions, matched before single words (longest first): words -> (terminal,
+#: meaning); terminal "" drops the words (filler).
+PHRASES: dict[tuple[str, ...], tuple[str, str]] = {}
+
+
+def _phrases(terminal: str, meaning: str, *texts: str) -> None:
+    """Add multi-word expressions of one class: `meaning` is what they all mean, `texts`
+    the expressions (each of several words)."""
+    for text in texts:
+        assert " " in text, f"a phrase has several words: {text!r}"
+        PHRASES[tuple(text.split())] = (terminal, meaning)
+
+
+_phrases("", "", "could you", "can you", "would you", "will you", "would you please", "could you please",
+         "would you kindly", "i want you to", "i would like you to", "i need you to", "i would like for you to",
+         "go ahead and", "for me", "thank you", "let us", "try to", "be sure to", "make sure to", "remember to",
+         "if you can", "if possible", "if you could", "do me a favor and", "do me a favour and", "when you can",
+         "as well", "at once", "right now", "one by one", "one at a time", "one after the other",
+         "one after another", "you should", "you must", "you need to", "hey robot", "ok robot", "okay robot",
+         "are you able to", "is it possible to", "i am asking you to", "i ask you to", "would you mind")
+_phrases("DESIRE", "want", "i want", "i would like", "i need", "i wish", "i would love", "i want to have",
+         "i would like to have", "i want to see", "i would like to see", "make sure", "see to it", "i would prefer",
+         "i prefer", "we need", "we want", "i would love to see")
+_phrases("SHOULDBE", "should", "should be", "must be", "needs to be", "need to be", "has to be", "have to be",
+         "ought to be", "should end up", "should go", "must go", "should sit", "should stand", "ends up", "end up",
+         "is to be", "are to be", "must end up", "should all be", "must all be", "should both be")
+_phrases("ONTOP", "on", "on top of", "on the top of", "on to the top of")
+_phrases("FRONTOF", "front", "in front of", "to the front of", "at the front of")
+_phrases("BEHIND", "behind", "in back of", "at the back of", "to the back of")
+_phrases("NEXTTO", "beside", "next to", "close to", "closer to", "nearer to", "near to", "right next to",
+         "right beside", "by the side of",
+         "adjacent to", "alongside of", "right by", "close by")
+_phrases("BETWEEN", "between", "in between")
+_phrases("_OUTOF", "out", "out of", "out from", "from inside")
+_phrases("_IN", "in", "in to", "inside of")
+_phrases("_ON", "on", "on to")
+_phrases("EXCEPT", "except", "except for", "other than", "apart from", "aside from", "with the exception of",
+         "but not", "save for", "not including", "leaving out", "but leave out", "except that")
+_phrases("_THEN", "then", "and then", "after that", "after this", "once that is done", "once done",
+         "when that is done", "when you are done", "following that", "after which", "and after that",
+         "and finally", "and lastly", "and next", "when done", "to finish", "and also", "and afterwards")
+_phrases("FIRST", "first", "to begin with", "to start", "to start with", "start by", "begin by", "first of all",
+         "before anything else", "at first")
+_phrases("REMOVE", "remove", "get rid of", "take away", "take off", "do away with")
+_phrases("UNSTACK", "unstack", "take apart", "break up", "pull apart", "tear down")
+_phrases("LINE", "line", "line up")
+_phrases("TAKE", "take", "pick up", "take hold of", "get hold of")
+_phrases("BUILD", "build", "build me", "make me", "build us", "make us")
+_phrases("HOWMANY", "how many", "how many", "how much")
+_phrases("ABIT", "a bit", "a bit", "a little", "a little bit", "a tiny bit", "a touch", "a few centimeters",
+         "a few centimetres", "a few cm", "just a bit")
+_phrases("ALOT", "a lot", "a lot", "quite far", "a long way", "all the way", "a good distance")
+_phrases("WHEREITIS", "in place", "where it is", "where they are", "where it stands", "where they stand",
+         "where it was", "where they were", "as it is", "as they are", "in place", "in its place", "in their place",
+         "in their places", "where it sits", "where they sit", "in its spot", "in its current place",
+         "in its current position", "where it currently is", "where they currently are", "in position",
+         "where it is now", "where they are now", "as is")
+_phrases("SOTHAT", "so that", "so that", "such that", "in such a way that", "in a way that", "so as to have")
+_phrases("EACHOTHER", "each other", "each other", "one another")
+_phrases("NUMBER", "2", "a couple of", "a pair of", "couple of", "pair of")
+_phrases("NUMBER", "3", "a trio of")
+_phrases("FEW", "few", "a few", "a bunch of", "a number of", "lots of", "a lot of", "a handful of", "some of")
+_phrases("SEE", "see", "do you see", "can you see", "do you spot", "are visible", "is visible", "you can see",
+         "can be seen", "you see", "in view", "are there", "is there")
+_phrases("NOUN", "board", "white board", "dry erase board", "marker board", "writing board")
+_phrases("NOUN", "eraser", "board eraser", "whiteboard eraser", "board wiper", "sponge eraser")
+_phrases("NOUN", "bowl", "mixing bowl")
+_phrases("HAND", "hand", "end effector")
+_phrases("IS", "is", "to be", "is now", "are now", "happens to be", "happen to be", "is currently",
+         "are currently", "is sitting", "are sitting")
+_phrases("TABLE", "table", "table top", "work surface", "work space")
+_phrases("SIZE", "size", "by size", "by height", "order of size")
+
+#: A multi-word NOUN phrase's concept (the phrase table's meaning field is its first word).
+_PHRASE_NOUNS = {"board": "board", "white board": "board", "dry erase board": "board", "marker board": "board",
+                 "writing board": "board", "eraser": "eraser", "board eraser": "eraser",
+                 "whiteboard eraser": "eraser", "board wiper": "eraser", "sponge eraser": "eraser", "bowl": "bowl",
+                 "mixing bowl": "bowl"}
+
+#: Spelling normalisation before words are looked up: (pattern, replacement), in order.
+_SPELLING = (
+    (r"[\u2019`\u2018]", "'"),
+    (r"\b(do|does|did)\s+not\b", "dont"), (r"\b(do|does|did)n'?t\b", "dont"),
+    (r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"\b(\w+)n't\b", r"\1 not"),
+    (r"\bi'd\b", "i would"), (r"\bi'm\b", "i am"), (r"\bwe'd\b", "we would"), (r"\byou'd\b", "you would"),
+    (r"\blet's\b", "let us"), (r"\b(it|that|there|what|where|here|who|which)'s\b", r"\1 is"),
+    (r"\b(they|you|we)'re\b", r"\1 are"), (r"\b(i|you|we|they)'ll\b", r"\1 will"), (r"'s\b", ""),
+    (r"s'(\s|$)", r"s\1"),
+    (r"(\d)\s*(cm|mm|m|centimeters?|centimetres?|millimeters?|millimetres?|inch(?:es)?)\b", r"\1 \2"),
+    (r"\b(top|left|right|bottom|up|upper|lower)\s*-\s*most\b", r"\1most"),
+    (r"\bup\s*most\b", "uppermost"), (r"\bupmost\b", "uppermost"),
 )
-_TOKEN = re.compile(r"\d+(?:-\d+)+|[a-z]+|\d+|,")
+_TOKEN = re.compile(r"\d+(?:-\d+)+|\d+(?:\.\d+)?(?:st|nd|rd|th)?|[a-z]+(?:-[a-z]+)*|[,?;!.&]")
+
+#: Single words -> (terminal, meaning): built from the tables above.
+WORDS: dict[str, tuple[str, str]] = {}
 
 
-def tokenize(command: str) -> list[str]:
-    """Lower-case word tokens; commas become "and", digit groups like "3-2-1" stay whole."""
-    text = command.lower()
-    for pattern, repl in _PHRASES:
-        text = re.sub(pattern, repl, text)
-    return [AND if t == "," else t for t in _TOKEN.findall(text)]
+def _build_words() -> None:
+    for terminal, words in _CLOSED.items():
+        for w in words:
+            WORDS.setdefault(w, (terminal, _MEANINGS.get(w, w)))
+    for terminal, words in VERBS.items():
+        for w in words:
+            WORDS.setdefault(w, (terminal, w))
+    for w, kind in SUPERLATIVES.items():
+        WORDS[w] = ("SUPERL", kind)
+    for w, n in ORDINALS.items():
+        WORDS[w] = ("ORDINAL", str(n))
+    for w, n in NUMBERS.items():
+        WORDS.setdefault(w, ("NUMBER", str(n)))
+    WORDS["1st"] = ("FIRST", "first")
+    WORDS["one"] = ("ONE", "1")
+    WORDS["ones"] = ("ONES", "1")
+    for c in COLORS:
+        WORDS[c] = ("COLOR", c)
+    for w, c in COLOR_SYNONYMS.items():
+        WORDS[w] = ("COLOR", c)
 
 
-def singular(word: str, known: set[str] | frozenset[str]) -> tuple[str, bool] | None:
+_build_words()
+
+#: Nouns whose plural is not the singular plus "s" / "es".
+_IRREGULAR_PLURALS = {"pieces": "piece", "boxes": "box", "spheres": "sphere", "cubes": "cube"}
+
+
+def singular(word: str, known: Iterable[str]) -> tuple[str, bool] | None:
     """(singular form, was plural) of a noun in `known` ("blocks" -> ("block", True)), else None."""
-    for form, plural in ((word, False), (word[:-1], True), (word[:-2], True)):
-        if form in known and (not plural or word.endswith("s")):
-            return form, plural
+    known = set(known)
+    if word in known:
+        return word, False
+    if word in _IRREGULAR_PLURALS and _IRREGULAR_PLURALS[word] in known:
+        return _IRREGULAR_PLURALS[word], True
+    for cut in (1, 2):
+        if word.endswith("s") and word[:-cut] in known:
+            return word[:-cut], True
     return None
 
 
-def number(word: str) -> int | None:
+def number(text: str) -> float | None:
     """The value of a number word or digits, else None."""
-    if word.isdigit():
-        return int(word)
-    return NUMBERS.get(word)
+    if re.fullmatch(r"\d+(\.\d+)?", text):
+        return float(text)
+    return float(NUMBERS[text]) if text in NUMBERS else None
+
+
+def _spelled(command: str) -> str:
+    text = command.lower().strip()
+    for pattern, repl in _SPELLING:
+        text = re.sub(pattern, repl, text)
+    return text.replace("'", " ")
+
+
+def _raw_words(text: str) -> list[tuple[str, str]]:
+    """(word, as written) pairs: hyphenated words split ("top-left" -> "top", "left")
+    except a level spec ("3-2-1"); "." and "!" dropped, ";" a comma."""
+    out: list[tuple[str, str]] = []
+    for tok in _TOKEN.findall(text):
+        if tok in (".", "!"):
+            continue
+        if tok == ";":
+            out.append((",", tok))
+        elif "-" in tok and not tok[0].isdigit():
+            out += [(part, tok) for part in tok.split("-") if part]
+        else:
+            out.append((tok, tok))
+    return out
+
+
+def tokenize(command: str, scene_nouns: Iterable[str] = ()) -> list[Word]:
+    """The command as Words. `scene_nouns` are concept names the scene holds (they are
+    nouns too: "cylinder"). GroundingError naming the first word the lexicon does not know
+    (a hyphenated word whole: "sun-coloured")."""
+    pairs = _raw_words(_spelled(command))
+    words = [w for w, _ in pairs]
+    nouns = {**NOUNS, **{c: c for c in scene_nouns}}
+    out: list[Word] = []
+    i = 0
+    while i < len(words):
+        match = None
+        for n in range(min(_LONGEST, len(words) - i), 1, -1):
+            key = tuple(words[i:i + n])
+            if key in PHRASES:
+                match = (n, PHRASES[key])
+                break
+        if match is not None:
+            n, (terminal, meaning) = match
+            text = " ".join(words[i:i + n])
+            if terminal == "NOUN":
+                out.append(Word("NOUN", _PHRASE_NOUNS[text], text))
+            elif terminal:
+                out.append(Word(terminal, meaning, text))
+            i += n
+            continue
+        word = _word(words[i], nouns)
+        if word is None:
+            raise UnknownWord(pairs[i][1], first=not out)
+        if word.terminal:
+            out.append(word)
+        i += 1
+    return out
+
+
+_LONGEST = max(len(k) for k in PHRASES)
+
+
+def _word(w: str, nouns: dict[str, str]) -> Word | None:
+    """One word as a Word (terminal "" for filler), None when unknown."""
+    if w in FILLER:
+        return Word("", "", w)
+    if re.fullmatch(r"\d+(?:-\d+)+", w):
+        return Word("LEVELS", w, w)
+    if re.fullmatch(r"\d+(\.\d+)?", w):
+        return Word("NUMBER", w, w)
+    if w in WORDS:
+        terminal, meaning = WORDS[w]
+        return Word(terminal, meaning, w)
+    noun = singular(w, nouns)
+    if noun is not None:
+        return Word("NOUN", nouns[noun[0]], w, plural=noun[1])
+    return None

@@ -1,128 +1,117 @@
-"""The offline rules grounder (the default): the command language of the three families.
+"""The offline rules grounder (the default planner): language as people say it, read by a
+declared grammar into the goal language.
 
-    verb  object-phrase  [except object-phrase]  into region      (pick-place)
-    verb  [the bricks]  [into] a [3-2-1] pyramid                  (pyramid)
-    verb  the board  [with the eraser]                            (clean-board)
+    words   = lexicon.tokenize(command)           # word classes; unknown words refused by name
+    trees   = grammar.parse(words)                 # every reading (lark's Earley parser)
+    meaning = semantics.Reader(words).transform(t) # per reading: steps, phrases, destinations
+    spec    = semantics.Interpreter(scene).task()  # per reading: goals against the scene
+    task    = resolve_task(spec) -> validate_task -> drop_verified
 
-It refuses (GroundingError) rather than guesses: unknown words, objects or regions not in
-the scene, ambiguous definite references, a pyramid without enough bricks.
+Readings that fail are dropped; readings that succeed must agree (same goals up to order
+and naming, `equivalence.same_task`), else the command is ambiguous and refused. A
+refusal is one line (GroundingError): an unknown word, an object or place the scene
+lacks, an ambiguous reference, an impossible or contradictory request. A question ("how
+many blocks are there?") is answered from the scene as a refusal (`Answer`): nothing moves.
+docs/reasoning.md, "The rules grounder", has the grammar, the lexicon and how to extend them.
 """
 from __future__ import annotations
 
 import numpy as np
+from lark.exceptions import VisitError
 
-from bt_arbrain.catalog import NOT_GRASPABLE, PYRAMID
-from bt_arbrain.types import ExecutionRecord, GroundedGoal, GroundedTask, SceneState
+from bt_arbrain.goal_language import GoalLanguageError, TaskSpec, parse_task
+from bt_arbrain.types import ExecutionRecord, GroundedTask, SceneState
 
+from . import grammar
 from . import lexicon as lx
 from .base import GroundingError, drop_verified
-from .goals import make_goal, pyramid_slots
-from .phrases import Selector, parse_phrase, resolve
+from .equivalence import describe, same_task
+from .goals import pyramid_slots
+from .resolve import resolve_task
+from .semantics import Answer, Discourse, Incomplete, Interpreter, Reader
 from .validate import validate_task
+
+#: Words that open a question ("how many" is answered; the others are refused).
+_QUESTION_WORDS = frozenset(("what", "where", "which", "who", "whose", "why", "when", "how", "is", "are", "does",
+                             "do", "did", "can", "could", "will", "would", "has", "have", "am", "whats"))
 
 
 class RulesGrounder:
-    """Deterministic grounder; no model, no network."""
+    """Deterministic grounder; no model, no network. `discourse` is what "it", "them" and
+    "the others" may refer to from before the command (a session sets it after each
+    command); None for a command on its own."""
 
     name = "rules"
 
+    def __init__(self, discourse: Discourse | None = None) -> None:
+        self.discourse = discourse
+
+    def to_spec(self, command: str, scene: SceneState) -> TaskSpec:
+        """The command in the goal language, against the scene (GroundingError otherwise)."""
+        words = lx.tokenize(command, {o.concept for o in scene.objects.values()})
+        if words and words[0].text in _QUESTION_WORDS and words[0].terminal != "HOWMANY":
+            raise GroundingError(f"'{command.strip()}' is a question: I answer 'how many ...?' questions, "
+                                 f"and carry out commands")
+        readings = grammar.readings(words)
+        found: list[tuple[int, TaskSpec]] = []
+        failure: tuple[tuple[bool, int, int], GroundingError] | None = None
+        for cost, tree in readings:
+            interpreter = Interpreter(scene, self.discourse)
+            try:
+                meaning = _read(words, tree)
+                spec = parse_task(interpreter.task(meaning))
+            except Answer:
+                raise
+            except GroundingError as exc:
+                # a reading that got further, then the simplest (fewest steps, phrases attached to the verb)
+                rank = (not isinstance(exc, Incomplete), interpreter.progress, -cost)
+                if failure is None or rank > failure[0]:
+                    failure = (rank, exc)
+                continue
+            except GoalLanguageError as exc:  # pragma: no cover - the interpreter writes valid goals
+                raise GroundingError(f"internal: the reading is not valid goal language ({exc})") from None
+            if not any(same_task(spec, other) for _, other in found):
+                found.append((cost, spec))
+        if not found:
+            assert failure is not None
+            raise failure[1]
+        # Of the readings that make sense, the simplest (minimal attachment, fewest steps)
+        # is meant; two equally simple readings that differ make the command ambiguous.
+        best = min(c for c, _ in found)
+        simplest = [spec for c, spec in found if c == best]
+        if len(simplest) > 1:
+            meanings = " or ".join(describe(s) for s in simplest[:2])
+            raise GroundingError(f"ambiguous: '{command.strip()}' could mean {meanings}; say it another way")
+        return simplest[0]
+
     def ground(self, command: str, scene: SceneState, record: ExecutionRecord | None = None) -> GroundedTask:
-        tokens = lx.tokenize(command)
-        family = _family(tokens)
-        rest = [t for t in tokens if t not in lx.VERBS]
-        goals = _FAMILIES[family](rest, scene)
-        task = GroundedTask(command, family, goals)
+        spec = self.to_spec(command, scene)
+        task = resolve_task(spec, command, scene)  # resolve decides the family (the paper's pick-place, ...)
+        if task.family == "pick-place" and _carries_others(task, scene):
+            task = GroundedTask(task.command, "tabletop", task.goals)
         validate_task(task, scene)
         task = drop_verified(task, record)
-        if family == "pyramid":
+        if task.family == "pyramid":
             _check_free_bricks(task, scene)
         return task
 
 
-def _family(tokens: list[str]) -> str:
-    """The task family of the command's verbs; "pyramid" makes any verb a build."""
-    families = {lx.VERBS[t] for t in tokens if t in lx.VERBS}
-    if not families:
-        raise GroundingError("no action verb I know (e.g. put, build, clean)")
-    if lx.STRUCTURE in tokens:
-        families = (families - {"pick-place"}) | {"pyramid"}
-    if len(families) > 1:
-        raise GroundingError("one task per command, please (found " + " and ".join(sorted(families)) + ")")
-    return families.pop()
+def _read(words: list[lx.Word], tree) -> object:
+    """The meaning of one reading; a refusal raised while reading it comes out as raised
+    (lark wraps exceptions from transformer callbacks in a VisitError)."""
+    try:
+        return Reader(words).transform(tree)
+    except VisitError as exc:
+        if isinstance(exc.orig_exc, GroundingError):
+            raise exc.orig_exc from None
+        raise
 
 
-def _nouns(scene: SceneState) -> dict[str, str]:
-    """Nouns the scene makes meaningful: the lexicon's plus every concept present."""
-    return {**lx.NOUNS, **{o.concept: o.concept for o in scene.objects.values()}}
-
-
-def _hand_xy(scene: SceneState) -> np.ndarray:
-    """Where 'nearest' is measured from: the hand, else the robot base (m, base frame)."""
-    return np.asarray(scene.robot.ee_pose)[:2, 3] if scene.robot is not None else np.zeros(2)
-
-
-# ---- pick-place ------------------------------------------------------------------------
-def _pick_place(tokens: list[str], scene: SceneState) -> list[GroundedGoal]:
-    at = max((i for i, t in enumerate(tokens) if t in lx.DESTINATION), default=None)
-    if at is None:
-        raise GroundingError("where to? name a destination, e.g. 'into the bowl'")
-    region = _region(tokens[at + 1:], scene)
-    source = tokens[:at]
-    cut = source.index(lx.EXCEPT) if lx.EXCEPT in source else len(source)
-    nouns, origin = _nouns(scene), _hand_xy(scene)
-    included = parse_phrase(source[:cut], nouns)
-    chosen = _union(resolve(sel, scene, origin) for sel in included)
-    if cut < len(source):
-        default = Selector(included[-1].concept, plural=included[-1].plural)
-        excluded = _union(resolve(sel, scene, origin) for sel in parse_phrase(source[cut + 1:], nouns, default))
-        chosen = [c for c in chosen if c not in excluded]
-    if not chosen:
-        raise GroundingError("nothing is left to move")
-    for obj_id in chosen:
-        if scene.objects[obj_id].concept in NOT_GRASPABLE:
-            raise GroundingError(f"{obj_id} cannot be carried")
-    return [make_goal(obj_id, "in", {"region": region}, scene) for obj_id in chosen]
-
-
-def _region(tokens: list[str], scene: SceneState) -> str:
-    words = [t for t in tokens if t not in lx.DEFINITE | lx.INDEFINITE | lx.FILLER]
-    if len(words) != 1:
-        raise GroundingError(f"cannot read the destination '{' '.join(tokens)}'")
-    if words[0] not in scene.regions or words[0] in (lx.STRUCTURE, "board"):
-        raise GroundingError(f"there is no {words[0]!r} to put things in")
-    return words[0]
-
-
-def _union(groups) -> list[str]:
-    out: list[str] = []
-    for ids in groups:
-        out += [i for i in ids if i not in out]
-    return out
-
-
-# ---- pyramid ---------------------------------------------------------------------------
-_PYRAMID_WORDS = lx.DEFINITE | lx.INDEFINITE | lx.FILLER | lx.DESTINATION | lx.TOOL | {lx.STRUCTURE, lx.AND}
-
-
-def _pyramid(tokens: list[str], scene: SceneState) -> list[GroundedGoal]:
-    levels = "-".join(str(n) for n in PYRAMID.levels)
-    n_slots = sum(PYRAMID.levels)
-    for t in tokens:
-        noun = lx.singular(t, set(_nouns(scene)))
-        if "-" in t and t != levels:
-            raise GroundingError(f"only the {levels} pyramid can be built, not {t}")
-        if noun is not None and noun[0] not in ("brick", lx.STRUCTURE):
-            raise GroundingError(f"a pyramid is built from bricks, not {t}")
-        if lx.number(t) not in (None, n_slots) and t != "one":
-            raise GroundingError(f"the {levels} pyramid takes {n_slots} bricks, not {t}")
-        if t in lx.COLORS:
-            raise GroundingError("choosing bricks by colour is not supported for the pyramid")
-        if not (t in _PYRAMID_WORDS or t == levels or noun is not None or lx.number(t) is not None):
-            raise GroundingError(f"unknown word {t!r}")
-    if lx.STRUCTURE not in tokens and not any(lx.singular(t, {"brick"}) for t in tokens):
-        raise GroundingError("build what? e.g. 'build a pyramid'")
-    # target "" lets selection choose which brick fills which slot (cost-based assignment).
-    return [make_goal("", "at_slot", {"slot": name}, scene) for name in pyramid_slots(scene)]
+def _carries_others(task: GroundedTask, scene: SceneState) -> bool:
+    """Whether an object the task moves has another on top: only the tabletop composer sets
+    that one aside first, so such a task is composed as a tabletop task."""
+    targets = {g.target for g in task.goals}
+    return any(r.kind == "on" and r.object in targets for r in scene.relations)
 
 
 #: A brick this close (m) to a slot already verified is part of the structure.
@@ -138,35 +127,3 @@ def _check_free_bricks(task: GroundedTask, scene: SceneState) -> None:
             if all(np.linalg.norm(b.position - p) > _IN_STRUCTURE for p in built)]
     if len(free) < len(open_slots):
         raise GroundingError(f"the pyramid needs {len(open_slots)} more bricks, the scene has {len(free)} free")
-
-
-# ---- clean board -----------------------------------------------------------------------
-def _clean(tokens: list[str], scene: SceneState) -> list[GroundedGoal]:
-    nouns = _nouns(scene)
-    cut = next((i for i, t in enumerate(tokens) if t in lx.TOOL), len(tokens))
-    surface = _one_object(tokens[:cut], nouns, scene, "clean")
-    if surface != "board":
-        raise GroundingError(f"I can only clean the board, not the {surface}")
-    tool = _one_object(tokens[cut + 1:], nouns, scene, "clean with") if cut < len(tokens) else "eraser"
-    tools = scene.of_concept(tool)
-    if not tools:
-        raise GroundingError(f"there is no {tool} in the scene to clean with")
-    board = next((o.id for o in scene.of_concept("board")), "board")
-    return [make_goal(board, "clean", {"tool": tools[0].id}, scene)]
-
-
-def _one_object(tokens: list[str], nouns: dict[str, str], scene: SceneState, what: str) -> str:
-    """The concept of the single noun in a short phrase ("the whiteboard" -> "board")."""
-    concepts = []
-    for t in tokens:
-        noun = lx.singular(t, set(nouns))
-        if noun is not None:
-            concepts.append(nouns[noun[0]])
-        elif t not in lx.DEFINITE | lx.FILLER:
-            raise GroundingError(f"unknown word {t!r}")
-    if len(concepts) != 1:
-        raise GroundingError(f"{what} what? e.g. 'clean the board with the eraser'")
-    return concepts[0]
-
-
-_FAMILIES = {"pick-place": _pick_place, "pyramid": _pyramid, "clean-board": _clean}

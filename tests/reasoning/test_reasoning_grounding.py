@@ -1,4 +1,6 @@
-"""The rules grounder's command language: positive commands per family and refusals."""
+"""The rules grounder's command language: the paper's families (same goals and ids as the
+campaigns use), open choices for indefinites, refusals. The tabletop language and the
+paraphrase corpus are tested in tests/language/."""
 import pytest
 import reasoning_scenes as scenes
 
@@ -21,9 +23,16 @@ def targets(command, scene):
     ("transfer all the blocks other than the red and blue ones to the bowl", ["green_block"]),
     ("drop the blue cube in the bowl", ["blue_block"]),
     ("please pick up the red block and put it in the bowl", ["red_block"]),
-    ("put two blocks in the bowl", ["green_block", "red_block"]),  # the two nearest the hand
-    ("put a block in the bowl", ["red_block"]),
     ("bring red, green and blue blocks into the bowl", ["blue_block", "green_block", "red_block"]),
+    ("put the red one in the bowl", ["red_block"]),
+    ("put everything in the bowl", ["blue_block", "green_block", "red_block"]),
+    ("put the remaining blocks into the bowl", ["blue_block", "green_block", "red_block"]),
+    ("fill the bowl with the blocks", ["blue_block", "green_block", "red_block"]),
+    ("I want all blocks in the bowl", ["blue_block", "green_block", "red_block"]),
+    ("move the green block into the white bowl", ["green_block"]),
+    ("place the block closest to you in the bowl", ["red_block"]),
+    ("put the red block in the bowl and then the blue block", ["blue_block", "red_block"]),
+    ("put the blocks in the bowl except the red one", ["blue_block", "green_block"]),
 ])
 def test_pick_place_commands(command, expected):
     scene = scenes.pick_place()
@@ -36,11 +45,26 @@ def test_pick_place_commands(command, expected):
         assert goal.id == f"in:{goal.target}:bowl"
 
 
+@pytest.mark.parametrize("command, n", [("put a block in the bowl", 1), ("put two blocks in the bowl", 2),
+                                        ("put any two of the blocks into the bowl", 2)])
+def test_indefinites_leave_the_choice_to_selection(command, n):
+    """"a block", "two blocks": open goals over every block (one distinct group), decided
+    by selection's cost, not by a fixed rule such as "the nearest to the hand"."""
+    task = G.ground(command, scenes.pick_place())
+    assert task.family == "tabletop" and len(task.goals) == n
+    for goal in task.goals:
+        assert goal.target == "" and goal.params["region"] == "bowl"
+        choice = goal.choices["object"]
+        assert set(choice.options) == {"red_block", "green_block", "blue_block"}
+        assert bool(choice.distinct) == (n > 1)
+
+
 def test_duplicate_colours_need_counts_or_plurals():
     scene = scenes.pick_place([scenes.block("red", 0.45, 0.0), scenes.block("red", 0.6, 0.1, suffix="_2"),
                                scenes.block("blue", 0.5, -0.2)])
     assert targets("put the red blocks in the bowl", scene) == ["red_block", "red_block_2"]
-    assert targets("put one red block in the bowl", scene) == ["red_block"]
+    (one,) = G.ground("put one red block in the bowl", scene).goals
+    assert one.choices["object"].options == ("red_block", "red_block_2")
     with pytest.raises(GroundingError, match="ambiguous"):
         G.ground("put the red block in the bowl", scene)
 
@@ -71,22 +95,23 @@ def test_clean_commands(command):
 @pytest.mark.parametrize("scene, command, reason", [
     ("pick", "put the purple block in the bowl", "no purple block"),
     ("pick", "move every block except the purple one into the bowl", "no purple block"),
-    ("pick", "put the red block in the box", "no 'box'"),
+    ("pick", "put the red block in the box", "unknown word 'box'"),
     ("pick", "put the red block", "destination"),
-    ("pick", "sing a song", "verb"),
+    ("pick", "sing a song", "unknown word 'sing'"),
     ("pick", "put the fluffy block in the bowl", "unknown word 'fluffy'"),
     ("pick", "put five blocks in the bowl", "asked for 5"),
     ("pick", "put the bowl in the bowl", "cannot be carried"),
     ("pick", "put the red block in the bowl and clean the board", "one task"),
     ("pick", "move every block except the red green and blue ones into the bowl", "nothing is left"),
-    ("pyr", "build a tower", "unknown word 'tower'"),
+    ("pyr", "build a tower", "no block"),
     ("pyr", "build a 4-3-2-1 pyramid", "only the 3-2-1"),
     ("few", "build a pyramid", "needs 6 more bricks"),
     ("noarea", "build a pyramid", "pyramid_area"),
     ("pyr", "build a pyramid from the red bricks", "colour"),
-    ("board", "clean the table", "unknown word 'table'"),
+    ("board", "clean the table", "only clean the board, not the table"),
     ("board", "clean the board with the sponge", "sponge"),
-    ("pick", "clean the board", "not in the scene|no residual|no eraser"),
+    ("pick", "clean the board", "no board in the scene"),
+    ("pick", "how many blocks are there?", "there are 3 blocks"),
 ])
 def test_refusals(scene, command, reason):
     built = {"pick": scenes.pick_place, "pyr": lambda: scenes.pyramid("flat"),
@@ -114,3 +139,13 @@ def test_bricks_hidden_inside_the_verified_structure_are_not_required():
     assert sorted(g.params["slot"] for g in task.goals) == ["L0_0", "L0_2", "L1_0", "L1_1", "L2_0"]
     with pytest.raises(GroundingError, match="needs 6 more bricks, the scene has 5 free"):
         G.ground("build a pyramid", scene, ExecutionRecord())
+
+
+def test_a_task_whose_object_carries_another_is_composed_as_a_tabletop_task():
+    """Named blocks into one bowl are the paper's pick-place task, unless one of them has a
+    block on top: only the tabletop composer sets that one aside first."""
+    green = scenes.block("green", 0.58, -0.10)
+    stack = scenes.tabletop([green, scenes.stacked("red", green), scenes.block("blue", 0.45, -0.20)],
+                            [("blue", 0.62, 0.18)])
+    assert G.ground("put the blue block in the bowl", stack).family == "pick-place"
+    assert G.ground("put the green block in the bowl", stack).family == "tabletop"

@@ -1,0 +1,1969 @@
+"""The semantics of the command language: from a parse to goals of the goal language.
+
+Two steps, each one class:
+
+- `Reader` (a lark Transformer) turns a parse tree of `grammar/commands.lark` into the
+  meaning of the command as data: `Step`s with their object phrases (`phrases.NP`),
+  destinations (`Dest`), towers (`Tower`), cleaning (`Clean`). One method per construction
+  of the grammar, named as its rule. It knows no scene.
+- `Interpreter` grounds that meaning in a scene: it resolves the phrases (`phrases.Resolver`)
+  and writes the goals in the goal language (JSON form), open roles and all. What cannot
+  hold is refused with a one-line reason (GroundingError).
+
+Conventions the interpreter follows (docs/reasoning.md, "The rules grounder"):
+
+- a command is a conjunction: "then", "after that", "first ... then" and "and" join steps
+  whose goals all hold at the end; composition orders goals that depend on each other (a
+  support before what goes on it) and selection orders the rest by cost. One object sent
+  to two places is a contradiction, refused;
+- "it" / "them" are the objects of the latest step (or of the previous command);
+- an open choice ("a block", "any corner", "two blocks") is a `one_of` term; two objects
+  cannot stand at one point, so all open places of a command are one distinct group, as
+  are the open objects to move and open supports;
+- "on the table", "out of the bowl", "off the tower" is any named place on the table
+  that no bowl, board or pyramid area covers;
+- the pyramid is the catalog's 3-2-1 pyramid of bricks in the pyramid area; "stack the
+  bricks" where the scene has that area builds it (the paper's phrasing).
+"""
+from __future__ import annotations
+
+import itertools
+import json
+import math
+from dataclasses import dataclass, field, replace
+from typing import Any, Iterable
+
+from lark import Token, Transformer, v_args
+
+from bt_arbrain.catalog import NOT_GRASPABLE, PYRAMID
+from bt_arbrain.goal_language import DIRECTIONS, PLACE_NAMES
+from bt_arbrain.places import WORKSPACE
+from bt_arbrain.types import SceneState
+
+from .base import GroundingError
+from .goals import pyramid_slots
+from .lexicon import UNITS, Word
+from .phrases import NP, Filter, Item, Order, Pick, Ref, Resolver, color_of, listing
+
+#: The four corners and four sides, as the goal language names them.
+CORNERS = ("top left corner", "top right corner", "bottom left corner", "bottom right corner")
+SIDES = ("top side", "bottom side", "left side", "right side")
+#: Longest line the goal language allows (LinePlace count).
+MAX_LINE = 6
+#: Offsets longer than this (m) are not "beside" anything on this table.
+MAX_OFFSET = 0.5
+
+
+class Answer(GroundingError):
+    """A question, answered from the scene: nothing is to be done (one line)."""
+
+
+class Incomplete(GroundingError):
+    """A reading that leaves something out (no destination, a pronoun with nothing before
+    it). When every reading fails, a refusal about the scene from another reading says
+    more, and is the one reported."""
+
+
+# ---- the meaning of a command ----------------------------------------------------------------------
+@dataclass
+class Places:
+    """A set of places: corners or sides, and how the command takes them ("each corner",
+    "different corners", "two corners", "a free corner", "the same corner")."""
+
+    kind: str  # "corner" | "side"
+    det: str = ""  # "the" | "a" | "each" | "all" | "its" | ""
+    plural: bool = False
+    count: int | None = None
+    empty: bool = False
+    other: bool = False
+    same: bool = False
+    where: tuple[str, ...] = ()  # "the left corners", "the corners on the top": their words
+    order: Order | None = None  # "the corner nearest to it"
+
+    def names(self) -> tuple[str, ...]:
+        names = CORNERS if self.kind == "corner" else SIDES
+        return tuple(n for n in names if all(w in n.split() for w in self.where))
+
+
+@dataclass
+class Dest:
+    """Where a step sends its objects. kind: "in" / "on" / "to" / "out" (with `np`),
+    "table", "place" (`place`), "places" (`places`), "beside" (`direction` of `np`,
+    `distance`), "next" / "between" (`np`), "shift" (`direction`, `distance`), "line"
+    (`side`), "tower", "pyramid", "position" (`position`: "top" | "bottom" | "middle" of
+    the command's tower), "there" (the previous step's destination)."""
+
+    kind: str
+    np: NP | None = None
+    place: str = ""
+    places: Places | None = None
+    direction: str = ""
+    distance: float | str | None = None
+    side: str = ""
+    position: str = ""
+    tower: "Tower | None" = None
+    pyramid: "Pyramid | None" = None
+    bare: bool = False  # "at the top": a side of the table, or the tower's top
+
+
+@dataclass
+class Tower:
+    """A tower: its members (`np`, None for "the blocks"), what stands where (top /
+    bottom / middle), what it stands on (`base`), where (`place`), an explicit order
+    ("so that red is on blue": `states`), a size order (refused)."""
+
+    np: NP | None = None
+    count: int | None = None
+    concept: str | None = None
+    positions: list[tuple[NP, str]] = field(default_factory=list)
+    base: NP | None = None
+    place: str = ""
+    states: list["Step"] = field(default_factory=list)
+    by_size: bool = False
+    bases: int = 0  # how many bases the command gave (more than one is refused)
+
+
+@dataclass
+class Pyramid:
+    """The 3-2-1 pyramid: of which bricks, its level spec ("3-2-1"), where."""
+
+    np: NP | None = None
+    levels: str = ""
+    place: str = ""
+
+
+@dataclass
+class Clean:
+    """Wiping: the surface (None: the board), the ink named (colours refused), the tool."""
+
+    surface: NP | None = None
+    ink_colors: tuple[str, ...] = ()
+    tool: NP | None = None
+    table: bool = False
+
+
+@dataclass
+class Step:
+    """One step of a command. kind: "put" (movers to dest; verb "take" without a dest
+    only picks up), "elided" (verb and maybe dest from the step before), "chain", "tower",
+    "pyramid", "line", "sort", "fill", "clean", "leave", "unstack"."""
+
+    kind: str
+    np: NP | None = None
+    dest: Dest | None = None
+    verb: str = "put"
+    excepts: list[NP] = field(default_factory=list)
+    per: str = ""
+    each: Dest | None = None  # "so that there is one in every corner"
+    chain: list[NP] = field(default_factory=list)
+    tower: Tower | None = None
+    pyramid: Pyramid | None = None
+    containers: NP | None = None
+    clean: Clean | None = None
+    after_then: bool = False  # the step follows "then" / "after that" (not just "and" or a comma)
+
+
+@dataclass
+class Command:
+    steps: list[Step]
+    question: Item | NP | None = None
+
+
+# ---- reading the parse ------------------------------------------------------------------------------
+def _tokens(children: Iterable[Any], *types: str) -> list[Token]:
+    return [c for c in children if isinstance(c, Token) and (not types or c.type in types)]
+
+
+def _of(children: Iterable[Any], kind: type) -> list[Any]:
+    return [c for c in children if isinstance(c, kind)]
+
+
+def _first(children: Iterable[Any], kind: type) -> Any:
+    found = _of(children, kind)
+    return found[0] if found else None
+
+
+@dataclass
+class _Mod:
+    """A parsed modifier before it is attached to its item."""
+
+    kind: str
+    value: Any = None
+
+
+@dataclass
+class _Det:
+    kind: str
+    count: int | None = None
+    definite: bool = False
+    each: bool = False
+
+
+@dataclass
+class _Place:
+    """A named place as parsed (a half corner like "the top corner" is kept to be refused)."""
+
+    name: str
+    bare: bool = False
+    half: str = ""
+
+
+@dataclass
+class _Rel:
+    direction: str  # left | right | above | below | next | between
+    np: NP
+
+
+@dataclass
+class _Side:
+    name: str
+
+
+@dataclass
+class _Except:
+    np: NP
+
+
+@dataclass
+class _Per:
+    what: str
+
+
+@dataclass
+class _Each:
+    dest: Dest
+
+
+@dataclass
+class _Tool:
+    np: NP
+
+
+@dataclass
+class _Ink:
+    colors: tuple[str, ...]
+
+
+class Reader(Transformer):
+    """Parse tree -> Command. One method per grammar construction; `words` gives each
+    token's Word back (its text and whether a noun was plural)."""
+
+    def __init__(self, words: list[Word]) -> None:
+        super().__init__(visit_tokens=False)
+        self.words = words
+
+    def _word(self, tok: Token) -> Word:
+        return self.words[tok.start_pos]  # type: ignore[index]
+
+    def _text(self, children: Iterable[Any]) -> str:
+        toks = [c for c in _flatten(children) if isinstance(c, Token)]
+        return " ".join(self._word(t).text for t in sorted(toks, key=lambda t: t.start_pos))
+
+    # ---- the command -----------------------------------------------------------------------------
+    def start(self, c: list) -> Command:
+        return c[0]
+
+    def sequence(self, c: list) -> Command:
+        steps: list[Step] = []
+        after_then = False
+        for x in c:
+            if isinstance(x, _Break):
+                after_then = True
+            elif isinstance(x, Step):
+                x.after_then, after_then = after_then, False
+                steps.append(x)
+        return Command(steps)
+
+    def part_break(self, c: list) -> "_Break":
+        return _Break()
+
+    def ask(self, c: list) -> Command:
+        return Command([], question=c[0])
+
+    def step(self, c: list) -> Step:
+        return _first(c, Step)
+
+    def _with_mods(self, step: Step, c: list) -> Step:
+        step.excepts += [e.np for e in _of(c, _Except)]
+        per = _first(c, _Per)
+        step.per = per.what if per else ""
+        each = _first(c, _Each)
+        step.each = each.dest if each else None
+        return step
+
+    def put(self, c: list) -> Step:
+        verb = _tokens(c)[0].type.lower()
+        return self._with_mods(Step("put", _first(c, NP), _first(c, Dest), verb), c)
+
+    def elided(self, c: list) -> Step:
+        return self._with_mods(Step("elided", _first(c, NP), _first(c, Dest)), c)
+
+    def first_elided(self, c: list) -> Step:
+        return self._with_mods(Step("put", _first(c, NP), _first(c, Dest)), c)
+
+    def want(self, c: list) -> Step:
+        return self._with_mods(Step("put", _first(c, NP), _first(c, Dest)), c)
+
+    def want_stacked(self, c: list) -> Step:
+        return Step("tower", tower=self._tower(_first(c, NP), c))
+
+    def chain(self, c: list) -> Step:
+        return Step("chain", chain=_of(c, NP))
+
+    def one_each(self, c: list) -> _Each:
+        return _Each(_first(c, Dest))
+
+    def except_(self, c: list) -> _Except:
+        return _Except(_first(c, NP))
+
+    def per(self, c: list) -> _Per:
+        targets = _tokens(c, "NOUN", "CORNER", "SIDE")
+        return _Per(targets[-1].value if targets else "")
+
+    # ---- destinations ---------------------------------------------------------------------------
+    def d_in(self, c: list) -> Dest:
+        return Dest("in", _first(c, NP))
+
+    def d_on(self, c: list) -> Dest:
+        return Dest("on", _first(c, NP))
+
+    def d_to(self, c: list) -> Dest:
+        return Dest("to", _first(c, NP))
+
+    def d_table(self, c: list) -> Dest:
+        return Dest("table")
+
+    def d_out(self, c: list) -> Dest:
+        return Dest("out", _first(c, NP))
+
+    def d_off(self, c: list) -> Dest:
+        return Dest("out")  # "take the red block off": off what it stands on or out of its bowl
+
+    def d_place(self, c: list) -> Dest:
+        place = _first(c, _Place)
+        return Dest("place", place=place.name, bare=place.bare, side=place.half)
+
+    def d_place_bare(self, c: list) -> Dest:
+        return Dest("place", place=f"{_tokens(c, 'LEFT', 'RIGHT')[0].value} side")
+
+    def d_places(self, c: list) -> Dest:
+        return Dest("places", places=_first(c, Places))
+
+    def d_rel(self, c: list) -> Dest:
+        rel = _first(c, _Rel)
+        distance = next((x for x in c if isinstance(x, (float, _Distance))), None)
+        if rel.direction in ("next", "between"):
+            if distance is not None:
+                raise GroundingError("a distance goes with left of, right of, in front of or behind")
+            return Dest(rel.direction, rel.np)
+        return Dest("beside", rel.np, direction=rel.direction, distance=_distance(distance))
+
+    def d_shift(self, c: list) -> Dest:
+        distance = next((x for x in c if isinstance(x, (float, _Distance))), None)
+        return Dest("shift", direction=_tokens(c, "LEFT", "RIGHT")[0].value, distance=_distance(distance))
+
+    def d_line(self, c: list) -> Dest:
+        side = _first(c, _Side)
+        return Dest("line", side=side.name if side else "")
+
+    def d_tower(self, c: list) -> Dest:
+        return Dest("tower", tower=self._tower(None, c))
+
+    def d_pyramid(self, c: list) -> Dest:
+        return Dest("pyramid", pyramid=self._pyramid(None, c))
+
+    def d_position(self, c: list) -> Dest:
+        return Dest("position", position=c[0])
+
+    def d_there(self, c: list) -> Dest:
+        return Dest("there")
+
+    # ---- places ----------------------------------------------------------------------------------
+    def vpos(self, c: list) -> str:
+        return c[0].value
+
+    hpos = vpos
+
+    def p_corner(self, c: list) -> _Place:
+        v = next(x for x in c if x in ("top", "bottom"))
+        h = next(x for x in c if x in ("left", "right"))
+        return _Place(f"{v} {h} corner")
+
+    def p_corner_half(self, c: list) -> _Place:
+        pos = next(x for x in c if isinstance(x, str) and not isinstance(x, Token))
+        return _Place("", half=pos)
+
+    def p_side(self, c: list) -> _Place:
+        pos = next(x for x in c if isinstance(x, str) and not isinstance(x, Token))
+        return _Place(f"{pos} side")
+
+    def p_side_bare(self, c: list) -> _Place:
+        pos = next(x for x in c if isinstance(x, str) and not isinstance(x, Token))
+        return _Place(f"{pos} side", bare=True)
+
+    def p_middle(self, c: list) -> _Place:
+        return _Place("middle")
+
+    def p_area(self, c: list) -> _Place:
+        return _Place("pyramid area")
+
+    def places(self, c: list) -> Places:
+        toks = _tokens(c)
+        types = [t.type for t in toks]
+        word = next(t for t in toks if t.type in ("CORNER", "CORNERS", "SIDE", "SIDES"))
+        kind = "corner" if word.type in ("CORNER", "CORNERS") else "side"
+        plural = word.type in ("CORNERS", "SIDES")
+        det = ""
+        for t in types:
+            if t in ("EACH", "EVERY"):
+                det = "each"
+            elif t in ("A", "ANY") or (t == "ONE" and not det):
+                det = det or "a"
+            elif t == "ALL":
+                det = "all"
+            elif t == "THE":
+                det = det or "the"
+            elif t == "ITS":
+                det = "its"
+        numbers = [int(float(t.value)) for t in toks if t.type == "NUMBER"]
+        where = tuple(x for x in c if isinstance(x, str) and not isinstance(x, Token))
+        own = "OWN" in types
+        return Places(kind, det or ("its" if own else ""), plural, numbers[0] if numbers else None,
+                      empty="EMPTY" in types, other="OTHER" in types or "REMAINING" in types, same="SAME" in types,
+                      where=where, order=_first(c, Order))
+
+    def r_left(self, c: list) -> _Rel:
+        return _Rel("left", _first(c, NP))
+
+    def r_right(self, c: list) -> _Rel:
+        return _Rel("right", _first(c, NP))
+
+    def r_below(self, c: list) -> _Rel:
+        return _Rel("below", _first(c, NP))
+
+    def r_above(self, c: list) -> _Rel:
+        return _Rel("above", _first(c, NP))
+
+    def r_next(self, c: list) -> _Rel:
+        return _Rel("next", _first(c, NP))
+
+    def r_between(self, c: list) -> _Rel:
+        return _Rel("between", _first(c, NP))
+
+    def offset(self, c: list) -> "_Distance | float":
+        toks = _tokens(c)
+        if toks[0].type == "ABIT":
+            return _Distance("a bit")
+        if toks[0].type == "ALOT":
+            return _Distance("a lot")
+        value = float(toks[0].value) * UNITS[toks[1].value]
+        if not 0.0 < value <= MAX_OFFSET:
+            raise GroundingError(f"{self._text(c)} is not a distance on this table (at most {MAX_OFFSET:.1f} m)")
+        return value
+
+    def lineside(self, c: list) -> _Side:
+        pos = next(x for x in c if isinstance(x, str) and not isinstance(x, Token))
+        return _Side(f"{pos} side")
+
+    def along(self, c: list) -> _Side:
+        pos = next(x for x in c if isinstance(x, str) and not isinstance(x, Token))
+        return _Side(f"{pos} side")
+
+    def position(self, c: list) -> str:
+        return _tokens(c, "TOP", "BOTTOM", "MIDDLE")[0].value
+
+    # ---- noun phrases ------------------------------------------------------------------------------
+    def np(self, c: list) -> NP:
+        excluded = _first(c, _Except)
+        return NP(_of(c, Item), excluded.np if excluded else None)
+
+    def _span(self, meta: Any) -> str:
+        """The words a subtree covers, as written."""
+        if getattr(meta, "empty", True):
+            return ""
+        return " ".join(w.text for w in self.words[meta.start_pos:meta.end_pos])
+
+    def _item(self, kind: str, c: list, head: Token | None = None, meta: Any = None) -> Item:
+        item = Item(kind, words=self._span(meta) if meta is not None else self._text(c))
+        det = _first(c, _Det)
+        if det is not None:
+            item.det, item.count, item.definite, item.each = det.kind, det.count, det.definite, det.each
+        if head is not None:
+            word = self._word(head)
+            if head.type == "NOUN":
+                item.concept, item.plural = head.value, word.plural
+            elif head.type == "ONES":
+                item.plural = True
+        for mod in _of(c, _Mod) + [m for x in c if isinstance(x, list) for m in x if isinstance(m, _Mod)]:
+            _apply(item, mod)
+        for f in _of(c, Filter) + [f for x in c if isinstance(x, list) for f in x if isinstance(f, Filter)]:
+            item.filters.append(f)
+        orders = _of(c, Order)
+        refs = _of(c, Ref)
+        if orders:
+            if len(orders) > 1 or item.order is not None:
+                raise GroundingError(f"'{item.words}': one order at a time (closest, leftmost, second from ...)")
+            item.order = orders[0]
+        if refs:
+            if item.order is None or item.order.kind not in ("near", "far"):
+                raise GroundingError(f"'{item.words}': closest or farthest to what?")
+            item.order.ref = refs[0]
+        if item.order is not None and item.order.kind == "ordinal":
+            raise GroundingError(f"'{item.words}': counted from where? say e.g. 'the second block from the left'")
+        return item
+
+    @v_args(meta=True)
+    def item(self, meta: Any, c: list) -> Item:
+        heads = _tokens(c, "NOUN", "ONE", "ONES")
+        return self._item("noun", c, heads[-1] if heads else None, meta)
+
+    def head(self, c: list) -> Token:
+        return c[0]
+
+    @v_args(meta=True)
+    def item_elided(self, meta: Any, c: list) -> Item:
+        item = self._item("elided", c, meta=meta)
+        if not (item.colors or item.not_colors or item.different or item.det and item.other):
+            # a noun is left out after a colour ("the red and blue blocks", "red is on blue") or
+            # "the other"; "on top", "to the left of" are not "on the top one", "to the leftmost one of"
+            raise GroundingError(f"'{item.words}' names no object")
+        if item.different and not item.det:
+            item.det = "a"  # "another": an other one
+        return item
+
+    def item_pronoun(self, c: list) -> Item:
+        tok = _tokens(c)[0]
+        return Item("pronoun", pronoun=tok.value, plural=tok.type == "THEM", words=self._text(c))
+
+    def item_part(self, c: list) -> Item:
+        toks = _tokens(c)
+        det = toks[0]
+        item = Item("part", pronoun="them", words=self._text(c))
+        if det.type in ("ALL", "EACH"):
+            item.det = "all"
+        elif det.type == "BOTH":
+            item.det = "both"
+        elif det.type == "NUMBER":
+            item.det, item.count = "count", int(float(det.value))
+        else:
+            item.det = "a"
+        return item
+
+    @v_args(meta=True)
+    def item_everything(self, meta: Any, c: list) -> Item:
+        item = self._item("everything", c, meta=meta)
+        item.det, item.plural, item.concept = "all", True, "thing"
+        return item
+
+    def item_rest(self, c: list) -> Item:
+        of = _first(c, NP)
+        item = Item("rest", det="all", plural=True, other=True, of=of, words=self._text(c))
+        return item
+
+    @v_args(meta=True)
+    def item_tower(self, meta: Any, c: list) -> Item:
+        item = self._item("tower", c, meta=meta)
+        item.plural = bool(_tokens(c, "TOWERS"))
+        return item
+
+    def d_the(self, c: list) -> _Det:
+        return _Det("the")
+
+    def d_a(self, c: list) -> _Det:
+        if _tokens(c, "THE"):  # "one of the blocks", "any of the red blocks": one, open
+            return _Det("count", 1)
+        return _Det("a")
+
+    def d_all(self, c: list) -> _Det:
+        return _Det("all", each=any(t.type in ("EACH", "EVERY") for t in _tokens(c)))
+
+    def d_both(self, c: list) -> _Det:
+        return _Det("both")
+
+    def d_count(self, c: list) -> _Det:
+        toks = _tokens(c)
+        n = next(int(float(t.value)) for t in toks if t.type == "NUMBER")
+        return _Det("count", n, definite=toks[0].type in ("THE", "ALL"))  # "the two", "all three"; not "two of the"
+
+    def d_only(self, c: list) -> _Det:
+        inner = _first(c, _Det)
+        return inner if inner is not None else _Det("the")
+
+    def d_vague(self, c: list) -> _Det:
+        return _Det("vague")
+
+    def m_color(self, c: list) -> _Mod:
+        return _Mod("color", c[0].value)
+
+    def m_not_color(self, c: list) -> _Mod:
+        return _Mod("not_color", _tokens(c, "COLOR")[0].value)
+
+    def m_superl(self, c: list) -> _Mod:
+        tok = c[0]
+        return _Mod("order", Order(tok.value if tok.type == "SUPERL" else tok.value))
+
+    def m_ordinal(self, c: list) -> _Mod:
+        tok = c[0]
+        if tok.type == "LAST":
+            return _Mod("ordinal", Order("ordinal", 1, last=True))
+        return _Mod("ordinal", Order("ordinal", 1 if tok.type == "FIRST" else int(tok.value)))
+
+    def m_ordinal_superl(self, c: list) -> _Mod:
+        rank, superl = c[0], c[-1]
+        if rank.type == "LAST":
+            return _Mod("order", Order(superl.value, 1, last=True))
+        return _Mod("order", Order(superl.value, int(rank.value)))
+
+    def m_empty(self, c: list) -> _Mod:
+        return _Mod("filter", Filter("empty"))
+
+    def m_other(self, c: list) -> _Mod:
+        return _Mod("other")
+
+    def m_different(self, c: list) -> _Mod:
+        return _Mod("different")
+
+    def m_same(self, c: list) -> _Mod:
+        return _Mod("same")
+
+    def m_same_color(self, c: list) -> _Mod:
+        return _Mod("color_rel", ("same", None))
+
+    def m_different_color(self, c: list) -> _Mod:
+        return _Mod("color_rel", ("different", None))
+
+    def m_stacked(self, c: list) -> _Mod:
+        return _Mod("filter", Filter("stacked"))
+
+    def m_size(self, c: list) -> _Mod:
+        return _Mod("size")
+
+    # postmodifiers
+    def relclause(self, c: list) -> list:
+        negated = bool(_tokens(c, "NOT", "DONT"))
+        out: list = []
+        for x in c:
+            if isinstance(x, Filter):
+                out.append(replace(x, negated=x.negated != negated))
+            elif isinstance(x, list):
+                out += [replace(f, negated=f.negated != negated) if isinstance(f, Filter) else f for f in x]
+            elif isinstance(x, Order):
+                if negated:
+                    raise GroundingError("'not the closest' is not an order I can use")
+                out.append(_Mod("order", x))
+        return out
+
+    def has(self, c: list) -> Filter:
+        negated = bool(_tokens(c, "DONT"))
+        kind = "has_on" if _tokens(c, "TOP") or any(isinstance(x, _OnIt) for x in c) else "has_in"
+        return Filter(kind, _first(c, NP), negated=negated)
+
+    def has_not(self, c: list) -> Filter:
+        f = self.has(c)
+        return replace(f, negated=True)
+
+    def onit_in(self, c: list) -> "_InIt":
+        return _InIt()
+
+    def onit_on(self, c: list) -> "_OnIt":
+        return _OnIt()
+
+    def superl_tail(self, c: list) -> Order:
+        tok = _tokens(c, "SUPERL")[0]
+        ref = _first(c, Ref) or _ref_of(c)
+        return Order(tok.value, ref=ref)
+
+    def own(self, c: list) -> _Mod:
+        return _Mod("own")
+
+    def f_from(self, c: list) -> Filter:
+        return Filter("from", _first(c, NP))
+
+    def part_of(self, c: list) -> Filter:
+        return Filter("part_of", _first(c, NP))
+
+    def ref_tail(self, c: list) -> Ref:
+        return _first(c, Ref) or _ref_of(c)
+
+    def ordinal_from(self, c: list) -> _Mod:
+        return _Mod("from", _tokens(c, "LEFT", "RIGHT", "TOP", "BOTTOM")[0].value)
+
+    def ordinal_on(self, c: list) -> _Mod:
+        return _Mod("on_side", _tokens(c, "LEFT", "RIGHT")[0].value)
+
+    def p_color(self, c: list) -> Filter:
+        return Filter("color", value=c[0].value)
+
+    def p_empty(self, c: list) -> Filter:
+        return Filter("empty")
+
+    def p_stacked(self, c: list) -> list:
+        inner = _of(c, Filter)
+        return [Filter("stacked"), *inner]
+
+    def f_in(self, c: list) -> Filter:
+        return Filter("in", _first(c, NP))
+
+    def f_on(self, c: list) -> Filter:
+        return Filter("on", _first(c, NP))
+
+    def f_under(self, c: list) -> Filter:
+        return Filter("under", _first(c, NP))
+
+    def f_rel(self, c: list) -> Filter:
+        rel = _first(c, _Rel)
+        return Filter(rel.direction, rel.np)
+
+    def f_table(self, c: list) -> Filter:
+        return Filter("table")
+
+    def f_place(self, c: list) -> Filter:
+        place = _first(c, _Place)
+        if place.half:
+            raise GroundingError(f"which {place.half} corner? say e.g. the {place.half} left corner"
+                                 if place.half in ("top", "bottom") else f"which {place.half} corner? say e.g. "
+                                 f"the top {place.half} corner")
+        return Filter("place", place=place.name)
+
+    def ref_robot(self, c: list) -> Ref:
+        return Ref("robot")
+
+    def ref_hand(self, c: list) -> Ref:
+        return Ref("hand")
+
+    def ref_me(self, c: list) -> Ref:
+        return Ref("me")
+
+    def ref_table(self, c: list) -> Ref:
+        return Ref("table")
+
+    def same_color(self, c: list) -> _Mod:
+        return _Mod("color_rel", ("same", _first(c, NP)))
+
+    def different_color(self, c: list) -> _Mod:
+        return _Mod("color_rel", ("different", _first(c, NP)))
+
+    # ---- patterns -------------------------------------------------------------------------------------
+    def _tower(self, members: NP | None, c: list) -> Tower:
+        tower = Tower(members)
+        for x in c:
+            if isinstance(x, _Positions):
+                tower.positions += x.items
+            elif isinstance(x, _Place):
+                if x.half:
+                    raise GroundingError(f"which {x.half} corner?")
+                tower.place = x.name
+            elif isinstance(x, _States):
+                tower.states += x.steps
+            elif isinstance(x, _SizeOrder):
+                tower.by_size = True
+            elif isinstance(x, _Base):
+                tower.base = x.np
+                tower.bases += 1
+        return tower
+
+    def stack(self, c: list) -> Step:
+        nps = _of(c, NP)  # the members (a base is inside its _Base)
+        tower = self._tower(nps[-1] if nps else None, c)
+        numbers = _tokens(c, "NUMBER")
+        nouns = [t for t in _tokens(c, "NOUN")]
+        if numbers and not nps:
+            tower.count = int(float(numbers[0].value))
+        if nouns and not nps:
+            tower.concept = nouns[0].value
+        return Step("tower", tower=tower)
+
+    def stack_on(self, c: list) -> Step:
+        movers, base = _of(c, NP)[:2]
+        tower = self._tower(movers, c)
+        tower.base = base
+        tower.bases += 1
+        return Step("tower", tower=tower)
+
+    stack_bare = stack
+
+    def m_positions(self, c: list) -> "_Positions":
+        return _Positions([x for x in c if isinstance(x, tuple)])
+
+    def positioned(self, c: list) -> tuple[NP, str]:
+        return _first(c, NP), next(x for x in c if isinstance(x, str) and not isinstance(x, Token))
+
+    def m_place(self, c: list) -> _Place:
+        return _first(c, _Place)
+
+    def m_states(self, c: list) -> "_States":
+        return _States(_of(c, Step))
+
+    def state(self, c: list) -> Step:
+        return Step("put", _first(c, NP), _first(c, Dest))
+
+    def m_base(self, c: list) -> "_Base":
+        return _Base(_first(c, NP))
+
+    def m_size_order(self, c: list) -> "_SizeOrder":
+        return _SizeOrder()
+
+    def _pyramid(self, bricks: NP | None, c: list) -> Pyramid:
+        levels = _tokens(c, "LEVELS")
+        place = _first(c, _Place)
+        return Pyramid(bricks, levels[0].value if levels else "", place.name if place else "")
+
+    def pyramid(self, c: list) -> Step:
+        return Step("pyramid", pyramid=self._pyramid(None, c))
+
+    def pyramid_of(self, c: list) -> Step:
+        return Step("pyramid", pyramid=self._pyramid(_first(c, NP), c))
+
+    def line(self, c: list) -> Step:
+        side = _first(c, _Side)
+        if side is None:
+            pos = [x for x in c if isinstance(x, str) and not isinstance(x, Token)]
+            side = _Side(f"{pos[0]} side") if pos else None
+        step = Step("put", _first(c, NP), Dest("line", side=side.name if side else ""))
+        return self._with_mods(step, c)
+
+    def sort(self, c: list) -> Step:
+        nps = _of(c, NP)
+        return Step("sort", nps[0], containers=nps[1] if len(nps) > 1 else None)
+
+    def fill(self, c: list) -> Step:
+        container, movers = _of(c, NP)[:2]
+        dest = Dest("in", container)
+        return self._with_mods(Step("put", movers, dest), c)
+
+    # ---- cleaning ----------------------------------------------------------------------------------------
+    def _clean(self, surface: NP | None, c: list) -> Step:
+        ink = _first(c, _Ink)
+        tool = _first(c, _Tool)
+        return Step("clean", clean=Clean(surface, ink.colors if ink else (), tool.np if tool else None))
+
+    def clean_surface(self, c: list) -> Step:
+        return self._clean(_first(c, NP), c)
+
+    def clean_ink(self, c: list) -> Step:
+        return self._clean(_first(c, NP), c)
+
+    def clean_use(self, c: list) -> Step:
+        nps = _of(c, NP)
+        step = self._clean(nps[1] if len(nps) > 1 else None, c)
+        assert step.clean is not None
+        step.clean.tool = nps[0]
+        return step
+
+    def clean_want(self, c: list) -> Step:
+        return self._clean(_first(c, NP), c)
+
+    def clean_table(self, c: list) -> Step:
+        step = self._clean(None, c)
+        assert step.clean is not None
+        step.clean.table = True
+        return step
+
+    def tool(self, c: list) -> _Tool:
+        return _Tool(_first(c, NP))
+
+    def clean_adj(self, c: list) -> None:
+        return None
+
+    def ink(self, c: list) -> _Ink:
+        colors = tuple(m.value for m in _of(c, _Mod) if m.kind == "color")
+        return _Ink(colors)
+
+    # ---- restrictions and questions ------------------------------------------------------------------
+    def leave(self, c: list) -> Step:
+        return Step("leave", _first(c, NP))
+
+    def dont(self, c: list) -> Step:
+        return Step("leave", _first(c, NP))
+
+    def unstack(self, c: list) -> Step:
+        return Step("unstack", _first(c, NP), _first(c, Dest))
+
+    def question(self, c: list) -> Item | NP:
+        found = _first(c, NP)
+        if found is not None:
+            return found
+        heads = _tokens(c, "NOUN", "ONE", "ONES")
+        item = self._item("noun", c, heads[-1] if heads else None)
+        item.det, item.plural = "all", True
+        return item
+
+
+# The grammar names this rule "except"; a method cannot be called that.
+setattr(Reader, "except", Reader.except_)
+
+
+@dataclass
+class _Distance:
+    word: str
+
+
+@dataclass
+class _Positions:
+    items: list[tuple[NP, str]]
+
+
+@dataclass
+class _States:
+    steps: list[Step]
+
+
+@dataclass
+class _SizeOrder:
+    pass
+
+
+@dataclass
+class _Base:
+    np: NP
+
+
+class _Break:
+    """Where "then" / "after that" joined two parts of the command."""
+
+
+class _InIt:
+    pass
+
+
+class _OnIt:
+    pass
+
+
+def _distance(d: Any) -> float | str | None:
+    if d is None:
+        return None
+    return d.word if isinstance(d, _Distance) else float(d)
+
+
+def _ref_of(c: list) -> Ref | None:
+    """The reference of "closest to X": an object phrase or a named place."""
+    np_ = _first(c, NP)
+    if np_ is not None:
+        return Ref("np", np_)
+    place = _first(c, _Place)
+    if place is not None:
+        return Ref("place", place=place.name)
+    return None
+
+
+def _flatten(children: Iterable[Any]) -> Iterable[Any]:
+    for c in children:
+        if isinstance(c, Token):
+            yield c
+
+
+def _apply(item: Item, mod: _Mod) -> None:
+    """Attach a parsed modifier to its item."""
+    if mod.kind == "color":
+        item.colors += (mod.value,)
+    elif mod.kind == "not_color":
+        item.not_colors += (mod.value,)
+    elif mod.kind == "order":
+        if item.order is not None and item.order.kind == "ordinal":
+            item.order = replace(mod.value, rank=item.order.rank, last=item.order.last)
+        elif item.order is not None:
+            raise GroundingError(f"'{item.words}': one order at a time (closest, leftmost, ...)")
+        else:
+            item.order = mod.value
+    elif mod.kind == "ordinal":
+        if item.order is not None:
+            item.order = replace(item.order, rank=mod.value.rank, last=mod.value.last)
+        else:
+            item.order = mod.value
+    elif mod.kind in ("from", "on_side"):
+        kind = {"left": "left", "right": "right", "top": "top", "bottom": "bottom"}[mod.value]
+        rank, last = (item.order.rank, item.order.last) if item.order is not None else (1, False)
+        if mod.kind == "on_side" and last:
+            rank, last = 1, False  # "the last block on the right" is the rightmost
+        item.order = Order(kind, rank, last=last)
+    elif mod.kind == "filter":
+        item.filters.append(mod.value)
+    elif mod.kind == "other":
+        item.other = True
+    elif mod.kind == "different":
+        item.different = True
+    elif mod.kind == "own":
+        item.own = True
+    elif mod.kind == "same":
+        item.same = True
+    elif mod.kind == "color_rel":
+        item.color_rel, item.color_as = mod.value
+    elif mod.kind == "size":
+        item.size = True
+
+
+# ---- grounding the meaning in a scene -----------------------------------------------------------------
+@dataclass
+class Discourse:
+    """What a command may refer back to from before it (a session's previous command):
+    the objects it moved ("it", "them", "the others") and the noun it used ("the red one")."""
+
+    objects: tuple[str, ...] = ()
+    noun: str | None = None
+
+
+@dataclass
+class _Goal:
+    """A goal in the goal language's JSON form, and the fixed object it moves ('' if open)."""
+
+    data: dict[str, Any]
+    mover: str = ""
+    weak: bool = False  # gives way to a later goal for the same object
+
+
+class Interpreter:
+    """Grounds one reading of a command in a scene: `task(command)` -> {"goals": [...]}.
+    `progress` counts the steps grounded so far (a refusal that got further in one reading
+    is the one reported)."""
+
+    def __init__(self, scene: SceneState, discourse: Discourse | None = None) -> None:
+        self.scene = scene
+        self.discourse = discourse or Discourse()
+        self.res = Resolver(scene, self.discourse.objects, self.discourse.noun)
+        self.res.nested = lambda np_: self._pick(np_, "reference")
+        self.goals: list[_Goal] = []
+        self.mentioned: list[str] = []
+        self.excluded: set[str] = set()
+        self.antecedent: Pick | None = None
+        self.current: Pick | None = None  # the objects of the step being read ("itself")
+        self.recent: list[Pick] = []  # every phrase grounded so far, in order (for "it" as a bowl)
+        self.noun: str | None = None
+        self.last: Step | None = None
+        self.towers: list[tuple[Tower, Pick, str | None]] = []  # a tower, its members, what it stands on
+        self.positions: list[tuple[str, str]] = []
+        self.progress = 0
+        self._names = itertools.count(1)
+
+    # ---- the whole command ---------------------------------------------------------------------------
+    def task(self, command: Command) -> dict[str, Any]:
+        if command.question is not None:
+            raise Answer(self._answer(command.question))
+        steps = command.steps
+        kinds = {"pyramid": "the pyramid", "clean": "cleaning the board"}
+        tasks = {kinds.get(s.kind, "placing objects") for s in steps
+                 if s.kind != "leave" and not (s.kind == "put" and s.verb == "take" and s.dest is None)}
+        if len(tasks) > 1:
+            raise GroundingError("one task per command, please (found " + " and ".join(sorted(tasks)) + ")")
+        for step in steps:
+            if step.kind == "leave":
+                pick = self._pick(step.np, role="leave")
+                self.excluded |= set(pick.ids())
+                self._mention(pick)
+        for step, after in zip(steps, steps[1:]):  # "put the red block and then the green one in the bowl"
+            if step.kind == "put" and step.dest is None and step.each is None and step.verb != "take" \
+                    and after.kind == "elided" and after.dest is not None and after.after_then:
+                step.dest = after.dest
+        later = [s for s in steps if s.kind != "leave" and self._refers_to_rest(s)]
+        for step in [s for s in steps if s.kind != "leave" and s not in later] + later:
+            self._step(step)
+            self.progress += 1
+        self._finish_towers()
+        return self._finish()
+
+    def _refers_to_rest(self, step: Step) -> bool:
+        return step.np is not None and any(i.kind == "rest" or i.other for i in step.np.items)
+
+    def _step(self, step: Step) -> None:
+        if step.kind == "elided":
+            step = self._inherit(step)
+        handler = getattr(self, f"_{step.kind}")
+        handler(step)
+        if step.kind in ("put", "chain", "tower", "line", "sort") or step.kind == "elided":
+            self.last = step
+
+    def _inherit(self, step: Step) -> Step:
+        """A step without a verb takes the previous step's verb, and its destination when it
+        names none ("put the red block in the bowl and then the blue one")."""
+        prev = self.last
+        if prev is None or prev.kind not in ("put",):
+            raise Incomplete(f"what should happen to '{step.np.words() if step.np else 'it'}'? "
+                             f"start the step with a verb")
+        dest = step.dest or prev.dest
+        return replace(step, kind="put", dest=dest, verb=prev.verb if step.dest is None else "put")
+
+    # ---- objects ---------------------------------------------------------------------------------------
+    def _mention(self, pick: Pick) -> None:
+        self.mentioned += [i for i in pick.fixed if i not in self.mentioned]
+        if pick.fixed and not pick.open:
+            self.recent.append(pick)
+
+    def _default_noun(self, role: str) -> str | None:
+        if role == "container":
+            return "bowl"
+        return self.noun or self.discourse.noun
+
+    def _pick(self, np_: NP | None, role: str = "mover", mover: str | None = None,
+              default: Item | None = None) -> Pick:
+        """What a phrase picks in this command: nouns left out taken from the context (or
+        from `default`), "it" / "them" / "the rest" / "the others" resolved, exclusions
+        applied for movers."""
+        if np_ is None:
+            raise GroundingError("which objects? name them, e.g. 'the red block'")
+        items = self._complete(np_.items, role, default=default)
+        excluded = np_.excluded
+        if excluded is not None:
+            excluded = NP(self._complete(excluded.items, role, default=items[-1]))
+        out = Pick()
+        for item in items:
+            part = self._item_pick(item, role, mover)
+            out.fixed += [i for i in part.fixed if i not in out.fixed]
+            out.open += part.open
+            out.var = out.var or part.var
+        drop: set[str] = set()
+        if excluded is not None:
+            for item in excluded.items:
+                ex_item = replace(item, det="all") if item.det in ("", "the") and item.kind == "noun" else item
+                drop |= set(self._item_pick(ex_item, role, mover).ids())
+        if role == "mover":
+            named = [i for i in out.fixed if i in self.excluded]
+            for item in items:
+                if item.det in ("", "the") and not item.plural and item.kind == "noun":
+                    one = self._item_pick(item, role, mover, strict=False).fixed
+                    if one and one[0] in self.excluded:
+                        raise GroundingError(f"{one[0]} is both to be moved and to be left where it is")
+            drop |= set(named)
+        if drop:
+            out = Pick([i for i in out.fixed if i not in drop], [([c for c in cands if c not in drop], n)
+                                                                 for cands, n in out.open], out.var)
+            for cands, n in out.open:
+                if len(cands) < n:
+                    raise GroundingError(f"only {len(cands)} {'object is' if len(cands) == 1 else 'objects are'} "
+                                         f"left to choose {n} from")
+            if not out.fixed and not out.open:
+                raise GroundingError("nothing is left to move")
+        return out
+
+    def _complete(self, items: list[Item], role: str, default: Item | None = None) -> list[Item]:
+        """Items with their nouns filled in: a noun left out comes from the next item that has
+        one ("the red and blue blocks"), the excluded phrase's included noun, the role (a
+        container is a bowl), the latest noun of the command; "one" alone is any object."""
+        out = list(items)
+        following: Item | None = None
+        for k in range(len(out) - 1, -1, -1):
+            item = out[k]
+            if item.kind in ("noun", "elided") and item.concept is None:
+                source = following or default
+                if source is not None and source.concept is not None:
+                    item = replace(item, concept=source.concept, plural=item.plural or source.plural)
+                else:
+                    item = replace(item, concept=self._default_noun(role) if role in ("container",) or
+                                   self.noun or self.discourse.noun else "thing")
+                    if role not in ("container",) and item.concept is not None and \
+                            not self.res.matches(replace(item, det="all", plural=True, order=None, other=False,
+                                                         different=False)):
+                        item = replace(item, concept="thing")  # "the red one": any red object
+                out[k] = item
+            if item.concept is not None and item.kind in ("noun", "elided"):
+                following = item
+        return out
+
+    def _item_pick(self, item: Item, role: str, mover: str | None, strict: bool = True) -> Pick:
+        if item.kind == "pronoun":
+            return self._pronoun(item, role)
+        if item.kind == "part":
+            return self._part(item)
+        if item.kind == "tower":
+            return self._tower_item(item)
+        if item.kind == "rest":
+            concept = None
+            if item.of is not None:
+                concept = self._complete(item.of.items, role)[0].concept
+            item = replace(item, concept=concept or self._default_noun(role) or "thing", kind="noun")
+        mentioned = self.mentioned or list(self.discourse.objects)
+        if item.other and not self.mentioned and not self.discourse.objects and role == "mover" and \
+                item.kind == "noun" and item.det in ("", "the", "all") and item.plural:
+            mentioned = []  # "the remaining blocks" with nothing named before: all of them
+        try:
+            pick = self.res.pick(item, mover, mentioned)
+        except GroundingError:
+            if strict:
+                raise
+            return Pick()
+        if item.concept and item.kind in ("noun", "elided") and item.concept != "thing" and role == "mover":
+            self.noun = item.concept
+        elif item.concept and item.kind in ("noun", "elided") and item.concept != "thing" and self.noun is None:
+            self.noun = item.concept
+        if pick.open and len(pick.open) == 1 and pick.open[0][1] == 1:
+            pick.var = f"o{next(self._names)}"
+        return pick
+
+    def _pronoun(self, item: Item, role: str = "mover") -> Pick:
+        """"it" / "them": the objects of the latest step; as a container, the latest bowl
+        named ("put the red block in the bowl, then put the green one in it")."""
+        if role == "container" and item.pronoun in ("it", "them"):
+            bowls = [p for p in self.recent if all(self.scene.objects[i].concept == "bowl" for i in p.fixed)]
+            if bowls:
+                return bowls[-1]
+        if item.pronoun in ("itself", "themselves"):
+            if self.current is None:
+                raise Incomplete(f"'{item.pronoun}' refers to nothing before it")
+            return self.current
+        if self.antecedent is not None:
+            pick = self.antecedent
+        elif self.discourse.objects:  # the previous command's objects (a session)
+            pick = Pick(list(self.discourse.objects))
+        elif self.current is not None and role != "mover":  # "put the blue block on the brick closest to it"
+            pick = self.current
+        else:
+            raise Incomplete(f"what does '{item.pronoun}' refer to? name the object")
+        if item.pronoun == "it" and pick.count != 1:
+            raise GroundingError(f"'it' should be one object, the last phrase names {pick.count}: say which")
+        if pick.open and not pick.var:
+            raise GroundingError(f"'{item.pronoun}' refers to objects still to be chosen: name them")
+        return pick
+
+    def _part(self, item: Item) -> Pick:
+        base = self._pronoun(replace(item, pronoun="them"))
+        ids = base.ids()
+        if item.det == "all":
+            return Pick(ids)
+        if item.det == "both":
+            if len(ids) != 2:
+                raise GroundingError(f"'both of them': they are {len(ids)}")
+            return Pick(ids)
+        n = item.count or 1
+        if n > len(ids):
+            raise GroundingError(f"asked for {n} of {len(ids)}")
+        return Pick(ids) if n == len(ids) else Pick(open=[(ids, n)])
+
+    def _tower_item(self, item: Item) -> Pick:
+        towers = self.res.towers()
+        if not towers:
+            raise GroundingError("there is no tower (no stack) in the scene")
+        if not item.plural and item.det in ("", "the") and len(towers) > 1:
+            raise GroundingError(f"'{item.words}' is ambiguous: {len(towers)} towers stand on the table")
+        members = [b for t in towers for b in t]
+        return Pick(members, var="tower")
+
+    # ---- steps ------------------------------------------------------------------------------------------
+    def _put(self, step: Step) -> None:
+        movers = self._pick(step.np, "mover")
+        included = self._complete(step.np.items, "mover")[-1] if step.np is not None else None
+        for ex in step.excepts:
+            ex = NP([replace(i, det="all") if i.det in ("", "the") and i.kind in ("noun", "elided") else i
+                     for i in ex.items])
+            drop = set(self._pick(ex, "mover", default=included).ids()) if ex.items else set()
+            movers = Pick([i for i in movers.fixed if i not in drop],
+                          [([c for c in cands if c not in drop], n) for cands, n in movers.open], movers.var)
+            if not movers.fixed and not movers.open:
+                raise GroundingError("nothing is left to move after the exception")
+        self._check_movable(movers)
+        self._mention(movers)
+        self.current = movers
+        dest = step.each or step.dest
+        if dest is None:
+            if step.verb == "take":
+                self.antecedent = movers
+                return  # picking up only: a later step says where it goes
+            raise Incomplete(f"where should {self._words(step.np)} go? name a destination, e.g. 'in the bowl'")
+        if dest.kind == "there":
+            if self.last is None or self.last.dest is None or self.last.dest.kind == "there":
+                raise GroundingError("'there' where? name the destination")
+            dest = self.last.dest
+        step.dest = dest
+        self._send(movers, dest, step)
+        self.antecedent = movers  # after the destination: "put the green block on it" is not itself
+
+    def _check_movable(self, pick: Pick) -> None:
+        for obj_id in pick.ids():
+            concept = self.scene.objects[obj_id].concept
+            if concept in NOT_GRASPABLE:
+                raise GroundingError(f"{obj_id} cannot be carried (it is a {concept})")
+
+    def _terms(self, movers: Pick) -> list[tuple[Any, str]]:
+        """One (goal-language term, fixed id or '') per object to move."""
+        out: list[tuple[Any, str]] = [(i, i) for i in movers.fixed]
+        for cands, n in movers.open:
+            if len(cands) == 1:
+                out.append((cands[0], cands[0]))
+                continue
+            for _ in range(n):
+                term: dict[str, Any] = {"one_of": list(cands), "distinct": "objects"}
+                if movers.var and n == 1:
+                    term["var"] = movers.var
+                out.append((term, ""))
+        return out
+
+    def _send(self, movers: Pick, dest: Dest, step: Step) -> None:
+        """The goals that send each object of `movers` to `dest`."""
+        kind = dest.kind
+        terms = self._terms(movers)
+        if kind == "in":
+            self._into(terms, dest.np, step)
+        elif kind == "to":
+            target = self._pick(dest.np, "container")
+            if all(self.scene.objects[i].concept == "bowl" for i in target.ids()):
+                self._into(terms, dest.np, step)
+            else:
+                raise GroundingError(f"to {self._words(dest.np)}: in it, on it or next to it? say which")
+        elif kind == "on":
+            self._onto(terms, dest.np, step)
+        elif kind in ("table", "out"):
+            if kind == "out":
+                terms = self._out_of(movers, dest.np)
+            self._to_table(terms, weak=kind == "out")
+        elif kind == "place":
+            self._at_place(terms, dest)
+        elif kind == "places":
+            assert dest.places is not None
+            self._at_places(terms, dest.places, movers)
+        elif kind in ("beside", "next", "between"):
+            self._beside(terms, dest)
+        elif kind == "shift":
+            self._shift(terms, dest)
+        elif kind == "line":
+            self._line(terms, dest.side)
+        elif kind == "tower":
+            assert dest.tower is not None
+            self._tower(Step("tower", tower=replace(dest.tower, np=step.np)), movers)
+        elif kind == "pyramid":
+            assert dest.pyramid is not None
+            self._pyramid(Step("pyramid", pyramid=replace(dest.pyramid, np=step.np)))
+        elif kind == "position":
+            if movers.open or len(movers.fixed) != 1:
+                raise GroundingError(f"{dest.position} of the tower: name one object")
+            self.positions.append((movers.fixed[0], dest.position))
+        else:  # pragma: no cover - every Dest kind is handled above
+            raise GroundingError(f"cannot send objects {kind}")
+
+    def _add(self, data: dict[str, Any], mover: str) -> None:
+        self.goals.append(_Goal(data, mover))
+
+    def _into(self, terms: list[tuple[Any, str]], np_: NP | None, step: Step) -> None:
+        assert np_ is not None
+        if len(np_.items) == 1 and np_.items[0].each and not np_.items[0].plural:
+            terms = self._one_each(terms, self._pick(np_, "container").ids(), "bowl")
+            step.per = "bowl"
+        per_mover = any(i.color_rel or i.different and len(terms) == 1 for i in np_.items) or \
+            np_.excluded is not None and any(i.color_rel for i in np_.excluded.items)
+        distinct = step.per in ("bowl", "container") or any(i.different or i.own for i in np_.items) and len(terms) > 1
+        if distinct:  # one object per bowl: every bowl is a candidate for each
+            np_ = NP([replace(i, det="all", each=False, plural=True, different=False, own=False) for i in np_.items],
+                     np_.excluded)
+        shared = any(i.same for i in np_.items)
+        group = f"containers{next(self._names)}" if distinct else ""
+        var = f"c{next(self._names)}" if shared else ""
+        fixed: Pick | None = None
+        for term, mover in terms:
+            if per_mover and not mover:
+                raise GroundingError("which bowl goes with which object depends on the object: name the objects")
+            pick = self._pick(np_, "container", mover=mover if per_mover else None) if per_mover or fixed is None \
+                else fixed
+            if not per_mover:
+                fixed = pick
+            bowls = pick.ids()
+            for b in bowls:
+                if self.scene.objects[b].concept != "bowl":
+                    raise GroundingError(f"{b} is a {self.scene.objects[b].concept}, not a container")
+                if b == mover:
+                    raise GroundingError(f"{b} cannot go inside itself")
+            self._mention(pick)
+            container: Any
+            if len(bowls) == 1 and not group and not var:
+                container = bowls[0]
+            else:
+                if len(pick.fixed) == 1 and not pick.open and not group and not var:
+                    container = pick.fixed[0]
+                else:
+                    container = {"one_of": bowls}
+                    if group:
+                        container["distinct"] = group
+                    if var:
+                        container["var"] = var
+            self._add({"relation": "in", "object": term, "container": container}, mover)
+
+    def _onto(self, terms: list[tuple[Any, str]], np_: NP | None, step: Step) -> None:
+        assert np_ is not None
+        if len(terms) > 1 and not np_.plural and not any(i.det in ("a",) or i.different for i in np_.items):
+            pick = self._pick(np_, "support")
+            if len(pick.fixed) == 1 and not pick.open:
+                raise GroundingError(f"{pick.fixed[0]} can hold one object on top, not {len(terms)}: "
+                                     f"say 'stack ... on {self._words(np_)}' for a tower")
+        group = f"stack{next(self._names)}"
+        for term, mover in terms:
+            pick = self._pick(np_, "support", mover=mover or None)
+            supports = [s for s in pick.ids() if s != mover]
+            if isinstance(term, dict):  # an open object never goes on itself: not among a fixed support
+                term = dict(term, one_of=[c for c in term["one_of"] if c not in pick.fixed or pick.open])
+                if not term["one_of"]:
+                    raise GroundingError("no object is left to put there")
+            if not supports:
+                raise GroundingError(f"{mover} cannot be on itself")
+            for s in supports:
+                concept = self.scene.objects[s].concept
+                if concept not in ("block", "brick", "bowl"):
+                    raise GroundingError(f"{s} is a {concept}: nothing can rest on top of it")
+            if pick.var == "tower":  # on the tower: on its top block
+                tops = [t[-1] for t in self.res.towers() if t[-1] in supports]
+                supports = tops
+            self._mention(pick)
+            if len(pick.fixed) == 1 and not pick.open and pick.var != "tower":
+                support: Any = pick.fixed[0]
+                if support == mover:
+                    raise GroundingError(f"{mover} cannot be on itself")
+            elif len(supports) == 1:
+                support = supports[0]
+            elif isinstance(term, dict):  # both open ("put one block on another"): two different objects
+                term = dict(term, distinct=group)
+                support = {"one_of": supports, "distinct": group}
+            else:
+                support = {"one_of": supports, "distinct": "supports"}
+            self._add({"relation": "on", "object": term, "support": support}, mover)
+
+    def _out_of(self, movers: Pick, np_: NP | None) -> list[tuple[Any, str]]:
+        """Objects taken out of a bowl or off a support: those that are in or on it now.
+        "The bowl" among several is the one that holds them ("take the red block out of the
+        bowl"), as is "its bowl"."""
+        holders = {h for i in movers.fixed for h in (self.res.container(i), self.res.support(i)) if h}
+        if np_ is None:  # "take the red block off": off whatever holds it
+            if not holders or movers.open:
+                raise GroundingError("off what? it stands on the table")
+            return [(i, i) for i in movers.fixed if self.res.container(i) or self.res.support(i)]
+        try:
+            source = self._pick(np_, "source")
+        except GroundingError:
+            loose = NP([replace(i, det="all", plural=True) if i.det in ("", "the") and i.kind == "noun" else i
+                        for i in np_.items], np_.excluded)
+            source = self._pick(loose, "source")
+            held = [i for i in source.ids() if i in holders]
+            if len(held) != 1:
+                raise
+            source = Pick(held)
+        ids = set(source.ids())
+        keep = []
+        for obj in movers.fixed:
+            if self.res.container(obj) in ids or self.res.support(obj) in ids:
+                keep.append(obj)
+        if not keep:
+            raise GroundingError(f"{listing(movers.fixed) if movers.fixed else 'nothing'} is not in or on "
+                                 f"{self._words(np_)}")
+        if movers.open:
+            raise GroundingError("which ones? name the objects to take out")
+        single = [i for i in (movers.fixed if len(movers.fixed) == 1 else [])]
+        if single and single[0] not in keep:
+            raise GroundingError(f"{single[0]} is not in or on {self._words(np_)}")
+        return [(i, i) for i in keep]
+
+    def _to_table(self, terms: list[tuple[Any, str]], weak: bool = False) -> None:
+        """Anywhere on the table (a free named place). `weak`: taking an object out of a
+        bowl or off a stack gives way to where a later step puts it ("take the red block
+        out of the bowl and put it on the green block")."""
+        free = self.res.free_places()
+        if len(free) < len(terms):
+            raise GroundingError(f"only {len(free)} free places on the table for {len(terms)} objects")
+        for term, mover in terms:
+            self._add({"relation": "at", "object": term, "place": {"one_of": list(free), "distinct": "places"}},
+                      mover)
+            self.goals[-1].weak = weak
+
+    def _check_place(self, name: str) -> None:
+        covered = self.res.covered_by(name)
+        if covered is not None:
+            raise GroundingError(f"the {name} is covered by {covered}: choose another place")
+
+    def _at_place(self, terms: list[tuple[Any, str]], dest: Dest) -> None:
+        if dest.side:
+            raise GroundingError(f"which {dest.side} corner? say e.g. "
+                                 + (f"the {dest.side} left corner" if dest.side in ("top", "bottom")
+                                    else f"the top {dest.side} corner"))
+        name = dest.place
+        if name == "pyramid area":
+            raise GroundingError("the pyramid area is where the pyramid is built: say 'build a pyramid'")
+        if dest.bare and self.towers:
+            raise GroundingError(f"'the {name.split()[0]}' of the tower or of the table? say 'on top' or 'the "
+                                 f"{name}'")
+        if len(terms) > 1:
+            raise GroundingError(f"{len(terms)} objects cannot all stand at the {name}: one place holds one object")
+        self._check_place(name)
+        for term, mover in terms:
+            self._add({"relation": "at", "object": term, "place": name}, mover)
+
+    def _one_each(self, terms: list[tuple[Any, str]], targets: list[str], what: str) -> list[tuple[Any, str]]:
+        """"one block in each bowl": as many objects as targets; an open "a block" becomes
+        that many open picks, all the objects when there are exactly that many."""
+        if len(terms) == 1 and isinstance(terms[0][0], dict):
+            cands = terms[0][0]["one_of"]
+            if len(cands) < len(targets):
+                raise GroundingError(f"one in each {what} takes {len(targets)} objects, there are {len(cands)}")
+            if len(cands) == len(targets):
+                return [(c, c) for c in cands]
+            return [({"one_of": list(cands), "distinct": "objects"}, "") for _ in targets]
+        if len(terms) != len(targets):
+            raise GroundingError(f"one in each {what} takes {len(targets)} objects, not {len(terms)}")
+        return terms
+
+    def _at_places(self, terms: list[tuple[Any, str]], places: Places, movers: Pick) -> None:
+        names = [n for n in places.names() if self.res.covered_by(n) is None]
+        if places.empty:
+            names = [n for n in names if not self._occupied(n)]
+        if places.other:
+            used = {g.data.get("place") for g in self.goals}
+            names = [n for n in names if n not in used]
+        kind = places.kind
+        if places.order is not None:  # "the corner nearest to it": the one place that is
+            names = [self._nearest_place(names, places.order)]
+            places = replace(places, det="a", order=None)
+        if places.same:
+            raise GroundingError(f"{len(terms)} objects cannot stand in the same {kind}: one place holds one object")
+        if places.det == "the" and not places.plural:
+            raise GroundingError(f"which {kind}? say e.g. the top left {kind}" if kind == "corner"
+                                 else "which side? say e.g. the left side")
+        if places.det == "each" or (places.det == "all" and not places.plural):
+            if len(names) < len(places.names()):
+                raise GroundingError(f"not every {kind} is free: {', '.join(sorted(set(places.names()) - set(names)))} "
+                                     f"is covered")
+            if movers.open and not movers.fixed and len(movers.open) == 1 and movers.open[0][1] == 1:
+                cands = movers.open[0][0]
+                if len(cands) < len(names):
+                    raise GroundingError(f"one in each {kind} takes {len(names)} objects, there are {len(cands)}")
+                terms = [({"one_of": list(cands), "distinct": "objects"}, "") for _ in names]
+            elif len(terms) != len(names):
+                raise GroundingError(f"one in each {kind} takes {len(names)} objects, not {len(terms)}")
+            if all(isinstance(t, dict) for t, _ in terms) and len(terms[0][0]["one_of"]) == len(terms):
+                terms = [(c, c) for c in terms[0][0]["one_of"]]  # one in each of n corners, of n objects: all
+        if places.count is not None and places.count < len(terms):
+            raise GroundingError(f"{len(terms)} objects cannot go in {places.count} different {kind}s: one place "
+                                 f"holds one object")
+        if places.count is not None and places.count > len(terms):
+            raise GroundingError(f"{places.count} {kind}s for {len(terms)} objects: say which objects go where")
+        if len(names) < len(terms):
+            raise GroundingError(f"{len(terms)} objects cannot go in {len(names)} different {kind}s"
+                                 + (f" ({len(places.names()) - len(names)} covered)" if len(names) <
+                                    len(places.names()) else ""))
+        for term, mover in terms:
+            self._add({"relation": "at", "object": term, "place": {"one_of": list(names), "distinct": "places"}},
+                      mover)
+
+    def _nearest_place(self, names: list[str], order: Order) -> str:
+        if order.kind not in ("near", "far"):
+            raise GroundingError(f"which {order.kind} corner? name it")
+        if not names:
+            raise GroundingError("no such place is free")
+        origin = self.res.origin(order.ref)
+        ranked = sorted((math.dist(WORKSPACE.named()[n], origin), n) for n in names)
+        if order.kind == "far":
+            ranked = ranked[::-1]
+        if len(ranked) > 1 and abs(ranked[0][0] - ranked[1][0]) < 0.01:
+            raise GroundingError(f"the {ranked[0][1]} and the {ranked[1][1]} are about as close: name one")
+        return ranked[0][1]
+
+    def _occupied(self, name: str) -> bool:
+        x, y = WORKSPACE.named()[name]
+        for obj in self.scene.objects.values():
+            if obj.concept not in ("bowl", "board") and abs(obj.position[0] - x) < 0.05 and \
+                    abs(obj.position[1] - y) < 0.05:
+                return True
+        return False
+
+    def _beside(self, terms: list[tuple[Any, str]], dest: Dest) -> None:
+        ref = self._pick(dest.np, "reference")
+        ref_ids = ref.ids()
+        for _, mover in terms:
+            if mover and mover in ref_ids and len(ref_ids) == 1:
+                raise GroundingError(f"{mover} cannot be placed beside itself")
+        self._mention(ref)
+        if dest.kind == "between":
+            if ref.open or len(ref.fixed) != 2:
+                raise GroundingError(f"between needs two objects, '{self._words(dest.np)}' names {ref.count}")
+            if len(terms) > 1:
+                raise GroundingError(f"{len(terms)} objects cannot all stand at one point between two others")
+            a, b = (self.scene.objects[i].position for i in ref.fixed)
+            point = [round(float(a[0] + b[0]) / 2.0, 3), round(float(a[1] + b[1]) / 2.0, 3)]
+            for term, mover in terms:
+                self._add({"relation": "at", "object": term, "place": point}, mover)
+            return
+        if dest.kind == "next":
+            if ref.open or len(ref.fixed) != 1:
+                raise GroundingError(f"next to which object? '{self._words(dest.np)}' names {ref.count}")
+            spots = [{"of": ref.fixed[0], "direction": d, "distance": "a bit"} for d in DIRECTIONS]
+            if len(terms) > len(spots):
+                raise GroundingError(f"only {len(spots)} spots are next to {ref.fixed[0]}")
+            for term, mover in terms:
+                self._add({"relation": "at", "object": term, "place": {"one_of": spots, "distinct": "places"}},
+                          mover)
+            return
+        if len(terms) > 1:
+            raise GroundingError(f"{len(terms)} objects cannot all stand at one spot {dest.direction} of "
+                                 f"{self._words(dest.np)}")
+        spots = []
+        for r in ref_ids:
+            spot: dict[str, Any] = {"of": r, "direction": dest.direction}
+            if dest.distance is not None:
+                spot["distance"] = dest.distance
+            spots.append(spot)
+        for term, mover in terms:
+            if mover in ref_ids:
+                spots = [s for s in spots if s["of"] != mover]
+            place: Any = spots[0] if len(spots) == 1 else {"one_of": spots, "distinct": "places"}
+            self._add({"relation": "at", "object": term, "place": place}, mover)
+
+    def _shift(self, terms: list[tuple[Any, str]], dest: Dest) -> None:
+        gap = WORKSPACE.gap(dest.direction, dest.distance)
+        dy = gap if dest.direction == "left" else -gap
+        for term, mover in terms:
+            if not mover:
+                raise GroundingError(f"move which object {dest.direction}? name it")
+            x, y = (float(v) for v in self.scene.objects[mover].position[:2])
+            self._add({"relation": "at", "object": term, "place": [round(x, 3), round(y + dy, 3)]}, mover)
+
+    def _line(self, terms: list[tuple[Any, str]], side: str) -> None:
+        if not side:
+            raise GroundingError("a line along which side? say e.g. 'along the right side'")
+        n = len(terms)
+        if n > MAX_LINE:
+            raise GroundingError(f"a line holds at most {MAX_LINE} objects, not {n}")
+        group = f"line{next(self._names)}"
+        points = [{"along": side, "index": k, "count": n} for k in range(n)]
+        for term, mover in terms:
+            place: Any = points[0] if n == 1 else {"one_of": points, "distinct": group}
+            self._add({"relation": "at", "object": term, "place": place}, mover)
+
+    def _chain(self, step: Step) -> None:
+        ids = []
+        for np_ in step.chain:
+            pick = self._pick(np_, "mover")
+            if pick.open or len(pick.fixed) != 1:
+                raise GroundingError(f"a tower spelled out names one object per level, '{np_.words()}' does not")
+            ids.append(pick.fixed[0])
+        if len(set(ids)) != len(ids):
+            raise GroundingError("an object cannot be on itself, or twice in one tower")
+        self._check_movable(Pick(ids[:-1]))
+        self.mentioned += [i for i in ids if i not in self.mentioned]
+        self.antecedent = Pick(ids[:1])
+        for a, b in zip(ids[:-1], ids[1:]):
+            self._add({"relation": "on", "object": a, "support": b}, a)
+
+    # ---- towers --------------------------------------------------------------------------------------------
+    def _tower(self, step: Step, members: Pick | None = None) -> None:
+        tower = step.tower
+        assert tower is not None
+        if tower.by_size:
+            raise GroundingError("I cannot order blocks by size: they are all the same size")
+        if tower.states:
+            for state in tower.states:
+                self._put(state)
+            return
+        if tower.bases > 1:
+            raise GroundingError("a tower stands on one object: name one base")
+        named = {pos for _, pos in tower.positions}
+        if members is None and tower.np is None and {"top", "middle", "bottom"} <= named and tower.count is None:
+            members = Pick([self._one(np_, "tower level") for np_, _ in tower.positions])  # a tower of three named
+        if members is None:
+            if tower.np is None:
+                concept = tower.concept or "block"
+                item = Item("noun", det="count" if tower.count else "all", count=tower.count, concept=concept,
+                            plural=True, words=f"{tower.count or 'all'} {concept}s")
+                members = self._pick(NP([item]), "mover")
+            else:
+                members = self._pick(tower.np, "mover")
+        base = None
+        if tower.base is not None:
+            base_pick = self._pick(tower.base, "support")
+            if base_pick.var == "tower":  # on the tower: on its top block
+                tops = [t[-1] for t in self.res.towers() if t[-1] in base_pick.fixed]
+                base_pick = Pick(tops)
+            if base_pick.open or len(base_pick.fixed) != 1:
+                raise GroundingError(f"stack on which object? '{self._words(tower.base)}' should name one")
+            base = base_pick.fixed[0]
+            if members.fixed == [base] and not members.open:
+                raise GroundingError(f"{base} cannot be on itself")
+            members = Pick([i for i in members.fixed if i != base],
+                           [([c for c in cands if c != base], n) for cands, n in members.open])
+            self._mention(base_pick)
+        concepts = {self.scene.objects[i].concept for i in members.ids()}
+        if concepts == {"brick"} and base is None and not tower.positions and "pyramid_area" in self.scene.regions \
+                and not tower.place:
+            self._pyramid(Step("pyramid", pyramid=Pyramid(tower.np)))
+            return
+        self._check_movable(members)
+        self._mention(members)
+        self.antecedent = members
+        if members.count + (1 if base else 0) < 2:
+            if base is not None and members.count == 1:
+                self._add({"relation": "on", "object": self._terms(members)[0][0], "support": base},
+                          members.fixed[0] if members.fixed else "")
+                return
+            raise GroundingError("a tower needs at least two objects")
+        self.towers.append((tower, members, base))
+
+    def _finish_towers(self) -> None:
+        """Each tower as a chain of `on` goals, top first: named levels fixed (top, bottom,
+        middle), the others open over the remaining members, one var per level and the
+        levels one distinct group; then `at` for its base when the tower has a place."""
+        if self.positions and not self.towers:
+            obj, pos = self.positions[0]
+            raise GroundingError(f"{pos} of what? there is no tower in the command (say e.g. 'on the green block')")
+        for k, (tower, members, base) in enumerate(self.towers):
+            pool = members.ids()
+            n = members.count
+            levels: list[Any] = [None] * n
+            named = list(self.positions) + [(self._one(np_, "tower level"), pos) for np_, pos in tower.positions]
+            for obj, pos in named:
+                if obj not in pool:
+                    if obj == base and pos == "bottom":
+                        continue
+                    raise GroundingError(f"{obj} is not one of the tower's objects")
+                index = {"top": 0, "bottom": n - 1, "middle": (n - 1) // 2}[pos]
+                if pos == "middle" and n % 2 == 0:
+                    raise GroundingError(f"a tower of {n} has no middle level")
+                if levels[index] not in (None, obj):
+                    raise GroundingError(f"the {pos} of the tower cannot be both {levels[index]} and {obj}")
+                if obj in levels:
+                    raise GroundingError(f"{obj} cannot be at two levels of the tower")
+                levels[index] = obj
+            free = [i for i in pool if i not in levels]
+            group = f"tower{k + 1}"
+            open_levels = [j for j, v in enumerate(levels) if v is None]
+            if len(free) < len(open_levels):  # pragma: no cover - the pool always covers the levels
+                raise GroundingError("not enough objects for the tower")
+            for j in open_levels:
+                if len(free) == 1 and len(open_levels) == 1:
+                    levels[j] = free[0]
+                else:
+                    levels[j] = {"one_of": list(free), "var": f"t{k + 1}_{j}", "distinct": group}
+            if base is not None:
+                levels.append(base)
+            for upper, lower in zip(levels[:-1], levels[1:]):
+                self._add({"relation": "on", "object": upper, "support": lower},
+                          upper if isinstance(upper, str) else "")
+            if tower.place:
+                if tower.place == "pyramid area":
+                    raise GroundingError("the pyramid area is for the pyramid")
+                self._check_place(tower.place)
+                bottom = levels[-1]
+                if base is not None:
+                    raise GroundingError(f"the tower stands on {base}: it cannot also stand at the {tower.place}")
+                self._add({"relation": "at", "object": bottom, "place": tower.place},
+                          bottom if isinstance(bottom, str) else "")
+
+    def _one(self, np_: NP, what: str) -> str:
+        pick = self._pick(np_, "mover")
+        if pick.open or len(pick.fixed) != 1:
+            raise GroundingError(f"{what}: '{np_.words()}' should name one object")
+        return pick.fixed[0]
+
+    # ---- the pyramid --------------------------------------------------------------------------------------
+    def _pyramid(self, step: Step) -> None:
+        spec = step.pyramid
+        assert spec is not None
+        levels = "-".join(str(n) for n in PYRAMID.levels)
+        if spec.levels and spec.levels != levels:
+            raise GroundingError(f"only the {levels} pyramid can be built, not {spec.levels}")
+        if spec.place and spec.place != "pyramid area":
+            raise GroundingError(f"the pyramid is built in the pyramid area, not at the {spec.place}")
+        n_slots = sum(PYRAMID.levels)
+        if spec.np is not None:
+            for item in spec.np.items:
+                if item.colors or item.not_colors:
+                    raise GroundingError("choosing bricks by colour is not supported for the pyramid")
+                if item.concept not in (None, "brick", "thing"):
+                    raise GroundingError(f"a pyramid is built from bricks, not {item.concept}s")
+                if item.det == "count" and item.count != n_slots:
+                    raise GroundingError(f"the {levels} pyramid takes {n_slots} bricks, not {item.count}")
+        for name in pyramid_slots(self.scene):
+            self._add({"relation": "at_slot", "slot": name}, "")
+
+    # ---- other patterns ------------------------------------------------------------------------------------
+    def _sort(self, step: Step) -> None:
+        movers = self._pick(step.np, "mover")
+        self._check_movable(movers)
+        if movers.open:
+            raise GroundingError("sort which objects? name them")
+        if not self.res.containers():
+            raise GroundingError("there is no bowl to sort into")
+        self._mention(movers)
+        self.antecedent = movers
+        for obj in movers.fixed:
+            containers = self._pick(step.containers, "container", mover=obj) if step.containers is not None else \
+                Pick(self.res.containers())
+            color = color_of(self.scene.objects[obj])
+            bowls = [b for b in containers.ids() if color_of(self.scene.objects[b]) == color]
+            if not bowls:
+                raise GroundingError(f"there is no bowl of {obj}'s colour ({color}) to sort it into")
+            self._add({"relation": "in", "object": obj, "container": bowls[0] if len(bowls) == 1 else
+                       {"one_of": bowls}}, obj)
+
+    def _unstack(self, step: Step) -> None:
+        if step.np is None:
+            movers = Pick([b for t in self.res.towers() for b in t[1:]])
+        else:
+            pick = self._pick(step.np, "mover")
+            movers = Pick([i for i in pick.fixed if self.res.support(i) is not None])
+            if pick.open:
+                raise GroundingError("unstack which objects? name them")
+        if not movers.fixed:
+            raise GroundingError("nothing is stacked: there is no tower to take apart")
+        self._check_movable(movers)
+        self._mention(movers)
+        self.antecedent = movers
+        self._send(movers, step.dest or Dest("table"), step)
+
+    def _clean(self, step: Step) -> None:
+        spec = step.clean
+        assert spec is not None
+        if spec.table:
+            raise GroundingError("I can only clean the board, not the table")
+        if spec.ink_colors:
+            raise GroundingError("I can only wipe all of the ink, not ink of one colour")
+        boards = [o.id for o in self.res.of_concept("board")]
+        if spec.surface is not None:
+            for item in spec.surface.items:
+                if item.concept not in (None, "board"):
+                    raise GroundingError(f"I can only clean the board, not the {item.noun_text()}")
+        if not boards:
+            raise GroundingError("there is no board in the scene to clean")
+        board = boards[0] if spec.surface is None else self._one(spec.surface, "clean")
+        goal: dict[str, Any] = {"relation": "clean", "object": board}
+        if spec.tool is not None:
+            tool = self._pick(spec.tool, "tool")
+            if tool.open or len(tool.fixed) != 1:
+                raise GroundingError(f"clean with which tool? '{self._words(spec.tool)}'")
+            if self.scene.objects[tool.fixed[0]].concept != "eraser":
+                raise GroundingError(f"I can only wipe the board with the eraser, not with {tool.fixed[0]}")
+            goal["tool"] = tool.fixed[0]
+        else:
+            erasers = [o.id for o in self.res.of_concept("eraser")]
+            if not erasers:
+                raise GroundingError("there is no eraser in the scene to clean with")
+            goal["tool"] = erasers[0]
+        self._add(goal, "")
+
+    # ---- questions ---------------------------------------------------------------------------------------------
+    def _answer(self, what: Item | NP) -> str:
+        np_ = what if isinstance(what, NP) else NP([what])
+        items = self._complete(np_.items, "mover")
+        ids: list[str] = []
+        for item in items:
+            counted = replace(item, det="all", plural=True, order=None) if item.order is None else item
+            found = [o.id for o in self.res.matches(counted)] if counted.order is None else \
+                self.res.ordered(counted, self.res.matches(replace(counted, order=None)))
+            ids += [i for i in found if i not in ids]
+        noun = items[0].noun_text() if len(items) == 1 else "objects"
+        noun = noun if noun.endswith("s") else noun + "s"
+        if not ids:
+            return f"there are no {noun} (a question: nothing was moved)"
+        singular = noun[:-1] if len(ids) == 1 else noun
+        verb = "is" if len(ids) == 1 else "are"
+        return f"there {verb} {len(ids)} {singular}: {listing(ids)} (a question: nothing was moved)"
+
+    # ---- the goals together ------------------------------------------------------------------------------
+    def _finish(self) -> dict[str, Any]:
+        """The goals as a task: one goal per object, open objects never an object that has
+        a goal of its own, vars used once and groups of one dropped."""
+        if not self.goals:
+            if self.antecedent is not None:  # "pick up the red block" and nothing after
+                raise Incomplete("where should it go? say where to put it, e.g. 'in the bowl' (holding an object "
+                                 "is not a goal)")
+            raise GroundingError("nothing to do: the command asks for no change")
+        relations = {g.data["relation"] for g in self.goals}
+        families = {"at_slot": "the pyramid", "clean": "cleaning the board"}
+        kinds = {families.get(r, "placing objects") for r in relations}
+        if len(kinds) > 1:
+            raise GroundingError("one task per command, please (found " + " and ".join(sorted(kinds)) + ")")
+        unique: list[_Goal] = []
+        for goal in self.goals:
+            if any(g.data == goal.data and not _has_group(goal.data) for g in unique):
+                continue
+            unique.append(goal)
+        later = {g.mover for g in unique if g.mover and not g.weak}
+        unique = [g for g in unique if not (g.weak and g.mover in later)]
+        by_mover: dict[str, _Goal] = {}
+        for goal in unique:
+            if goal.mover:
+                if goal.mover in by_mover:
+                    first = by_mover[goal.mover].data
+                    raise GroundingError(f"{goal.mover} cannot both {_say(first)} and {_say(goal.data)}: one command "
+                                         f"sends an object to one place (give them as two commands)")
+                by_mover[goal.mover] = goal
+        at_point: dict[str, str] = {}
+        for goal in unique:  # two objects never stand at one fixed point
+            place = goal.data.get("place")
+            if goal.data["relation"] == "at" and goal.mover and not (isinstance(place, dict) and "one_of" in place):
+                key = json.dumps(place, sort_keys=True)
+                if key in at_point:
+                    raise GroundingError(f"{at_point[key]} and {goal.mover} cannot both stand at {_term(place)}: one "
+                                         f"place holds one object")
+                at_point[key] = goal.mover
+        fixed_movers = set(by_mover)
+        fixed_places = [g.data["place"] for g in unique if g.data["relation"] == "at" and
+                        isinstance(g.data.get("place"), str)]
+        goals = []
+        for goal in unique:
+            data = dict(goal.data)
+            obj = data.get("object")
+            if isinstance(obj, dict) and not obj.get("var"):  # a var's candidates stay as its tower set them
+                data["object"] = _narrow(obj, fixed_movers, "object")
+            place = data.get("place")
+            if isinstance(place, dict) and "one_of" in place:
+                data["place"] = _narrow(place, set(fixed_places), "place")
+            goals.append(data)
+        return {"goals": _tidy(goals)}
+
+    def _words(self, np_: NP | None) -> str:
+        return f"'{np_.words()}'" if np_ is not None and np_.words() else "it"
+
+
+def _has_group(data: dict[str, Any]) -> bool:
+    return any(isinstance(v, dict) and v.get("distinct") for v in data.values())
+
+
+def _narrow(term: dict[str, Any], taken: set, what: str) -> Any:
+    """An open term without the values other goals hold fixed."""
+    options = [v for v in term["one_of"] if not (isinstance(v, str) and v in taken)]
+    if not options:
+        raise GroundingError(f"no {what} is left to choose: every candidate is taken by another goal")
+    out = dict(term, one_of=options)
+    return out
+
+
+def _say(goal: dict[str, Any]) -> str:
+    relation = goal["relation"]
+    if relation == "in":
+        return f"go in {_term(goal['container'])}"
+    if relation == "on":
+        return f"go on {_term(goal['support'])}"
+    return f"go to {_term(goal['place'])}"
+
+
+def _term(term: Any) -> str:
+    if isinstance(term, dict) and "one_of" in term:
+        return "one of " + ", ".join(_term(v) for v in term["one_of"])
+    if isinstance(term, dict):
+        return f"{term.get('direction')} of {term.get('of')}" if "of" in term else f"{term.get('along')} " \
+            f"{term.get('index', 0) + 1}/{term.get('count')}"
+    if isinstance(term, list):
+        return f"({term[0]:.3f}, {term[1]:.3f})"
+    return str(term)
+
+
+def _tidy(goals: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Vars used once dropped, groups with one member dropped, one-candidate terms made
+    constants (when nothing else refers to them)."""
+    uses: dict[str, int] = {}
+    members: dict[str, set[str]] = {}
+    for gi, goal in enumerate(goals):
+        for role, term in goal.items():
+            if isinstance(term, dict) and "one_of" in term:
+                if term.get("var"):
+                    uses[term["var"]] = uses.get(term["var"], 0) + 1
+                if term.get("distinct"):
+                    members.setdefault(term["distinct"], set()).add(term.get("var") or f"{gi}.{role}")
+    out = []
+    for goal in goals:
+        tidy = {}
+        for role, term in goal.items():
+            if isinstance(term, dict) and "one_of" in term:
+                term = dict(term)
+                if term.get("var") and uses.get(term["var"], 0) < 2:
+                    del term["var"]
+                if term.get("distinct") and len(members.get(term["distinct"], ())) < 2:
+                    del term["distinct"]
+                if len(term["one_of"]) == 1 and not term.get("var") and not term.get("distinct"):
+                    term = term["one_of"][0]
+            tidy[role] = term
+        out.append(tidy)
+    return out
+
+
+__all__ = ["Answer", "Command", "Discourse", "Interpreter", "Reader", "Step", "PLACE_NAMES"]

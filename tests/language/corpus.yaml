@@ -1,0 +1,1167 @@
+# The paraphrase corpus of the rules grounder (issue 14): tabletop commands as people say
+# them, each with the goals a careful person means by it, and commands that must be refused
+# with the reason. Our own phrasings of the kinds of task in the published instruction
+# lists (Code as Policies' blocks and bowls, CLIPort/Ravens, LoHoRavens, SayCan's tabletop,
+# ALFRED/VIMA-style step sequences), over the paper's scenes and tabletop scenes.
+#
+# Scenes are hand-built SceneStates named in bt_arbrain/eval/bench_language.py (SCENES).
+# A group: `scene`, `say` (phrasings), and `expect` (goals) or `refuse` (a regular
+# expression the refusal must match). Goals in short form: [in, object, container],
+# [on, object, support], [at, object, place], [at_slot, slot], [clean, board, tool]; `expect:
+# pyramid` is the six slots. Terms and places are the goal language's (docs/goal-language.md).
+# `recorded` names the recorded LLM replies (tests/reasoning/recorded/) to the group's first
+# phrasing on its scene, replayed by `arbrain bench language --planner P --replay`.
+#
+# Places the table offers are those no bowl covers (semantics: a block set down at a corner
+# under a bowl's rim would land in the bowl): every scene's free places are listed below.
+
+anchors:
+  rgb_pick: &rgb_pick [red_block, green_block, blue_block]
+  free_pick: &free_pick [top left corner, top side, top right corner, middle, right side, bottom side, bottom right corner]
+  free_three: &free_three [top left corner, top side, top right corner, middle, right side, bottom side, bottom right corner]
+  free_stack: &free_stack [top side, top right corner, middle, right side, bottom left corner, bottom side, bottom right corner]
+  free_inbowls: &free_inbowls [top left corner, top side, top right corner, middle, bottom side]
+  corners_all: &corners_all [top left corner, top right corner, bottom left corner, bottom right corner]
+  corners_three: &corners_three [top left corner, top right corner, bottom right corner]
+  corners_stack: &corners_stack [top right corner, bottom left corner, bottom right corner]
+  rg: &rg [red_block, green_block]
+  rb: &rb [red_block, blue_block]
+  gb: &gb [green_block, blue_block]
+  rgby: &rgby [red_block, green_block, blue_block, yellow_block]
+  line_right_3: &line_right_3 [{along: right side, index: 0, count: 3}, {along: right side, index: 1, count: 3}, {along: right side, index: 2, count: 3}]
+  line_top_3: &line_top_3 [{along: top side, index: 0, count: 3}, {along: top side, index: 1, count: 3}, {along: top side, index: 2, count: 3}]
+  line_bottom_3: &line_bottom_3 [{along: bottom side, index: 0, count: 3}, {along: bottom side, index: 1, count: 3}, {along: bottom side, index: 2, count: 3}]
+  line_top_4: &line_top_4 [{along: top side, index: 0, count: 4}, {along: top side, index: 1, count: 4}, {along: top side, index: 2, count: 4}, {along: top side, index: 3, count: 4}]
+  line_left_4: &line_left_4 [{along: left side, index: 0, count: 4}, {along: left side, index: 1, count: 4}, {along: left side, index: 2, count: 4}, {along: left side, index: 3, count: 4}]
+
+groups:
+# ======================================================================================
+# The paper's scenes: pick-and-place (three blocks and the white bowl)
+# ======================================================================================
+- scene: pick-place
+  expect: [[in, red_block, bowl], [in, green_block, bowl], [in, blue_block, bowl]]
+  say:
+  - put all blocks in the bowl
+  - Put every cube into the bowl.
+  - put all the blocks in the bowl
+  - place every block into the bowl
+  - put each block in the bowl
+  - move all of the blocks into the bowl
+  - put the blocks in the bowl
+  - put everything in the bowl
+  - put the remaining blocks into the bowl
+  - fill the bowl with the blocks
+  - I want all blocks in the bowl
+  - I'd like every block in the bowl please
+  - could you put all three blocks inside the bowl?
+  - please drop all the blocks into the bowl
+  - load the blocks into the bowl
+  - make sure that every block is in the bowl
+  - all the blocks should be in the bowl
+  - the blocks go in the bowl
+  - put the red, green and blue blocks in the bowl
+  - bring red, green and blue blocks into the bowl
+  - go ahead and put every block in the bowl
+  - put the three blocks in the bowl
+  - collect all the blocks in the bowl
+  - transfer each of the blocks to the bowl
+  - robot, put all the cubes in the bowl
+  - put all of the objects into the bowl
+  - can you place every single block inside the white bowl
+  - put the red block, the green block and the blue block in the bowl
+  - first put the red block in the bowl, then the green one, then the blue one
+  - put the red block in the bowl and then the others
+- scene: pick-place
+  expect: [[in, red_block, bowl]]
+  say:
+  - put the red one in the bowl
+  - put the red block in the bowl
+  - place the red cube inside the bowl
+  - drop the red block into the bowl
+  - please pick up the red block and put it in the bowl
+  - take the red block and drop it in the bowl
+  - grab the red one and place it into the bowl
+  - the red block should go in the bowl
+  - I would like the red block in the bowl
+  - place the block closest to you in the bowl
+  - put the nearest block in the bowl
+  - put the block nearest to the gripper into the bowl
+  - put the block that is closest to the robot in the bowl
+  - put the block closest to the bottom right corner in the bowl
+  - move only the red block into the bowl
+  - put the second block from the right in the bowl
+  - put the second block from the left in the bowl
+  - could you move the red block into the white bowl?
+- scene: pick-place
+  expect: [[in, green_block, bowl]]
+  say:
+  - move the green block into the white bowl
+  - put the green cube in the bowl
+  - put the leftmost block in the bowl
+  - put the block closest to the bowl in the bowl
+  - put the block on the left in the bowl
+  - drop the green one into the bowl
+- scene: pick-place
+  expect: [[in, blue_block, bowl]]
+  say:
+  - put the blue block in the bowl
+  - put the block farthest from you in the bowl
+  - put the rightmost block in the bowl
+  - put the block furthest from the hand into the bowl
+  - put the block on the right in the bowl
+  - put the topmost block in the bowl
+  - drop the blue cube in the bowl
+- scene: pick-place
+  expect: [[in, red_block, bowl], [in, blue_block, bowl]]
+  recorded: {anthropic: [anthropic_pick_place_valid.json]}
+  say:
+  - move every block except the green one into the bowl
+  - put all blocks but the green one in the bowl
+  - put the blocks in the bowl except the green one
+  - put every block other than the green one in the bowl
+  - put all the blocks apart from the green block into the bowl
+  - put everything except the green block in the bowl
+  - put the blocks that are not green in the bowl
+  - put the non-green blocks in the bowl
+  - put all blocks in the bowl but leave the green one where it is
+  - put all the blocks in the bowl, but don't touch the green one
+  - put the red and blue blocks in the bowl
+  - place the red block and the blue block into the bowl
+  - put the red block in the bowl and then the blue block
+  - put all blocks except for the green one into the bowl
+  - leave the green block alone and put the rest in the bowl
+  - put the blocks in the bowl, but not the green one
+- scene: pick-place
+  expect: [[in, green_block, bowl]]
+  say:
+  - transfer all the blocks other than the red and blue ones to the bowl
+  - put every block except the red one and the blue one in the bowl
+- scene: pick-place
+  expect: [[in, red_block, bowl], [in, green_block, bowl]]
+  say:
+  - put the red block in the bowl and the green one too
+  - put the red block in the bowl, then the green block
+  - first put the red block in the bowl, then put the green one in it
+  - put the red and green blocks in the bowl
+  - put the two blocks closest to you in the bowl
+  - put the blocks except the blue one in the bowl
+- scene: pick-place
+  expect: [[in, {one_of: *rgb_pick}, bowl]]
+  say:
+  - put a block in the bowl
+  - put any block in the bowl
+  - put one of the blocks in the bowl
+  - drop one block into the bowl
+  - put some block in the bowl
+- scene: pick-place
+  expect: [[in, {one_of: *rgb_pick, distinct: p}, bowl], [in, {one_of: *rgb_pick, distinct: p}, bowl]]
+  say:
+  - put two blocks in the bowl
+  - put any two blocks in the bowl
+  - put two of the blocks into the bowl
+  - drop a couple of blocks in the bowl
+  - put a pair of blocks in the bowl
+- scene: pick-place
+  expect: [[at, red_block, top left corner]]
+  say:
+  - move the red block to the top left corner
+  - put the red block in the top left corner
+  - slide the red block over to the upper left corner
+- scene: pick-place-5
+  expect: [[in, red_block, bowl], [in, green_block, bowl], [in, blue_block, bowl], [in, yellow_block, bowl], [in, orange_block, bowl]]
+  say:
+  - put all blocks in the bowl
+  - put all five blocks in the bowl
+  - put everything in the bowl
+  - put every cube into the bowl
+- scene: pick-place-5
+  expect: [[in, green_block, bowl], [in, blue_block, bowl], [in, orange_block, bowl]]
+  say:
+  - put all the blocks except the red and yellow ones in the bowl
+  - put the green, blue and orange blocks in the bowl
+  - put every block in the bowl except the red one and the yellow one
+- scene: pick-place-5
+  expect: [[in, yellow_block, bowl]]
+  say:
+  - put the block closest to the bottom right corner in the bowl
+  - put the yellow block in the bowl
+  - put the block nearest the lower right corner into the bowl
+- scene: pick-place-dupes
+  expect: [[in, red_block, bowl], [in, red_block_2, bowl]]
+  say:
+  - put the red blocks in the bowl
+  - put both red blocks in the bowl
+  - put all the red cubes into the bowl
+  - put every red block in the bowl
+- scene: pick-place-dupes
+  expect: [[in, {one_of: [red_block, red_block_2]}, bowl]]
+  say:
+  - put one red block in the bowl
+  - put a red block in the bowl
+  - put any of the red blocks into the bowl
+- scene: pick-place-dupes
+  expect: [[in, blue_block, bowl]]
+  say:
+  - put the blue block in the bowl
+  - put the block that is not red in the bowl
+
+# ======================================================================================
+# The paper's scenes: the 3-2-1 pyramid
+# ======================================================================================
+- scene: pyramid-flat
+  expect: pyramid
+  say:
+  - build a pyramid
+  - build the pyramid in the pyramid area
+  - stack the bricks into a 3-2-1 pyramid
+  - make a pyramid out of the six bricks
+  - assemble the bricks as a pyramid
+  - put the bricks into a pyramid
+  - stack the bricks
+  - build a 3-2-1 pyramid
+  - could you build a pyramid please
+  - construct a pyramid from the bricks
+  - build a pyramid with all the bricks
+  - make a brick pyramid
+  - build a pyramid on the pyramid area
+  - form a pyramid with the six bricks
+  - stack the bricks as a pyramid in the pyramid area
+  - please build me a pyramid of bricks
+- scene: pyramid-irregular
+  recorded: {openai: [openai_pyramid_valid.json]}
+  expect: pyramid
+  say:
+  - build a pyramid
+  - build the pyramid in the pyramid area
+  - stack all the bricks into a pyramid
+  - make a 3-2-1 pyramid from the bricks
+  - pile the bricks up into a pyramid
+  - build a pyramid out of the bricks
+
+# ======================================================================================
+# The paper's scenes: cleaning the board
+# ======================================================================================
+- scene: clean-board
+  expect: [[clean, board, eraser]]
+  recorded: {openai: [openai_clean_fenced.json]}
+  say:
+  - wipe the board
+- scene: clean-board
+  expect: [[clean, board, eraser]]
+  say:
+  - clean the board
+  - clean the whiteboard
+  - wipe the writing off the board
+  - erase the drawing on the whiteboard
+  - use the eraser to clean the board
+  - remove the ink from the board
+  - clean the board with the eraser
+  - wipe the whiteboard clean
+  - erase the white board
+  - scrub the board using the eraser
+  - get rid of the scribbles on the board
+  - erase the marker
+  - wipe off the ink
+  - please clean up the board
+  - clean the marks off the white board
+  - use the eraser to wipe the writing off the board
+  - could you clean the board for me
+  - erase everything written on the board
+  - wipe away the drawings from the whiteboard
+  - please wipe off the board
+  - clean the board of ink
+  - remove the writing
+  - erase the text on the board with the eraser
+  - wipe down the whiteboard using the eraser
+  - clean up the scribbles
+  - take the eraser and wipe the board
+  - I want the board clean
+
+# ======================================================================================
+# Tabletop: red, green and blue blocks, a yellow bowl ("three")
+# ======================================================================================
+- scene: three
+  expect: [[on, red_block, blue_block]]
+  say:
+  - put the red block on the blue block
+  - stack the red block on top of the blue block
+  - place the red one onto the blue one
+  - pick up the red block and set it on the blue block
+  - could you put the red block on top of the blue block?
+  - I want the red block on the blue block
+  - the red block should be on the blue one
+  - move the red cube onto the blue cube
+  - set the red block down on the blue block
+  - put the red block on top of the blue
+  - take the red block and put it on the blue block
+  - red block on the blue block, please
+- scene: three
+  expect: [[on, green_block, red_block]]
+  say:
+  - put the green block on the red block
+  - stack the green block on the red one
+  - place the green cube on top of the red cube
+  - put the green block on the block closest to you
+- scene: three
+  expect: [[in, green_block, yellow_bowl]]
+  say:
+  - put the green block in the yellow bowl
+  - put the green block in the bowl
+  - drop the green block into the yellow bowl
+  - place the green one inside the bowl
+  - put the block closest to the bowl in the bowl
+  - the green block goes in the yellow bowl
+  - move the green block to the yellow bowl
+  - put the green block into the bowl on the left
+  - put the leftmost block in the bowl
+- scene: three
+  expect: [[in, red_block, yellow_bowl], [in, green_block, yellow_bowl], [in, blue_block, yellow_bowl]]
+  say:
+  - put all the blocks in the yellow bowl
+  - place every block into the bowl
+  - put everything in the bowl
+  - put the red, green and blue blocks in the yellow bowl
+  - fill the yellow bowl with the blocks
+- scene: three
+  expect: [[in, {one_of: *rgb_pick, distinct: p}, yellow_bowl], [in, {one_of: *rgb_pick, distinct: p}, yellow_bowl]]
+  say:
+  - put any two blocks in the yellow bowl
+  - put two of the blocks into the yellow bowl
+  - drop a couple of blocks in the yellow bowl
+  - put two blocks in the bowl
+- scene: three
+  expect: [[at, red_block, {one_of: *corners_three, distinct: c}], [at, green_block, {one_of: *corners_three, distinct: c}], [at, blue_block, {one_of: *corners_three, distinct: c}]]
+  # The recorded replies offer all four corners: the bottom left one lies under the yellow
+  # bowl's rim (a block set down there lands in the bowl), so they count as wrong groundings.
+  recorded: {anthropic: [anthropic_corners_valid.json], openai: [openai_corners_valid.json]}
+  say:
+  - put the blocks in different corners
+  - put each block in a different corner
+  - move each block to its own corner of the table
+  - place the three blocks in three different corners
+  - put every block in a corner of its own
+  - spread the blocks out over the corners
+  - put the red, green and blue blocks in separate corners
+- scene: three
+  expect: [[at, red_block, {one_of: *corners_three, distinct: c}], [at, green_block, {one_of: *corners_three, distinct: c}]]
+  say:
+  - put the red and the green block in different corners
+  - put the red block and the green block in two different corners
+- scene: three
+  expect: [[at, {one_of: *rgb_pick}, {one_of: *corners_three}]]
+  say:
+  - put a block in a corner
+  - put any block in any corner
+- scene: three
+  expect: [[at, red_block, {one_of: *line_right_3, distinct: l}], [at, green_block, {one_of: *line_right_3, distinct: l}], [at, blue_block, {one_of: *line_right_3, distinct: l}]]
+  say:
+  - line up the blocks along the right side
+  - line the blocks up along the right side of the table
+  - put the blocks in a row along the right side
+  - arrange the blocks in a line on the right side
+  - align all the blocks along the right edge
+  - make a row of the blocks along the right side
+  - put the blocks in a line along the right side
+- scene: three
+  expect: [[at, red_block, {one_of: *line_top_3, distinct: l}], [at, green_block, {one_of: *line_top_3, distinct: l}], [at, blue_block, {one_of: *line_top_3, distinct: l}]]
+  say:
+  - line up the blocks along the top
+  - put the blocks in a row along the top side of the table
+  - arrange the blocks along the top side
+- scene: three
+  expect: [[on, blue_block, {one_of: *rg, var: x, distinct: t}], [on, {one_of: *rg, var: x, distinct: t}, {one_of: *rg, var: y, distinct: t}]]
+  recorded: {anthropic: [anthropic_tower_valid.json], openai: [openai_tower_valid.json]}
+  say:
+  - stack all the blocks with the blue one on top
+- scene: three
+  expect: [[on, blue_block, {one_of: *rg, var: x, distinct: t}], [on, {one_of: *rg, var: x, distinct: t}, {one_of: *rg, var: y, distinct: t}]]
+  say:
+  - stack the blocks with the blue one on top
+  - build a tower of all three blocks with the blue block at the top
+  - make a stack of the blocks, the blue one on top
+  - stack the blocks and put the blue block on top
+  - build one tower out of the blocks and put the blue one on top
+  - stack the three blocks with blue on top
+  - I want the blocks stacked with the blue one on top
+  - make a tower of the red, green and blue blocks, with the blue block at the top
+- scene: three
+  expect: [[on, {one_of: *gb, var: x, distinct: t}, {one_of: *gb, var: y, distinct: t}], [on, {one_of: *gb, var: y, distinct: t}, red_block]]
+  say:
+  - stack the blocks with the red one at the bottom
+  - build a tower out of the blocks on top of the red block
+  - stack the blocks on the red block
+  - make a single stack of the blocks, the red one at the bottom
+  - stack the blocks into one tower with the red block at the bottom
+  - build a tower with the red block as the base
+- scene: three
+  expect: [[on, {one_of: *rgb_pick, var: x, distinct: t}, {one_of: *rgb_pick, var: y, distinct: t}], [on, {one_of: *rgb_pick, var: y, distinct: t}, {one_of: *rgb_pick, var: z, distinct: t}]]
+  say:
+  - stack the blocks
+  - stack all the blocks
+  - build a tower out of the three blocks
+  - stack the blocks on top of each other
+  - make one stack of all the blocks
+  - pile up the blocks
+  - put the blocks into a tower
+  - build a tower
+  - build a three block tower
+- scene: three
+  expect: [[on, {one_of: *rb, var: x, distinct: t}, {one_of: *rb, var: y, distinct: t}]]
+  say:
+  - stack the red and blue blocks
+  - build a tower out of the red and blue blocks
+  - stack the red block and the blue block on top of each other
+- scene: three
+  expect: [[on, red_block, green_block], [on, green_block, blue_block]]
+  say:
+  - stack the blocks so that red is on green and green is on blue
+  - put the red block on the green block and the green block on the blue block
+  - build a tower with the blue block at the bottom, the green one in the middle and the red one on top
+  - stack the red block on the green block on the blue block
+  - first put the green block on the blue block, then put the red block on the green block
+  - put the green block on the blue block and then the red one on the green one
+  - put the green block on the blue one, then put the red block on it
+- scene: three
+  expect: [[at, red_block, {of: yellow_bowl, direction: left}]]
+  say:
+  - put the red block to the left of the yellow bowl
+  - move the red block left of the bowl
+  - place the red block on the left side of the bowl
+- scene: three
+  expect: [[at, {one_of: *rgb_pick}, {of: yellow_bowl, direction: left, distance: a bit}]]
+  say:
+  - put any block a bit to the left of the yellow bowl
+  - put a block slightly to the left of the bowl
+  - place one block a little to the left of the bowl
+- scene: three
+  expect: [[at, blue_block, {of: green_block, direction: right, distance: 0.05}]]
+  say:
+  - put the blue block 5 cm to the right of the green block
+  - move the blue block five centimeters to the right of the green one
+  - place the blue block 50 mm right of the green block
+- scene: three
+  expect: [[at, red_block, {of: green_block, direction: below}]]
+  say:
+  - put the red block in front of the green block
+  - place the red block below the green one
+- scene: three
+  expect: [[at, red_block, {of: green_block, direction: above}]]
+  say:
+  - put the red block behind the green block
+  - put the red block above the green block
+- scene: three
+  expect: [[at, blue_block, {of: red_block, direction: above, distance: a lot}]]
+  say:
+  - put the blue block far behind the red block
+  - put the blue block a lot above the red block
+- scene: three
+  expect: [[at, red_block, {one_of: [{of: green_block, direction: left, distance: a bit}, {of: green_block, direction: right, distance: a bit}, {of: green_block, direction: above, distance: a bit}, {of: green_block, direction: below, distance: a bit}]}]]
+  say:
+  - put the red block next to the green block
+  - place the red block beside the green one
+  - move the red block near the green block
+  - put the red block close to the green block
+- scene: three
+  expect: [[at, red_block, [0.59, 0.015]]]
+  say:
+  - put the red block between the green and blue blocks
+  - place the red block between the green block and the blue block
+  - move the red block in between the green and the blue ones
+- scene: three
+  expect: [[at, red_block, [0.45, -0.07]]]
+  say:
+  - move the red block a bit to the left
+  - shift the red block slightly to the left
+  - push the red block 5 cm to the left
+  - slide the red block a little bit left
+- scene: three
+  expect: [[at, green_block, [0.55, -0.02]]]
+  say:
+  - move the green block 10 cm to the right
+  - move the green block ten centimeters right
+  - shift the green one 100 mm to the right
+- scene: three
+  expect: [[at, green_block, middle]]
+  say:
+  - put the green block in the middle
+  - move the green block to the center of the table
+  - place the green block in the centre
+  - put the green one at the middle of the table
+  - the green block should be in the middle
+- scene: three
+  expect: [[at, blue_block, bottom right corner]]
+  say:
+  - move the blue block to the bottom right corner
+  - put the blue block in the lower right corner
+  - place the blue block at the bottom right of the table
+  - put the blue block into the bottom-right corner
+  - bring the blue block to the bottom right corner
+- scene: three
+  expect: [[at, red_block, top side]]
+  say:
+  - slide the red block over to the top side
+  - put the red block at the top side of the table
+  - move the red block to the top edge
+  - put the red block at the top
+- scene: three
+  expect: [[at, red_block, top right corner], [at, blue_block, top left corner]]
+  say:
+  - put the red block in the top right corner and the blue block in the top left corner
+  - move the red block to the top right corner, then move the blue block to the top left corner
+  - first put the blue block in the upper left corner and then the red one in the upper right corner
+- scene: three
+  expect: [[on, {one_of: *gb}, red_block]]
+  say:
+  - put a block on the red block
+  - put any block on top of the red one
+  - put another block on the red block
+- scene: three
+  expect: [[on, red_block, {one_of: *gb}]]
+  say:
+  - put the red block on another block
+  - put the red block on any other block
+  - put the red block on a different block
+- scene: three
+  expect: [[in, red_block, yellow_bowl], [on, green_block, red_block]]
+  say:
+  - put the red block in the yellow bowl, then put the green block on it
+  - first put the red block in the bowl and after that put the green block on top of it
+  - put the red block in the bowl and the green block on the red block
+- scene: three
+  expect: [[in, red_block, yellow_bowl], [at, green_block, {of: yellow_bowl, direction: below}]]
+  say:
+  - put the red block in the bowl and the green block in front of the bowl
+  - drop the red block in the yellow bowl, then put the green one in front of the bowl
+- scene: three
+  expect: [[at, red_block, {one_of: *free_three}]]
+  say:
+  - put the red block on the table
+  - put the red block down on the table
+
+# ======================================================================================
+# Tabletop: four blocks and a yellow bowl ("four")
+# ======================================================================================
+- scene: four
+  expect: [[on, blue_block, {one_of: [red_block, green_block, yellow_block], var: x, distinct: t}], [on, {one_of: [red_block, green_block, yellow_block], var: x, distinct: t}, {one_of: [red_block, green_block, yellow_block], var: y, distinct: t}], [on, {one_of: [red_block, green_block, yellow_block], var: y, distinct: t}, {one_of: [red_block, green_block, yellow_block], var: z, distinct: t}]]
+  recorded: {openai: [openai_tower_missing_candidate.json, openai_tower_four_valid.json]}
+  say:
+  - stack all the blocks with the blue one on top
+- scene: four
+  expect: [[on, blue_block, {one_of: [red_block, green_block, yellow_block], var: x, distinct: t}], [on, {one_of: [red_block, green_block, yellow_block], var: x, distinct: t}, {one_of: [red_block, green_block, yellow_block], var: y, distinct: t}], [on, {one_of: [red_block, green_block, yellow_block], var: y, distinct: t}, {one_of: [red_block, green_block, yellow_block], var: z, distinct: t}]]
+  say:
+  - build a tower of all four blocks with the blue block at the top
+  - stack every block, blue on top
+  - make one tower out of all 4 blocks and put the blue one on top
+- scene: four
+  expect: [[on, {one_of: *rgby, var: x, distinct: t}, {one_of: *rgby, var: y, distinct: t}], [on, {one_of: *rgby, var: y, distinct: t}, {one_of: *rgby, var: z, distinct: t}]]
+  say:
+  - build a tower of three blocks
+  - stack three of the blocks
+  - make a three block stack
+- scene: four
+  expect: [[on, {one_of: *rgby, var: x, distinct: t}, {one_of: *rgby, var: y, distinct: t}]]
+  say:
+  - stack two blocks
+  - put one block on another
+- scene: four
+  expect: [[in, red_block, yellow_bowl], [in, yellow_block, yellow_bowl]]
+  say:
+  - put the red and yellow blocks in the bowl
+  - put the yellow block and the red block into the yellow bowl
+- scene: four
+  expect: [[at, red_block, {one_of: *line_top_4, distinct: l}], [at, green_block, {one_of: *line_top_4, distinct: l}], [at, blue_block, {one_of: *line_top_4, distinct: l}], [at, yellow_block, {one_of: *line_top_4, distinct: l}]]
+  say:
+  - line up the blocks along the top side
+  - put all four blocks in a row along the top
+  - arrange the blocks in a line along the top side of the table
+
+# ======================================================================================
+# Tabletop: matching colours (red, green, blue blocks and bowls)
+# ======================================================================================
+- scene: matching
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  recorded: {anthropic: [anthropic_matching_colours_valid.json], openai: [openai_matching_colours_valid.json]}
+  say:
+  - put each block in the bowl of its colour
+- scene: matching
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - put each block in the bowl of the same colour
+  - put the blocks in the bowls with matching colours
+  - sort the blocks into the bowls by colour
+  - place every block into the bowl that matches its colour
+  - put every block in the matching bowl
+  - match the blocks to the bowls by color
+  - put the blocks into the bowls of their own colour
+  - sort the blocks by colour
+  - put each cube in the bowl with the same color
+  - put the red block in the red bowl, the green block in the green bowl and the blue block in the blue bowl
+  - put all the blocks in the corresponding bowls
+  - sort the blocks into the bowls
+- scene: matching
+  expect: [[in, red_block, {one_of: [green_bowl, blue_bowl]}], [in, green_block, {one_of: [red_bowl, blue_bowl]}], [in, blue_block, {one_of: [red_bowl, green_bowl]}]]
+  say:
+  - put each block in a bowl of a different colour
+  - place every block in a bowl whose colour differs from the block's
+  - put the blocks in mismatched bowls
+  - put each block into a bowl of another colour
+  - put every block in a bowl that does not match its colour
+- scene: matching
+  expect: [[in, red_block, {one_of: [green_bowl, blue_bowl], distinct: b}], [in, green_block, {one_of: [red_bowl, blue_bowl], distinct: b}], [in, blue_block, {one_of: [red_bowl, green_bowl], distinct: b}]]
+  say:
+  - put each block in a different bowl, never the one of its own colour
+  - put every block into a bowl that does not match its colour, one block per bowl
+- scene: matching
+  expect: [[in, red_block, {one_of: [red_bowl, green_bowl, blue_bowl], distinct: b}], [in, green_block, {one_of: [red_bowl, green_bowl, blue_bowl], distinct: b}], [in, blue_block, {one_of: [red_bowl, green_bowl, blue_bowl], distinct: b}]]
+  say:
+  - put the blocks in different bowls
+  - put each block in a different bowl
+  - put one block in each bowl
+  - put every block in a bowl of its own
+- scene: matching
+  expect: [[in, red_block, red_bowl]]
+  say:
+  - put the red block in the bowl of the same colour
+  - put the red block in the red bowl
+  - put the red block into its matching bowl
+  - place the red one in the bowl that matches its color
+- scene: matching
+  expect: [[in, red_block, green_bowl], [in, blue_block, red_bowl]]
+  say:
+  - put the red block in the green bowl and the blue block in the red bowl
+  - first put the red block in the green bowl, then put the blue block in the red bowl
+- scene: matching
+  expect: [[in, red_block, {one_of: [red_bowl, green_bowl, blue_bowl], var: b}], [in, green_block, {one_of: [red_bowl, green_bowl, blue_bowl], var: b}]]
+  say:
+  - put the red and green blocks in the same bowl
+  - put the red block and the green block together in the same bowl
+- scene: matching
+  expect: [[in, {one_of: *rgb_pick}, blue_bowl]]
+  say:
+  - put a block in the blue bowl
+  - put any block into the blue bowl
+- scene: matching
+  expect: [[in, green_block, red_bowl]]
+  say:
+  - put the green block in the bowl farthest from you
+  - put the green block in the bowl that is furthest from the robot
+- scene: matching
+  expect: [[in, red_block, red_bowl], [in, blue_block, red_bowl]]
+  say:
+  - put the block closest to you and the blue block in the red bowl
+- scene: matching
+  expect: [[on, red_block, blue_bowl]]
+  say:
+  - put the red block on the blue bowl
+  - set the red block down on top of the blue bowl
+
+# ======================================================================================
+# Tabletop: a stack (red on green), yellow and blue blocks, a blue bowl ("stack")
+# ======================================================================================
+- scene: stack
+  expect: [[on, yellow_block, green_block]]
+  recorded: {anthropic: [anthropic_stack_valid.json], openai: [openai_stack_valid.json]}
+  say:
+  - put the yellow block on the green block
+- scene: stack
+  expect: [[on, yellow_block, green_block]]
+  say:
+  - stack the yellow block on the green one
+  - place the yellow cube on top of the green cube
+  - put the yellow block on the block under the red block
+- scene: stack
+  expect: [[at, red_block, {one_of: *free_stack}]]
+  say:
+  - take the red block off the green block
+  - unstack the blocks
+  - unstack the tower
+  - put the red block on the table
+  - take the red block off the stack
+  - remove the red block from the green block
+  - take apart the stack
+- scene: stack
+  expect: [[in, red_block, blue_bowl]]
+  say:
+  - put the block on the green block in the bowl
+  - put the block that is on the green block into the bowl
+  - put the top block of the stack in the blue bowl
+  - put the stacked block in the bowl
+  - put the red block in the blue bowl
+- scene: stack
+  expect: [[at, green_block, middle]]
+  say:
+  - put the block under the red block in the middle
+  - move the green block to the middle
+- scene: stack
+  expect: [[in, yellow_block, blue_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - put the yellow and blue blocks in the bowl
+- scene: stack
+  expect: [[in, yellow_block, blue_bowl], [in, blue_block, blue_bowl], [in, green_block, blue_bowl]]
+  say:
+  - put the blocks on the table in the bowl
+  - put the blocks that are on the table into the blue bowl
+
+# ======================================================================================
+# Tabletop: six blocks, red / green / blue bowls ("six"), and the Sussman start ("sussman")
+# ======================================================================================
+- scene: six
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - put the red, green and blue blocks in the bowls of the same colour
+  - put the red block in the red bowl, the green one in the green bowl and the blue one in the blue bowl
+  - sort the red, green and blue blocks into the bowls by colour
+- scene: six
+  expect: [[in, yellow_block, blue_bowl], [in, orange_block, blue_bowl], [in, purple_block, blue_bowl]]
+  say:
+  - put the yellow, orange and purple blocks in the blue bowl
+  - put every block except the red, green and blue ones in the blue bowl
+- scene: six
+  expect: [[in, red_block, blue_bowl]]
+  say:
+  - put the block closest to the red bowl in the blue bowl
+  - put the red block into the blue bowl
+  - put the block nearest the red bowl into the blue one
+- scene: six
+  expect: [[on, yellow_block, orange_block]]
+  say:
+  - put the yellow block on the orange block
+  - stack the yellow one on top of the orange one
+- scene: six
+  expect: [[at, purple_block, bottom right corner]]
+  say:
+  - move the purple block to the bottom right corner
+  - put the purple block in a free corner
+  - put the purple block in any free corner
+- scene: sussman
+  expect: [[on, red_block, blue_block], [on, blue_block, green_block]]
+  say:
+  - put the red block on the blue block and the blue block on the green block
+  - stack the blocks so that red is on blue and blue is on green
+  - build a tower with the green block at the bottom, the blue one in the middle and the red one on top
+  - first put the blue block on the green block, then put the red block on the blue block
+
+# ======================================================================================
+# Tabletop: four blocks, no bowl ("no-bowls")
+# ======================================================================================
+- scene: no-bowls
+  expect: [[at, red_block, {one_of: *corners_all, distinct: c}], [at, green_block, {one_of: *corners_all, distinct: c}], [at, blue_block, {one_of: *corners_all, distinct: c}], [at, yellow_block, {one_of: *corners_all, distinct: c}]]
+  say:
+  - put the blocks in different corners
+  - move each block to its own corner of the table
+  - spread the blocks out so that there is one in every corner
+  - put one block in each corner
+  - put the four blocks in the four corners
+  - put a block in every corner
+  - put the blocks in the corners
+- scene: no-bowls
+  expect: [[at, red_block, {one_of: *line_left_4, distinct: l}], [at, green_block, {one_of: *line_left_4, distinct: l}], [at, blue_block, {one_of: *line_left_4, distinct: l}], [at, yellow_block, {one_of: *line_left_4, distinct: l}]]
+  say:
+  - line up the blocks along the left side
+  - put the blocks in a row along the left edge of the table
+- scene: no-bowls
+  expect: [[at, red_block, {one_of: [top left corner, bottom left corner], distinct: c}], [at, blue_block, {one_of: [top left corner, bottom left corner], distinct: c}]]
+  say:
+  - put the red and blue blocks in the left corners
+  - put the red block and the blue block in the two corners on the left
+- scene: no-bowls
+  expect: [[on, {one_of: *rgby, var: a, distinct: t}, {one_of: *rgby, var: b, distinct: t}], [on, {one_of: *rgby, var: b, distinct: t}, {one_of: *rgby, var: c, distinct: t}], [on, {one_of: *rgby, var: c, distinct: t}, {one_of: *rgby, var: d, distinct: t}], [at, {one_of: *rgby, var: d, distinct: t}, middle]]
+  say:
+  - stack all the blocks in the middle
+  - build a tower of all four blocks in the middle of the table
+  - stack the blocks at the center
+- scene: no-bowls
+  expect: [[on, yellow_block, {one_of: [red_block, green_block, blue_block], var: a, distinct: t}], [on, {one_of: [red_block, green_block, blue_block], var: a, distinct: t}, {one_of: [red_block, green_block, blue_block], var: b, distinct: t}], [on, {one_of: [red_block, green_block, blue_block], var: b, distinct: t}, {one_of: [red_block, green_block, blue_block], var: c, distinct: t}], [at, {one_of: [red_block, green_block, blue_block], var: c, distinct: t}, top left corner]]
+  say:
+  - stack all the blocks in the top left corner with the yellow one on top
+  - build a tower of the blocks at the top left corner, yellow on top
+- scene: no-bowls
+  expect: [[at, red_block, top left corner], [at, green_block, top right corner], [at, blue_block, bottom left corner], [at, yellow_block, bottom right corner]]
+  say:
+  - put the red block in the top left corner, the green block in the top right corner, the blue block in the bottom left corner and the yellow block in the bottom right corner
+
+# ======================================================================================
+# Tabletop: blocks already in bowls ("in-bowls")
+# ======================================================================================
+- scene: in-bowls
+  expect: [[at, red_block, {one_of: *free_inbowls}]]
+  say:
+  - take the red block out of the red bowl
+  - remove the red block from the red bowl
+  - take the red block out of its bowl
+  - put the red block on the table
+- scene: in-bowls
+  expect: [[at, red_block, {one_of: *free_inbowls, distinct: p}], [at, blue_block, {one_of: *free_inbowls, distinct: p}]]
+  say:
+  - take the blocks out of the bowls
+  - take all the blocks out of the bowls
+- scene: in-bowls
+  expect: [[in, blue_block, red_bowl]]
+  say:
+  - put the block that is in the green bowl into the red bowl
+  - move the block in the green bowl to the red bowl
+  - put the blue block in the red bowl
+  - put the block from the green bowl into the red bowl
+- scene: in-bowls
+  expect: [[on, red_block, green_block]]
+  say:
+  - put the block in the red bowl on the green block
+  - take the red block out of the bowl and put it on the green block
+  - put the red block on the green one
+- scene: in-bowls
+  expect: [[in, green_block, red_bowl], [in, yellow_block, red_bowl]]
+  say:
+  - put the blocks on the table in the red bowl
+  - put the blocks that are not in a bowl into the red bowl
+  - put the green and yellow blocks in the bowl with the red block
+  - put the green and yellow blocks in the bowl that has the red block in it
+- scene: in-bowls
+  expect: [[in, yellow_block, green_bowl]]
+  say:
+  - put the yellow block in the bowl with the blue block
+  - put the yellow block in the bowl containing the blue block
+  - put the yellow block in the green bowl
+
+# ======================================================================================
+# Tabletop: a tower of three, a yellow block and bowl ("tower")
+# ======================================================================================
+- scene: tower
+  expect: [[in, red_block, yellow_bowl]]
+  say:
+  - take the top block of the tower and put it in the bowl
+  - put the block on top of the tower in the bowl
+  - put the top block in the bowl
+  - put the highest block in the bowl
+  - put the topmost block of the stack into the yellow bowl
+- scene: tower
+  expect: [[at, red_block, {one_of: *free_stack, distinct: p}], [at, green_block, {one_of: *free_stack, distinct: p}]]
+  say:
+  - unstack the tower
+  - unstack the blocks
+  - take the tower apart
+  - take apart the tower
+- scene: tower
+  expect: [[on, yellow_block, red_block]]
+  say:
+  - put the yellow block on the tower
+  - put the yellow block on top of the tower
+  - stack the yellow block on the tower
+  - put the yellow block on the highest block
+
+# ======================================================================================
+# Tabletop: blocks, bricks, a cylinder and a red bowl ("mixed")
+# ======================================================================================
+- scene: mixed
+  expect: [[in, red_block, red_bowl], [in, blue_block, red_bowl], [in, brick_0, red_bowl], [in, brick_1, red_bowl], [in, yellow_cylinder, red_bowl]]
+  say:
+  - put everything in the bowl
+  - put all the objects in the red bowl
+  - put every item into the bowl
+- scene: mixed
+  expect: [[in, red_block, red_bowl], [in, blue_block, red_bowl]]
+  say:
+  - put all the blocks in the bowl
+  - put the blocks in the red bowl
+  - put every cube in the bowl
+  - put everything except the bricks and the cylinder in the bowl
+- scene: mixed
+  expect: [[in, yellow_cylinder, red_bowl]]
+  say:
+  - put the cylinder in the bowl
+  - drop the yellow cylinder into the red bowl
+  - put the yellow one in the bowl
+- scene: mixed
+  expect: [[on, blue_block, brick_1]]
+  say:
+  - put the blue block on the brick closest to it
+  - put the blue block on the brick on the left
+  - stack the blue block on the leftmost brick
+- scene: mixed
+  expect: [[at, red_block, top left corner]]
+  say:
+  - move the red block to the top left corner
+  - put the red cube in the upper left corner
+
+# ======================================================================================
+# Refusals: words the lexicon does not know (named in the reason)
+# ======================================================================================
+- scene: pick-place
+  refuse: "unknown word 'box'"
+  say: [put the red block in the box]
+- scene: pick-place
+  refuse: "unknown word 'sing'"
+  say: [sing a song]
+- scene: pick-place
+  refuse: "unknown word 'fluffy'"
+  say: [put the fluffy block in the bowl]
+- scene: three
+  refuse: "unknown word 'sun-coloured'"
+  say: [put the red block in the sun-coloured bowl]
+- scene: three
+  refuse: "unknown word 'grass-coloured'"
+  say: [put the grass-coloured block in the bowl]
+- scene: three
+  refuse: "unknown word 'juggle'"
+  say: [juggle the blocks]
+- scene: three
+  refuse: "unknown word 'drawer'"
+  say: [put the red block in the drawer]
+- scene: three
+  refuse: "unknown word 'paint'"
+  say: [paint the red block blue]
+- scene: three
+  refuse: "unknown word 'shelf'"
+  say: [put the red block on the shelf]
+- scene: three
+  refuse: "unknown word 'give'"
+  say: [give me the red block]
+- scene: three
+  refuse: "unknown word 'rotate'"
+  say: [rotate the red block by ninety degrees]
+- scene: three
+  refuse: "unknown word 'upside'"
+  say: [put the blue block upside down]
+- scene: three
+  refuse: "unknown word 'hide'"
+  say: [hide the red block under the bowl]
+- scene: clean-board
+  refuse: "unknown word 'sponge'"
+  say: [clean the board with the sponge]
+- scene: three
+  refuse: "unknown word 'wall'"
+  say: [throw the blocks at the wall]
+- scene: three
+  refuse: "unknown word 'dance'"
+  say: [dance]
+- scene: pick-place
+  refuse: "unknown word 'spin'"
+  say: [spin the bowl around]
+
+# ======================================================================================
+# Refusals: objects or places the scene does not have
+# ======================================================================================
+- scene: pick-place
+  refuse: "no purple block"
+  say:
+  - put the purple block in the bowl
+  - move every block except the purple one into the bowl
+- scene: pick-place
+  refuse: "no green bowl"
+  say: [put the red block in the green bowl]
+- scene: three
+  refuse: "no yellow block"
+  say: [put the red block on the yellow block, put the yellow block in the bowl]
+- scene: three
+  refuse: "pyramid_area"
+  say: [build a pyramid]
+- scene: three
+  refuse: "no board"
+  say: [clean the board, wipe the writing off the whiteboard]
+- scene: no-bowls
+  refuse: "no bowl"
+  say: [put the red block in the bowl, put all the blocks in a bowl]
+- scene: three
+  refuse: "no cylinder"
+  say: [put the cylinder in the bowl]
+- scene: three
+  refuse: "no brick"
+  say: [put the brick in the bowl]
+- scene: pick-place
+  refuse: "no eraser|no board"
+  say: [use the eraser to wipe the board]
+- scene: in-bowls
+  refuse: "no bowl is empty|no .*bowl.* fits|no empty"
+  say: [put the green block in the empty bowl]
+
+# ======================================================================================
+# Refusals: ambiguous references
+# ======================================================================================
+- scene: pick-place
+  refuse: "ambiguous"
+  say:
+  - put the block in the bowl
+  - move the cube into the bowl
+- scene: pick-place-dupes
+  refuse: "ambiguous"
+  say: [put the red block in the bowl]
+- scene: three
+  refuse: "ambiguous"
+  say:
+  - move the block to the top left corner
+  - put the block on the red block
+- scene: matching
+  refuse: "ambiguous"
+  say:
+  - put the red block in the bowl
+  - put the blocks in the bowl
+- scene: three
+  refuse: "which .*corner"
+  say:
+  - put the red block in the corner
+  - put the red block in the top corner
+  - move the green block to the left corner
+- scene: tower
+  refuse: "ambiguous"
+  say: [put the bottom block in the middle]
+- scene: two-greens
+  refuse: "ambiguous"
+  say: [put the green block on the red block]
+- scene: mixed
+  refuse: "ambiguous"
+  say: [put the blue block on the brick]
+
+# ======================================================================================
+# Refusals: impossible or contradictory requests
+# ======================================================================================
+- scene: three
+  refuse: "cannot be on itself"
+  say:
+  - put the red block on itself
+  - stack the red block on top of the red block
+- scene: no-bowls
+  refuse: "cannot go in 2 different corners"
+  say:
+  - put four blocks in two different corners
+  - put the four blocks in two different corners
+- scene: four
+  refuse: "cannot go in|only 2 values|must all differ"
+  recorded: {openai: [openai_corners_four_in_two.json, openai_corners_refusal.json]}
+  say: [put the four blocks in different corners on the left]
+- scene: three
+  refuse: "cannot be carried"
+  say:
+  - stack the bowl on the red block
+  - put the yellow bowl on the green block
+  - put the bowl in the corner
+- scene: three
+  refuse: "cannot both"
+  say:
+  - put the red block in the bowl, then put the red block on the blue block
+  - put the red block in the top left corner and then put it in the bottom right corner
+- scene: three
+  refuse: "one place holds one object|cannot all stand"
+  say:
+  - put the red and blue blocks in the top left corner
+  - put all the blocks in the middle
+- scene: three
+  refuse: "can hold one object on top"
+  say: [put the red and green blocks on the blue block]
+- scene: three
+  refuse: "asked for 5"
+  say: [put five blocks in the bowl]
+- scene: three
+  refuse: "needs two"
+  say: [put both blocks in the bowl]
+- scene: three
+  refuse: "same size"
+  say:
+  - stack the blocks from largest to smallest
+  - put the biggest block in the bowl
+  - put the smallest block on the red one
+- scene: pick-place
+  refuse: "nothing is left"
+  say:
+  - move every block except the red green and blue ones into the bowl
+  - put every block except the red, green and blue ones in the bowl
+- scene: pyramid-flat
+  refuse: "only the 3-2-1"
+  say: [build a 4-3-2-1 pyramid]
+- scene: pyramid-flat
+  refuse: "colour"
+  say: [build a pyramid from the red bricks]
+- scene: pyramid-few
+  refuse: "needs 6 more bricks"
+  say: [build a pyramid, stack the bricks into a pyramid]
+- scene: pyramid-flat
+  refuse: "takes 6 bricks"
+  say: [build a pyramid out of four bricks]
+- scene: mixed
+  refuse: "built from bricks"
+  say: [build a pyramid out of the blocks]
+- scene: three
+  refuse: "not a container"
+  say: [put the red block in the red block, put the green block inside the blue block]
+- scene: three
+  refuse: "which side"
+  say: [line up the blocks, put the blocks in a row]
+- scene: three
+  refuse: "not every corner is free|takes 4 objects"
+  say: [put a block in each corner, spread the blocks out so that there is one in every corner]
+- scene: clean-board
+  refuse: "only clean the board, not the table"
+  say: [clean the table]
+- scene: clean-board
+  refuse: "not ink of one colour"
+  say: [wipe the red ink off the board]
+- scene: clean-board
+  refuse: "only wipe the board with the eraser|only clean the board"
+  say: [clean the eraser]
+- scene: three
+  refuse: "covered"
+  say: [move the red block to the bottom left corner]
+- scene: three
+  refuse: "nothing is stacked"
+  say: [unstack the blocks]
+- scene: in-bowls
+  refuse: "not in or on"
+  say: [take the green block out of the red bowl]
+- scene: three
+  refuse: "where you are"
+  say: [put the block closest to me in the bowl]
+- scene: three
+  refuse: "counted from where"
+  say: [put the second block in the bowl]
+- scene: three
+  refuse: "how many"
+  say: [put some blocks in the bowl, put a few blocks in the bowl]
+- scene: three
+  refuse: "destination|where should"
+  say: [put the red block, pick up the red block]
+- scene: three
+  refuse: "one task per command"
+  say: [put the red block in the bowl and build a pyramid]
+- scene: three
+  refuse: "nothing to do"
+  say:
+  - leave the red block where it is
+  - don't touch the blocks
+- scene: three
+  refuse: "both to be moved and to be left"
+  say: [put the red block in the bowl but leave the red block where it is]
+
+# ======================================================================================
+# Questions: "how many" is answered from the scene (nothing moves), others refused
+# ======================================================================================
+- scene: three
+  refuse: "there are 3 blocks"
+  say:
+  - how many blocks are there?
+  - count the blocks
+  - how many blocks do you see?
+  - how many cubes are on the table?
+- scene: matching
+  refuse: "there are 3 bowls"
+  say:
+  - how many bowls are there?
+- scene: in-bowls
+  refuse: "there are 2 blocks"
+  say:
+  - how many blocks are in the bowls?
+  - how many blocks are in a bowl?
+- scene: in-bowls
+  refuse: "there is 1 block: red_block"
+  say:
+  - how many blocks are in the red bowl?
+- scene: three
+  refuse: "there are no purple blocks"
+  say:
+  - how many purple blocks are there?
+- scene: three
+  refuse: "is a question"
+  say:
+  - where is the red block?
+  - is the red block in the bowl?
+  - what colour is the bowl?
+  - which block is closest to you?
+  - can I see the blocks?
+  - does the bowl have a block in it?

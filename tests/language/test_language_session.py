@@ -1,0 +1,59 @@
+"""The interactive session: the script reader, and (slow) commands in turn on one
+simulated world with each command's verdict, through the library and the CLI."""
+from __future__ import annotations
+
+import io
+import json
+import subprocess
+import sys
+
+import pytest
+
+from bt_arbrain.eval.session import Line, read_lines, run_session
+from bt_arbrain.eval.trial import BadInput
+
+
+def test_script_lines_comments_and_expectations():
+    lines = read_lines(["# a comment", "", "  put the red block on the blue block  ",
+                        '{"command": "put it in the middle", "expect": {"goals": [{"relation": "at", '
+                        '"object": "red_block", "place": "middle"}]}}'])
+    first, second = list(lines)
+    assert first == Line("put the red block on the blue block")
+    assert second.command == "put it in the middle" and second.expect["goals"][0]["place"] == "middle"
+    with pytest.raises(BadInput, match="script line 1"):
+        list(read_lines(['{"command": "x", "expect": {"goals": [{"relation": "inside"}]}}']))
+
+
+SCRIPT = [
+    "put the red block on the blue block",
+    "how many blocks are there?",
+    "put the purple block in the bowl",
+    '{"command": "now put it in the top right corner", "expect": {"goals": [{"relation": "at", '
+    '"object": "red_block", "place": "top right corner"}]}}',
+]
+
+
+@pytest.mark.slow
+def test_a_session_carries_out_commands_in_turn_on_one_world():
+    out = io.StringIO()
+    records = run_session("tabletop", 2, [("blocks", "red,green,blue")], SCRIPT, as_json=True, out=out)
+    assert [json.loads(line) for line in out.getvalue().splitlines()] == records
+    stack, question, refusal, corner = records
+    assert stack["grounded"] == {"goals": [{"relation": "on", "object": "red_block", "support": "blue_block"}]}
+    assert stack["success"] and stack["judged_against"] == "grounding" and stack["sim_time_s"] > 0
+    assert question["answer"].startswith("there are 3 blocks") and question["grounded"] is None
+    assert refusal["refused"] == "there is no purple block in the scene" and refusal["actions_executed"] == 0
+    # "it" is the red block of the first command; the world was not reset: red moves off blue
+    assert corner["grounded"]["goals"][0]["object"] == "red_block"
+    assert corner["success"] and corner["judged_against"] == "expectation"
+
+
+@pytest.mark.slow
+def test_the_session_command_reads_stdin_and_prints_verdicts():
+    run = subprocess.run([sys.executable, "-m", "bt_arbrain.cli", "session", "--scene", "tabletop", "--seed", "1",
+                          "--scene-opt", "blocks=red,green"],
+                         input="put the red block on the green block\nput the pink block on it\n",
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr
+    assert "[1] put the red block on the green block" in run.stdout and "SUCCESS (referee" in run.stdout
+    assert "refused: there is no pink block in the scene (nothing moved)" in run.stdout
