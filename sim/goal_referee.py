@@ -116,6 +116,7 @@ class GoalReferee(Referee):
         self._choices: list[_Choice] = []
         self._terms: list[dict[str, int | Value]] = []  # per goal: role -> choice index (int) or constant
         self._in_command: set[str] = set()
+        self._arranged: set[str] = set()  # what must end at rest (success's stability check)
         self.expect(expected)
 
     # -- the expectation ----------------------------------------------------------------
@@ -130,6 +131,7 @@ class GoalReferee(Referee):
         board the scene lacks, or open terms that admit no assignment."""
         if expected is None:
             self._spec, self._choices, self._terms, self._in_command = None, [], [], set()
+            self._arranged = set()
             return
         spec = expected if isinstance(expected, TaskSpec) else parse_task(expected)
         self._check(spec)
@@ -137,6 +139,7 @@ class GoalReferee(Referee):
         _check_assignable(choices)
         self._spec, self._choices, self._terms = spec, choices, terms
         self._in_command = self._objects_in_command(spec)
+        self._arranged = self._objects_arranged(spec)
 
     def _check(self, spec: TaskSpec) -> None:
         have = set(self.world.objects)
@@ -172,6 +175,13 @@ class GoalReferee(Referee):
                 out.add("eraser")
         return out
 
+    def _objects_arranged(self, spec: TaskSpec) -> set[str]:
+        """The objects the task arranges (every in / on / at / at_slot goal's objects and what
+        they go in, on or beside), which must stand still, the arm clear of them, for
+        success. A clean goal's board and tool are left out: the eraser stays in the hand."""
+        arranged = TaskSpec(tuple(g for g in spec.goals if g.relation != "clean"))
+        return self._objects_in_command(arranged) if arranged.goals else set()
+
     # -- judging ------------------------------------------------------------------------
     def judge(self) -> Judgement | None:
         """The best assignment now and what it meets (None: nothing to judge)."""
@@ -202,7 +212,7 @@ class GoalReferee(Referee):
         j = self.judge()
         if j is None or j.met < len(j.verdicts) or j.outside:
             return False
-        return stable(self.world, sorted(self._in_command))
+        return stable(self.world, sorted(self._arranged))
 
     def subgoals(self) -> dict[str, Any]:
         """{"goals": [{"relation", "values" (role -> value, places with their point), "met",

@@ -125,17 +125,45 @@ def compose_pick_place(task: GroundedTask, scene: SceneState,
                         safe_z, period, obstacles=list(scene.objects.values()))]
 
 
-def block_pickups(obj: ObjectDescriptor, start: HandState, safe_z: float) -> tuple[int, list[Pickup]]:
-    """Symmetry order and the ways to pick the object up: one per symmetric grasp yaw, or
-    just rising with it when the hand already holds it."""
+def block_pickups(obj: ObjectDescriptor, start: HandState, safe_z: float,
+                  bowl: dict | None = None) -> tuple[int, list[Pickup]]:
+    """Symmetry order and the ways to pick the object up: one per symmetric grasp yaw (only
+    those clear of the wall when it lies in `bowl`, see `clear_of_the_wall`), or just rising
+    with it when the hand already holds it."""
     yaw, width, order = grasp_axes(obj)
     if obj.id == start.holding:
         entry = HandState((start.pose[0], start.pose[1], safe_z, start.pose[3]), "closed", obj.id)
         return order, [Pickup(f"{obj.id} (held)", entry, (), start.pose[3])]
     x, y, _ = (float(v) for v in obj.position)
+    yaws = symmetric_yaws(yaw, order)
+    if bowl is not None:
+        yaws = clear_of_the_wall(yaws, obj, bowl)
     return order, [Pickup(f"{obj.id} yaw {math.degrees(g):.0f}", HandState((x, y, safe_z, g), "open", ""),
                           tuple(pick_body(obj.id, grasp_z(obj), width, safe_z)), g)
-                   for g in symmetric_yaws(yaw, order)]
+                   for g in yaws]
+
+
+#: m: an object this close to its bowl's axis can be grasped at any yaw.
+BOWL_CENTRED = 0.015
+
+
+def bowl_around(obj: ObjectDescriptor, regions: dict[str, dict]) -> dict | None:
+    """The bowl region the object lies in (None when it lies in none)."""
+    return next((r for r in regions.values() if "radius" in r and in_region(obj.position, r)), None)
+
+
+def clear_of_the_wall(yaws: list[float], obj: ObjectDescriptor, bowl: dict) -> list[float]:
+    """Of the grasp yaws, those that close the fingers along the bowl's wall rather than
+    towards it, for an object off the bowl's axis. The fingers close along the hand's y
+    axis (yaw + 90 deg), so along the wall when the yaw points radially (mod 180 deg);
+    pointing at the wall, the pre-shaped opening (object width + PREGRASP_MARGIN) reaches
+    8.3 cm from the axis for a cube 5 cm off it, into a wall at 8.5 cm."""
+    offset = np.asarray(obj.position[:2], dtype=float) - np.asarray(bowl["center"][:2], dtype=float)
+    if float(np.linalg.norm(offset)) < BOWL_CENTRED:
+        return yaws
+    radial = math.atan2(offset[1], offset[0])
+    along = [y for y in yaws if abs(math.remainder(y - radial, math.pi)) <= math.pi / 4 + 1e-9]
+    return along or yaws
 
 
 def _option(slot: str, goal: GroundedGoal, obj: str, pickup: Pickup, spot: tuple[float, float, float], region: str,

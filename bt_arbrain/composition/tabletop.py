@@ -50,7 +50,7 @@ from .common import (
     safe_height,
     symmetric_yaws,
 )
-from .pick_place import DROP_LIFT, block_pickups, drop_spots, grasp_axes
+from .pick_place import DROP_LIFT, block_pickups, bowl_around, clear_of_the_wall, drop_spots, grasp_axes
 from .problem import Option, Pickup, PlanProblem, Slot
 from .pyramid import brick_pickups, outlines_of
 from .stacks import Chain, chains, term
@@ -329,8 +329,11 @@ class _Composer:
         safe_z = safe_height(self.objects.values(), _height(obj), also=max(
             [0.0, *(float(r["center"][2]) for r in self.scene.regions.values() if "radius" in r)]))
         yaw, width, order = grasp_axes(obj)
-        grasp_yaw = min(symmetric_yaws(yaw, order),
-                        key=lambda y: abs(math.remainder(y - self.hand.pose[3], 2 * math.pi)))
+        yaws = symmetric_yaws(yaw, order)
+        bowl = bowl_around(obj, self.scene.regions)
+        if bowl is not None:
+            yaws = clear_of_the_wall(yaws, obj, bowl)
+        grasp_yaw = min(yaws, key=lambda y: abs(math.remainder(y - self.hand.pose[3], 2 * math.pi)))
         above = (float(obj.position[0]), float(obj.position[1]), safe_z, grasp_yaw)
         z = _height(obj) / 2.0
         actions = [approach(self.hand, above, safe_z, obj_id)]
@@ -569,7 +572,8 @@ class _Composer:
                 others = list(self.objects.values())
                 self.pickup_cache[key] = brick_pickups(obj, self.safe_z, others, outlines_of(others, []))
             else:
-                self.pickup_cache[key] = block_pickups(obj, self.hand, self.safe_z)[1]
+                bowl = bowl_around(obj, self.scene.regions)
+                self.pickup_cache[key] = block_pickups(obj, self.hand, self.safe_z, bowl)[1]
         return self.pickup_cache[key]
 
     def _options(self, goal: GroundedGoal, obj_id: str, dest: _Dest) -> list[Option]:

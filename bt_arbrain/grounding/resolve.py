@@ -30,8 +30,11 @@ def resolve_task(spec: TaskSpec, command: str, scene: SceneState, workspace: Wor
         family = "pyramid"
     elif relations <= {"clean"}:
         family = "clean-board"
-    elif relations == {"in"} and not any(g.choices for g in goals) and len({g.params["region"] for g in goals}) == 1:
-        family = "pick-place"  # the paper's family: named objects into one container
+    elif (relations == {"in"} and not any(g.choices for g in goals) and len({g.params["region"] for g in goals}) == 1
+          and not any(scene.related("on", obj=g.target) for g in goals)):
+        # The paper's family: named objects, nothing resting on them, into one container.
+        # (Its composer does not clear stacks; the tabletop one does.)
+        family = "pick-place"
     elif relations <= {"in", "on", "at"}:
         family = "tabletop"
     else:

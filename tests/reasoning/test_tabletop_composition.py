@@ -198,3 +198,31 @@ def test_a_tower_taller_than_the_arm_can_stack_is_refused():
     tower = [on(f"{a}_block", f"{b}_block") for a, b in zip(colors[1:], colors[:-1])]
     with pytest.raises(CompositionError, match="a tower of 8 would reach 32 cm"):
         planned(scene, *tower)
+
+
+def test_into_a_bowl_from_under_a_stack_is_a_tabletop_task_that_clears_the_stack_first():
+    """Named blocks into one bowl are the paper's pick-and-place family, unless something
+    rests on one of them: that composer does not clear stacks, the tabletop one does."""
+    green = scenes.block("green", 0.55, -0.1)
+    scene = scenes.tabletop([scenes.block("blue", 0.45, 0.1), green, scenes.stacked("red", green)],
+                            [("yellow", 0.45, -0.2)])
+    goal = {"relation": "in", "object": "green_block", "container": "yellow_bowl"}
+    result = planned(scene, goal)
+    assert result.task.family == "tabletop"
+    assert picks(result) == ["red_block", "green_block"]
+    alone = planned(scenes.tabletop([scenes.block("green", 0.55, -0.1)], [("yellow", 0.45, -0.2)]), goal)
+    assert alone.task.family == "pick-place"
+
+
+@pytest.mark.parametrize("yaw", [0.0, 0.4, 0.8, 1.2])
+def test_a_block_is_picked_out_of_a_bowl_with_the_fingers_closing_along_the_wall(yaw):
+    """Pointing at the wall, the pre-shaped fingers of a cube 5 cm off the bowl's axis reach
+    into the wall: the grasp yaw points radially instead (the fingers close along y)."""
+    bowl_xy = (0.45, -0.2)
+    inside = scenes.block("red", bowl_xy[0], bowl_xy[1] + 0.05, yaw, state="in_bowl")
+    scene = scenes.tabletop([inside, scenes.block("green", 0.55, 0.1)], [("yellow", *bowl_xy)])
+    result = planned(scene, {"relation": "at", "object": "red_block", "place": "middle"})
+    grasp = next(a for a in result.sequence.actions if a.kind == "move" and a.target == "red_block")
+    grasp_yaw = (grasp.xi["pose"] if "pose" in grasp.xi else grasp.xi["path"][-1])[3]
+    radial = math.pi / 2  # the block lies on the bowl's +y side
+    assert abs(math.remainder(grasp_yaw - radial, math.pi)) <= math.pi / 4 + 1e-9

@@ -345,3 +345,20 @@ def test_clean_goal_agrees_with_the_board_referee(scene_factory):
     few[:4] = True
     ink.set(few, initial=False)
     assert ref.progress() == 100.0 and ref.success() == legacy.success() is True
+
+
+def test_a_clean_board_succeeds_with_the_eraser_still_in_the_hand(scene_factory):
+    """The clean plan keeps the eraser in the hand by design: success's stability check
+    covers what the task arranges, not the board and its tool."""
+    s = scene_factory("clean-board", 0, sticky_grasp="1")
+    r = s.robot
+    ref = goal_referee(s, parse_task(_goals({"relation": "clean", "object": "board"})))
+    T = s.world.pose("eraser")
+    move_hand(r, [T[0, 3], T[1, 3], 0.12, 0.0], seconds=0.8)
+    move_hand(r, [T[0, 3], T[1, 3], 0.015, 0.0], seconds=0.5)
+    r.gripper_grasp(0.04)
+    r.hold(60)
+    move_hand(r, [T[0, 3], T[1, 3], 0.15, 0.0], seconds=0.6)
+    assert r.held_body() == s.world.uid("eraser")
+    s.referee.ink.set(np.zeros((60, 40), bool), initial=False)
+    assert ref.progress() == 100.0 and ref.success()
