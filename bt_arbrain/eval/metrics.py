@@ -132,3 +132,15 @@ def with_faults(stats: list[ConditionStats]) -> list[ConditionStats]:
     fault-free row included, so each fault is read against its own baseline."""
     faulted = {(s.scene, s.variant, s.planner) for s in stats if s.fault != "none"}
     return [s for s in stats if (s.scene, s.variant, s.planner) in faulted]
+
+
+def by_category(records: Iterable[dict[str, Any]]) -> list[tuple[str, ConditionStats]]:
+    """Metrics per (condition, command-set category) for records that name a category (the
+    tabletop family's commands), sorted by condition then category; empty when none do."""
+    groups: dict[tuple[GroupKey, str], list[dict[str, Any]]] = {}
+    for r in records:
+        if r.get("category"):
+            groups.setdefault((group_key(r), str(r["category"])), []).append(r)
+    keys = sorted(groups, key=lambda k: (protocol_order(k[0]), k[1]))
+    return [(category, condition_stats(group, groups[(group, category)])) for group, category in keys]
+

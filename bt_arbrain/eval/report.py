@@ -13,7 +13,15 @@ from pathlib import Path
 from typing import Any
 
 from bt_arbrain.eval.calibrate import calibrate
-from bt_arbrain.eval.metrics import ConditionStats, GroupKey, group_key, protocol_order, summarize, with_faults
+from bt_arbrain.eval.metrics import (
+    ConditionStats,
+    GroupKey,
+    by_category,
+    group_key,
+    protocol_order,
+    summarize,
+    with_faults,
+)
 from bt_arbrain.eval.plots import write_plots
 from bt_arbrain.eval.protocol import CONDITION_LABELS, FAULT_LABELS, SCENES, VARIANT_LABELS
 from bt_arbrain.eval.reference import (
@@ -145,6 +153,18 @@ def fault_table(stats: list[ConditionStats]) -> str | None:
                            "Replans (mean)"], rows)
 
 
+def category_table(records: list[dict[str, Any]]) -> str | None:
+    """Per command-set category (tabletop): SR, TP, time, replans; None when no record has one."""
+    rows = [[CONDITION_LABELS.get(s.scene, s.scene), FAULT_LABELS.get(s.fault, s.fault), category,
+             fmt_sr_ablation(s.n_success, s.n), fmt_mean_sd(s.tp_mean, s.tp_sd),
+             fmt_time(s.time_mean_s, s.time_sd_s, s.n_time), f"{s.replans_mean:.2f}"]
+            for category, s in by_category(records)]
+    if not rows:
+        return None
+    return markdown_table(["Condition", "Fault", "Category", "SR n_s/N (%)", "TP (%)", "Time (s)",
+                           "Replans (mean)"], rows)
+
+
 def efficiency_table(stats: list[ConditionStats]) -> str:
     """Wall time, replans, and executed time / predicted plan cost J for every condition."""
     rows = [[CONDITION_LABELS.get(s.scene, s.scene), VARIANT_LABELS.get(s.variant, s.variant), s.planner,
@@ -201,6 +221,11 @@ def summary_markdown(records: list[dict[str, Any]], stats: list[ConditionStats],
     faults = fault_table(stats)
     if faults:
         parts += ["## Injected faults", faults]
+    categories = category_table(records)
+    if categories:
+        parts += ["## Tabletop commands by category",
+                  "Each seed's command comes from the family's command set (seed s: category s mod 13), "
+                  "judged against the goals the set wrote beside it.", categories]
     parts += ["## Efficiency and plan-cost accuracy",
               "Executed / planned time: mean over successful trials of sim_time_s / plan_cost_s "
               "(1.0: the selected plan's cost J predicted the executed time exactly).",
@@ -248,6 +273,7 @@ def summary_dict(records: list[dict[str, Any]], stats: list[ConditionStats],
     return _finite({
         "n_trials": len(records),
         "conditions": [s.to_dict() for s in stats],
+        "categories": [{"category": c, **s.to_dict()} for c, s in by_category(records)],
         "calibration": calibration,
         "published": {"label": SOURCE_LABEL, "comparison": pub(PUBLISHED_COMPARISON),
                       "ablation": pub(PUBLISHED_ABLATION), "paper_alpha": PAPER_ALPHA},

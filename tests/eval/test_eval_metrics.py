@@ -6,7 +6,7 @@ import statistics
 
 import pytest
 
-from bt_arbrain.eval.metrics import condition_stats, mean_sd, summarize, wilson_interval
+from bt_arbrain.eval.metrics import by_category, condition_stats, mean_sd, summarize, wilson_interval
 from bt_arbrain.eval.report import fmt_mean_sd, fmt_sr_ablation, fmt_sr_comparison, fmt_time
 
 GROUP = ("pyramid-flat", "full", "rules", "none")
@@ -89,3 +89,14 @@ def test_summarize_groups_and_orders_like_the_paper():
         ("pick-place", "full"), ("pick-place", "no-cost-selection"),
         ("pyramid-irregular", "full"), ("pyramid-irregular", "no-cost-selection")]
     assert all(s.n == 1 and not math.isnan(s.tp_sd) for s in stats)
+
+
+def test_tabletop_records_are_broken_down_by_their_category():
+    records = [rec(True, 100.0, scene="tabletop", category="sussman"),
+               rec(False, 50.0, scene="tabletop", category="sussman"),
+               rec(True, 100.0, scene="tabletop", category="block_on_block"),
+               rec(True, 100.0, scene="pick-place")]
+    rows = by_category(records)
+    assert [(c, s.n, s.n_success) for c, s in rows] == [("block_on_block", 1, 1), ("sussman", 2, 1)]
+    assert rows[1][1].tp_mean == 75.0
+    assert by_category([rec(True, 100.0)]) == []
