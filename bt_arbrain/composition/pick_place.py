@@ -44,11 +44,11 @@ SPOT_GAP = BLOCK.size[0] + 0.02
 
 def drop_spots(region: dict, n: int, occupied: list[np.ndarray]) -> list[tuple[float, float, float]]:
     """n release points [x, y, z] (grasp frame, m) inside a bowl region, nearest to the robot
-    first: a ring of 4 and the centre, then the same points a layer up. With blocks already
-    lying in the bowl (`occupied`, their positions), the first layer's points come from a
-    ring of 8 and the centre instead, farthest from those blocks first (at least
-    OCCUPIED_GAP), each SPOT_GAP from the others, so letting go beside a neighbour never
-    pushes it up the wall."""
+    first: a ring of 4 and the centre, then the same points a layer up; one block alone goes
+    to the centre. With blocks already lying in the bowl (`occupied`, their positions), the
+    first layer's points come from a ring of 8 and the centre instead, farthest from those
+    blocks first (at least OCCUPIED_GAP), each SPOT_GAP from the others, so letting go
+    beside a neighbour never pushes it up the wall."""
     c = np.asarray(region["center"], dtype=float)
     floor = c[2] - BOWL.wall_height + BOWL.floor_thickness
     ring = max(float(region["radius"]) - DROP_MARGIN, 0.0)
@@ -60,7 +60,11 @@ def drop_spots(region: dict, n: int, occupied: list[np.ndarray]) -> list[tuple[f
 
     planar = [on_ring(k, SPOTS_PER_LAYER - 1) for k in range(SPOTS_PER_LAYER - 1)] + [c[:2]]
     first = planar
-    if occupied:
+    if n == 1 and not occupied:
+        # A lone block goes to the centre: farthest from the wall, so it can be picked out
+        # again at any grasp yaw (off-centre, the open fingers of some yaws reach the wall).
+        first = [c[:2]]
+    elif occupied:
         candidates = [on_ring(k, 8) for k in (0, 2, 4, 6, 1, 3, 5, 7)] + [c[:2]]
         clearance = [min(float(np.linalg.norm(xy - o[:2])) for o in occupied) for xy in candidates]
         # Farthest from what lies there first (to the cm, so near-ties keep the ring-of-4 order).
