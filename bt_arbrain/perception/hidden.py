@@ -107,6 +107,8 @@ def side_color(colors: dict[str, np.ndarray], hsv: np.ndarray, geom: FrameGeomet
         return None
     r, c = rows + win[0].start, cols + win[1].start
     near = top.contains(geom.rays.points(geom.depth[r, c], r, c)[:, :2], SIDE_MARGIN)
+    if int(near.sum()) < MIN_SIDE_PIXELS:
+        return None  # the side pixels at these heights belong to something beside it, not under the top
     px = hsv[rows[near], cols[near]].reshape(-1, 1, 3)
     counts = {name: int(color_mask(px, ranges).sum()) for name, ranges in colors.items()}
     best = max(counts, key=lambda k: counts[k])

@@ -52,8 +52,10 @@ class Segmenter(Protocol):
 
 
 def color_mask(hsv: np.ndarray, ranges: np.ndarray) -> np.ndarray:
-    """bool (H, W): pixels inside any of the HSV ranges (n, 6)."""
+    """bool (H, W): pixels inside any of the HSV ranges (n, 6); all False for no pixels."""
     out = np.zeros(hsv.shape[:2], np.uint8)
+    if out.size == 0:
+        return out > 0  # OpenCV refuses an empty image
     for r in ranges:
         out |= cv2.inRange(hsv, r[:3], r[3:])
     return out > 0

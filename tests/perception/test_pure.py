@@ -197,3 +197,11 @@ def test_two_ends_of_a_brick_under_a_block_are_one_brick():
     two = np.vstack([g + (0.044, 0.0), g - (0.044, 0.0)])
     labels = separate(two, np.full(len(two), 0.03), 0.002, 0.006, lambda t: face_for_height(catalog.BRICK, t), 0.3)
     assert len(set(labels)) == 2
+
+
+def test_color_mask_of_no_pixels_is_empty_not_an_error():
+    """A hidden level's side-face window can hold no pixel of the right height under the top
+    (tabletop seed 10): the mask is empty and side_color says it cannot tell."""
+    from bt_arbrain.perception.segmentation import color_mask
+    ranges = np.array([[0, 100, 100, 10, 255, 255]], dtype=np.uint8)
+    assert color_mask(np.zeros((0, 1, 3), np.uint8), ranges).shape == (0, 1)
