@@ -53,7 +53,7 @@ from .common import (
 from .pick_place import DROP_LIFT, block_pickups, bowl_around, clear_of_the_wall, drop_spots, grasp_axes
 from .problem import Option, Pickup, PlanProblem, Slot
 from .pyramid import brick_pickups, outlines_of
-from .stacks import Chain, chains, term
+from .stacks import Chain, base_label, chains, term
 
 #: Release heights above where the object comes to rest (m): on a support (a gap the
 #: descent's contact stop closes gently) and on the table.
@@ -97,7 +97,8 @@ def compose_tabletop(task: GroundedTask, scene: SceneState, record: ExecutionRec
     if not goals:
         return [PlanProblem(task.family, "nothing to move", start, [], {}, start.pose[2])]
     towers = chains(goals)
-    bases = [_base_candidates(c, scene) for c in towers]
+    moved = {g.target for g in goals if g.target}
+    bases = [_base_candidates(c, scene, moved) for c in towers]
     problems, skipped = [], []
     pickups: dict[tuple, list[Pickup]] = {}  # shared by the problems: most objects stand alike in each
     for choice in itertools.islice(itertools.product(*bases), MAX_PROBLEMS):
@@ -136,15 +137,18 @@ def _holds(condition: Condition, scene: SceneState) -> bool:
     return ok
 
 
-def _base_candidates(tower: Chain, scene: SceneState) -> list[str]:
-    """The bases to compose a tower on: its named base, or each candidate of a free base."""
+def _base_candidates(tower: Chain, scene: SceneState, moved: set[str]) -> list[str]:
+    """The bases to compose a tower on: its named base, or each candidate of a free base
+    that no goal moves by name (a free base stays where it stands)."""
     if not tower.free_base:
         return [tower.base]
-    var = tower.base[1:]
-    choice = next(g.choices[r] for g in tower.levels for r in ("support", "object")
-                  if r in g.choices and g.choices[r].var == var)
+    choice = tower.levels[0].choices["support"]  # the base is what the first level rests on
+    options = [o for o in choice.options if o not in moved]
+    if not options:
+        raise CompositionError(f"{tower.levels[0].id}: every support it may go on is itself to be moved; "
+                               "name the one to stack on")
     # A candidate with something on it makes a poor base: try the clear ones first.
-    return sorted(choice.options, key=lambda o: (_on_top(scene, o) != [], o))
+    return sorted(options, key=lambda o: (_on_top(scene, o) != [], o))
 
 
 def _on_top(scene: SceneState, obj_id: str) -> list[str]:
@@ -190,7 +194,7 @@ class _Composer:
                 for dest in self._destinations(goal, obj_id):
                     options.setdefault((goal.id, obj_id), []).extend(self._options(goal, obj_id, dest))
         orders = [grasp_axes(self.objects[m])[2] for m in movers]
-        label = ", ".join(f"{t.lstrip('$')}={b}" for t, b in self.base_of.items() if t.startswith("$"))
+        label = ", ".join(f"{base_label(t)}={b}" for t, b in self.base_of.items() if t.startswith("$"))
         problem = PlanProblem(self.task.family, f"{len(self.goals)} goals" + (f" on {label}" if label else ""),
                               self.hand, slots, options, self.safe_z, 2.0 * math.pi / min(orders), self.prefix,
                               obstacles=list(self.objects.values()), notes=self.notes,
@@ -210,8 +214,8 @@ class _Composer:
         choice = goal.choices.get(role)
         if choice is None:
             return [goal.target] if role == "object" else []
-        if choice.var and f"${choice.var}" in self.base_of:
-            return [self.base_of[f"${choice.var}"]]
+        if term(goal, role) in self.base_of:
+            return [self.base_of[term(goal, role)]]
         return [v for v in choice.options if not (role == "object" and v in self.fixed)]
 
     # ---- what must be out of the way first -----------------------------------------------
@@ -399,10 +403,8 @@ class _Composer:
             return self._spots(goal, obj)
         if goal.relation == "at":
             return self._points(goal, obj)
-        tower = next((t for t in self.towers if goal in t.levels), None)
-        if tower is not None:
-            return [self._level(tower, goal, obj)]
-        return self._tops(goal, obj)
+        tower = next(t for t in self.towers if goal in t.levels)  # chains() puts every on goal in one
+        return [self._level(tower, goal, obj)]
 
     def _spots(self, goal: GroundedGoal, obj: ObjectDescriptor) -> list[_Dest]:
         out = []
@@ -470,21 +472,6 @@ class _Composer:
         x, y, z = dests[0].xyz
         return replace(obj, pose=object_pose((x, y, z), yaw_of(obj.pose)))
 
-    def _tops(self, goal: GroundedGoal, obj: ObjectDescriptor) -> list[_Dest]:
-        """On a support no tower runs through: a choice among supports that stay put."""
-        out = []
-        for support in self._candidates(goal, "support") or [goal.params["support"]]:
-            if any(g.target == support for g in self.goals):
-                raise CompositionError(f"{goal.id}: {support} is itself to be moved; name it to stack on it")
-            base = self.objects[support]
-            x, y, top, yaw = self._surface(base)
-            out.append(_Dest((x, y, top + _height(obj) / 2.0), f"on {support}", STACK_GAP,
-                             yaws=symmetric_yaws(yaw, grasp_axes(obj)[2]),
-                             consumes=frozenset({f"top:{support}"}) | self._distinct(goal, "support", support),
-                             needs=frozenset(_on_top(self.scene, support)),
-                             binding=self._bound(goal, "support", support)))
-        return out
-
     def _surface(self, support: ObjectDescriptor) -> tuple[float, float, float, float]:
         """(x, y, top z, yaw) of what something is set on: a bowl's floor at its centre, or a
         box's top face."""
@@ -543,7 +530,7 @@ class _Composer:
         base = self.base_of[tower.base]
         in_the_way = frozenset(t for t in _on_top(self.scene, base)
                                if k == 0 and any(g.target == t for g in self.goals))
-        return _Dest((x, y, top + _height(obj) / 2.0), f"level {k + 1} on {(support_term or '?').lstrip('$')}",
+        return _Dest((x, y, top + _height(obj) / 2.0), f"level {k + 1} on {base_label(support_term or '?')}",
                      STACK_GAP, yaws=symmetric_yaws(yaw, grasp_axes(obj)[2]), needs=in_the_way, binding=binding,
                      binding_from=binding_from)
 

@@ -89,6 +89,40 @@ def test_a_tower_is_built_bottom_up_with_its_unnamed_levels_assigned():
     assert released(result, "blue_block")[2] == pytest.approx(0.10)  # third level: 2 blocks below
 
 
+def test_a_tower_whose_base_role_has_no_var_still_uses_each_block_once():
+    """The grammar grounder leaves the base of "a tower of the four blocks, red on top" an
+    open role without a var (no other goal shares it): it is still the tower's base, chosen
+    once and left in place, never also a level (tabletop seeds 10, 23, 36 put the base on itself)."""
+    scene = scenes.tabletop([scenes.block("red", 0.45, 0.1), scenes.block("green", 0.55, -0.1),
+                             scenes.block("blue", 0.62, 0.15), scenes.block("yellow", 0.40, -0.15)])
+    rest = ["green_block", "blue_block", "yellow_block"]
+    x = {"one_of": rest, "var": "x", "distinct": "t"}
+    y = {"one_of": rest, "var": "y", "distinct": "t"}
+    result = planned(scene, on("red_block", x), on(x, y), on(y, {"one_of": rest, "distinct": "t"}))
+    assert len(picks(result)) == 3 and len(set(picks(result))) == 3 and picks(result)[-1] == "red_block"
+    bindings = result.sequence.bindings
+    _, middle, bottom = result.task.goals
+    base = bindings[bottom.id]["support"]
+    assert base not in picks(result)
+    assert len({base, bindings[bottom.id]["object"], bindings[middle.id]["object"]}) == 3
+    assert released(result, "red_block")[:2] == pytest.approx(scene.objects[base].position[:2])
+    assert released(result, "red_block")[2] == pytest.approx(0.14)  # fourth level: 3 blocks below
+
+
+def test_an_open_support_is_never_one_a_goal_moves():
+    """"red on green or blue, and green to a corner": green would leave from under red, so
+    the support is blue; with blue moved too, nothing is left to stack on."""
+    scene = three_blocks()
+    corner = {"relation": "at", "object": "green_block", "place": "top left corner"}
+    either = {"one_of": ["green_block", "blue_block"]}
+    result = planned(scene, on("red_block", either), corner)
+    red_goal = next(g for g in result.task.goals if g.target == "red_block")
+    assert result.sequence.bindings[red_goal.id] == {"support": "blue_block"}
+    blue_away = {"relation": "at", "object": "blue_block", "place": "top right corner"}
+    with pytest.raises(CompositionError, match="itself to be moved"):
+        planned(scene, on("red_block", either), corner, blue_away)
+
+
 def test_the_sussman_anomaly_sets_c_aside_then_builds_from_the_bottom():
     a, b = scenes.block("yellow", 0.45, 0.15), scenes.block("cyan", 0.60, -0.10)
     c = scenes.stacked("orange", a)  # C on A
