@@ -110,6 +110,12 @@ def grasp_z(obj: ObjectDescriptor) -> float:
     return max(float(obj.pose[2, 3]), bottom + FINGERTIP_DEPTH + SUPPORT_CLEARANCE, GRASP_MIN_Z)
 
 
+#: The palm's reach over a grasp (from the URDF hand): an object whose top is above
+#: PALM_Z (m above the table) and whose centre lies within PALM_REACH (m, along the closing
+#: axis / across it, the object's half size included) of a grasp point is under the palm.
+PALM_Z = 0.05
+PALM_REACH = (0.125, 0.08)
+
 #: Opening (m) beyond the object's width the fingers are pre-shaped to for a grasp descent.
 PREGRASP_MARGIN = 0.024
 

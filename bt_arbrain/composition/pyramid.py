@@ -33,6 +33,8 @@ from bt_arbrain.skills.push import TIP_HEIGHT
 from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
 
 from .common import (
+    PALM_REACH,
+    PALM_Z,
     RELEASE_GAP,
     CompositionError,
     act,
@@ -128,14 +130,11 @@ def _placed_bricks(scene: SceneState, verified: list[SlotSpec]) -> set[str]:
 REORIENTATIONS = {"side": ("roll",), "vertical": ("shove", "roll")}
 
 
-#: A flat brick with a tall object (top above PALM_Z, m) under the reach of the palm
-#: (PALM_REACH, m: along the closing axis / along the brick, from the URDF hand plus the
-#: object's half size) may be ungraspable where it lies - e.g. a dropped brick beside the
+#: A flat brick with a tall object (top above PALM_Z) under the reach of the palm
+#: (PALM_REACH, common.py) may be ungraspable where it lies - e.g. a dropped brick beside the
 #: pyramid. It also gets "slide" pickups: shut fingers push it SLIDE_DISTANCE (m) straight
 #: away from that object, low enough (SLIDE_HEIGHT, grasp frame) that it slides rather
 #: than tips, and it is grasped where it lands; selection keeps them only when they pay.
-PALM_Z = 0.05
-PALM_REACH = (0.125, 0.08)
 STACK_PARTNER = 0.03  # m: a brick this close (xy) is its stack partner, not a neighbour
 SLIDE_DISTANCE = 0.07
 SLIDE_HEIGHT = 0.022

@@ -39,6 +39,7 @@ from bt_arbrain.places import DIRECTION_VECTORS, WORKSPACE, offset_point
 from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
 
 from .common import (
+    PALM_REACH,
     CompositionError,
     approach,
     chain,
@@ -173,13 +174,14 @@ class _Composer:
         self.by_id = {g.id: g for g in goals}
         self.fixed = {b for t, b in bases.items() if t.startswith("$")}  # chosen free bases stay where they are
         self.prefix: list = []
+        self.movers: list[str] = []  # every object some goal may move (problem() fills it)
         self.hand = start
         self.notes: list[str] = []
         self.pickup_cache = pickups
 
     # ---- the problem -------------------------------------------------------------------
     def problem(self) -> PlanProblem:
-        movers = self._movers()
+        movers = self.movers = self._movers()
         if self.start.holding and self.start.holding not in movers:
             raise CompositionError(f"the hand holds {self.start.holding}, which no goal places")
         self._clear_the_way(movers)
@@ -353,7 +355,10 @@ class _Composer:
 
     def _free_spot(self, obj: ObjectDescriptor) -> tuple[float, float]:
         """The nearest point of the workspace where the object's footprint keeps CLEAR_GAP
-        from every other object, every target point and every tower base."""
+        from every other object, every target point and every tower base — and, where there
+        is such a point, out of the palm's reach of every object still to be grasped: what is
+        set aside may become a tower's base, and the palm would knock the tower over while
+        the fingers go down beside it (tabletop seed 64, a Sussman start)."""
         keep = [(o.position[:2], float(np.max(o.extent[:2])) / 2.0) for o in self.objects.values()
                 if o.id != obj.id and o.concept not in ("table",)]
         keep += [(np.asarray(r["center"][:2]), float(r["radius"]) + BOWL.wall_thickness)
@@ -364,13 +369,15 @@ class _Composer:
                     keep.append((np.asarray(spec["point"]), 0.03))
         keep += [(self.objects[b].position[:2], 0.03) for b in self.base_of.values() if b in self.objects]
         half = float(np.max(obj.extent[:2])) / 2.0
+        grasped = [self.objects[m].position[:2] for m in self.movers if m != obj.id and m in self.objects]
         best = None
         for x in np.arange(WORKSPACE.x_range[0] + half, WORKSPACE.x_range[1] - half + 1e-9, SPOT_STEP):
             for y in np.arange(WORKSPACE.y_range[0] + half, WORKSPACE.y_range[1] - half + 1e-9, SPOT_STEP):
                 if all(math.dist((x, y), c) >= r + half + CLEAR_GAP for c, r in keep):
-                    d = math.dist((x, y), obj.position[:2])
-                    if best is None or d < best[0]:
-                        best = (d, float(x), float(y))
+                    under_palm = any(math.dist((x, y), g) < PALM_REACH[0] for g in grasped)
+                    key = (under_palm, math.dist((x, y), obj.position[:2]))
+                    if best is None or key < best[0]:
+                        best = (key, float(x), float(y))
         if best is None:
             raise CompositionError(f"no free spot to set {obj.id} aside")
         return best[1], best[2]

@@ -9,6 +9,7 @@ import pytest
 import reasoning_scenes as scenes
 
 from bt_arbrain.composition import CompositionError, compose
+from bt_arbrain.composition.common import PALM_REACH
 from bt_arbrain.goal_language import parse_task
 from bt_arbrain.grounding import GivenTaskGrounder, GroundingError
 from bt_arbrain.selection import CostModel, Feasibility, plan, search
@@ -131,6 +132,10 @@ def test_the_sussman_anomaly_sets_c_aside_then_builds_from_the_bottom():
     assert picks(result) == ["orange_block", "cyan_block", "yellow_block"]  # C off A, B on C, A on B
     spot = released(result, "orange_block")
     assert released(result, "cyan_block")[:2] == pytest.approx(spot[:2])
+    # C becomes the tower's base: it is set aside beyond the palm's reach of A and B, which
+    # the fingers still go down to grasp (the palm would knock the tower over; seed 64).
+    for later in (a, b):
+        assert math.dist(spot[:2], scene.objects[later.id].position[:2]) >= PALM_REACH[0]
     assert released(result, "yellow_block")[2] == pytest.approx(0.10)
 
 
