@@ -133,11 +133,18 @@ def trial_spec(key: TrialKey) -> TrialSpec:
 
 
 def run_real_trial(key: TrialKey) -> dict[str, Any]:
-    """The project's trial runner (a tabletop record names its command-set category)."""
-    record = run_trial(trial_spec(key))
-    if key.scene == "tabletop":
-        record["category"] = tabletop_trial(key.seed).category
-    return record
+    """The project's trial runner."""
+    return run_trial(trial_spec(key))
+
+
+def stamp_of(key: TrialKey, real: bool, version: str) -> dict[str, str]:
+    """What every record of the key carries, a crashed trial's included: the trial's
+    definition, the code version and, for a tabletop trial of the project, its command-set
+    category (so a trial that raised still counts in its category's row)."""
+    stamp = {"definition": definition(key, real), "code_version": version}
+    if real and key.scene == "tabletop":
+        stamp["category"] = tabletop_trial(key.seed).category
+    return stamp
 
 
 def validate_real_trials(keys: Iterable[TrialKey]) -> None:
@@ -217,7 +224,7 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
     path = out / TRIALS_FILE
     stored = load_records(path)
     version = code_version()
-    stamps = {k: {"definition": definition(k, run_trial is None), "code_version": version} for k in keys}
+    stamps = {k: stamp_of(k, run_trial is None, version) for k in keys}
     stale = _stale(stored, stamps)
     if stale and not append:
         raise StoreMismatch(f"{out} holds records of other code or trial definitions ({stale[0]}"

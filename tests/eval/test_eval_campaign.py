@@ -10,6 +10,7 @@ from eval_fakes import InterruptAfter, crashing_trial, fake_trial
 
 from bt_arbrain.eval import campaign
 from bt_arbrain.eval.campaign import StoreMismatch, plan_trials, run_campaign
+from bt_arbrain.eval.metrics import by_category
 from bt_arbrain.eval.progress import Progress, format_duration
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
 from bt_arbrain.eval.version import code_version
@@ -165,3 +166,15 @@ def test_crashed_trials_stand_as_failures_unless_retried(tmp_path):
     retried = run_campaign(**args, run_trial=fake_trial, retry_errors=True)
     assert retried.ran == 1 and not retried.records[1].get("error")
     assert len(load_records(tmp_path / TRIALS_FILE)) == 2  # the retry's record supersedes the crash
+
+
+def test_a_tabletop_trial_that_raised_still_names_its_category():
+    """The category comes with the key's stamp, not from the trial's own record, so a
+    tabletop trial that raised (perception missed a block its goals name) still counts in
+    its category's row."""
+    key = TrialKey("tabletop", "full", "rules", "none", 12)
+    stamp = campaign.stamp_of(key, True, "v")
+    assert stamp["category"] == campaign.tabletop_trial(12).category and stamp["code_version"] == "v"
+    crashed = {**campaign.failure_record(key, "error: BadInput: no brown_block", 0.1), **stamp}
+    assert [c for c, _ in by_category([crashed])] == [stamp["category"]]
+    assert "category" not in campaign.stamp_of(TrialKey("pick-place", "full", "rules", "none", 12), True, "v")
