@@ -17,6 +17,16 @@ from .types import SceneState
 
 Pose = tuple[float, float, float, float]
 
+#: Sample points of the Panda hand in the grasp frame's yaw-aligned axes (x along yaw, y
+#: the closing axis, z up; m), from its URDF collision shapes: the fingers at every opening
+#: from shut to the 64 mm pre-grasp, and the palm's underside (3.5 cm above the grasp
+#: frame, 7.2 x 21 cm), sampled finer than the smallest object (3 cm). A tall neighbour
+#: under the palm blocks a grasp as surely as one under a finger.
+_FINGER_Y = (-0.049, -0.034, 0.034, 0.049)
+_PALM_X, _PALM_Y, _PALM_Z = (-0.036, -0.012, 0.012, 0.036), tuple(np.linspace(-0.105, 0.105, 11)), 0.035
+HAND_POINTS = np.array(
+    [(0.0, y, z) for y in _FINGER_Y for z in (-0.008, 0.02)] + [(x, y, _PALM_Z) for x in _PALM_X for y in _PALM_Y]
+)
 #: Assumed hand pose (m, rad) when a scene carries no robot state (hand-built test scenes).
 HOME_POSE: Pose = (0.4, 0.0, 0.35, 0.0)
 

@@ -26,13 +26,16 @@ class Pickup:
     actions that end with the object held above its old place (reorientation included).
     lands_near: what a reorientation or slide would set the object down against (object
     ids, or a region such as the pyramid): the movable ones must be used first, any other
-    rules the pickup out."""
+    rules the pickup out. in_the_way_of: the slots (names) whose brick the hand would hit
+    at the grasp, were they built by then (composition offers the pickup only for a slot
+    those are built on, which selection fills after it)."""
 
     label: str
     entry_state: HandState
     actions: tuple[AtomicAction, ...]
     yaw: float  # rad, the hand's yaw while holding the object
     lands_near: frozenset[str] = frozenset()
+    in_the_way_of: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)

@@ -28,7 +28,7 @@ import numpy as np
 from bt_arbrain.catalog import BRICK, PYRAMID
 from bt_arbrain.geometry import convex_hull, footprint, footprint_gap, object_pose, yaw_of
 from bt_arbrain.grounding.goals import SlotSpec, pyramid_slots
-from bt_arbrain.hand import HandState, hand_state_of
+from bt_arbrain.hand import HAND_POINTS, HandState, hand_state_of
 from bt_arbrain.skills.push import TIP_HEIGHT
 from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, ObjectDescriptor, SceneState
 
@@ -109,9 +109,14 @@ def _problem(scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str,
     usable = [objects[b.id] for b in bricks]
     base_row = [footprint(object_pose(s.pose[:3], s.pose[3]), BRICK.extent) for s in slots.values() if not s.supports]
     outlines = outlines_of(list(objects.values()), base_row)
-    pickups = {b.id: brick_pickups(b, safe_z, list(objects.values()), outlines) for b in usable}
+    boxes = {name: object_pose(s.pose[:3], s.pose[3]) for name, s in slots.items() if name in goals}
+    pickups = {b.id: brick_pickups(b, safe_z, list(objects.values()), outlines, boxes) for b in usable}
     plan_slots = [Slot(name, frozenset(s for s in slots[name].supports if s in goals)) for name in goals]
-    options = {(name, b.id): [_unit(goal, slots[name], b.id, p) for p in pickups[b.id]]
+    # A pickup the slots in_the_way_of would block serves only a slot built on them all:
+    # selection fills that slot, and so the pickup runs, before them.
+    built_after = {name: {name} | _above(name, slots) for name in goals}
+    options = {(name, b.id): [_unit(goal, slots[name], b.id, p) for p in pickups[b.id]
+                              if p.in_the_way_of <= built_after[name]]
                for name, goal in goals.items() for b in usable if not goal.target or goal.target == b.id}
     label = "separate " + ", ".join(b.id for b in separated) + " first" if separated else "stacks used top-first"
     return PlanProblem("pyramid", label, hand, plan_slots, options, safe_z, math.pi, prefix,
@@ -144,6 +149,10 @@ SLIDE_HEIGHT = 0.022
 LANDING_CLEARANCE = 0.015
 #: Every point of a brick's (or smaller box's) outline is this close (m) to one of its corners.
 OUTLINE_HALF_EDGE = 0.045
+#: Penetration (m) into a slot's brick the hand may make before it counts as hitting it.
+HIT_SHRINK = 0.003
+#: How far (m, xy) from the grasp a slot's centre can be and the hand still reach its brick.
+HAND_REACH_XY = 0.17
 #: What a landing next to the pyramid's base row conflicts with (never movable).
 PYRAMID_ID = "the pyramid"
 
@@ -175,14 +184,59 @@ def landing_conflicts(brick: ObjectDescriptor, landed: ObjectDescriptor, outline
     return frozenset(out)
 
 
+def _above(name: str, slots: dict[str, SlotSpec]) -> set[str]:
+    """The slots built on a slot, all the way up."""
+    out: set[str] = set()
+    grew = True
+    while grew:
+        grew = False
+        for other, spec in slots.items():
+            if other not in out and (name in spec.supports or out & set(spec.supports)):
+                out.add(other)
+                grew = True
+    return out
+
+
+def hand_hits(brick: ObjectDescriptor, yaw: float, boxes: dict[str, np.ndarray]) -> frozenset[str]:
+    """The keys of the boxes (4x4 brick poses) the hand (HAND_POINTS: fingers and palm)
+    enters going down to grasp `brick` at hand yaw `yaw` (rad), over the last 10 cm of the
+    descent; a box the brick itself overlaps is left out (the brick is what stands there)."""
+    c, s_ = math.cos(yaw), math.sin(yaw)
+    grasp = np.array([*brick.position[:2], grasp_z(brick)])
+    hand = HAND_POINTS @ np.array([[c, s_, 0.0], [-s_, c, 0.0], [0.0, 0.0, 1.0]])
+    points = (grasp + np.array([[0.0, 0.0, dz] for dz in np.arange(0.0, 0.1, 0.01)])[:, None, :] + hand).reshape(-1, 3)
+    own = footprint(brick.pose, brick.extent)
+    half = np.asarray(BRICK.extent, float) / 2.0 - HIT_SHRINK
+    out = set()
+    for key, pose in boxes.items():
+        if float(np.linalg.norm(pose[:2, 3] - grasp[:2])) > HAND_REACH_XY or \
+                footprint_gap(own, footprint(pose, BRICK.extent)) <= 0.0:
+            continue
+        local = (points - pose[:3, 3]) @ pose[:3, :3]
+        if np.all(np.abs(local) < half, axis=1).any():
+            out.add(key)
+    return frozenset(out)
+
+
 def brick_pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor],
-             outlines: Outlines) -> list[Pickup]:
+                  outlines: Outlines, slots: dict[str, np.ndarray] | None = None) -> list[Pickup]:
     """Every way to get `brick` into the hand, lying flat: grasp it (two yaws), slide it
     away from a close neighbour first, or tip it over first (strategies x two directions
     x two hand yaws) and grasp it where it lands. A tip or slide records what its landing
-    comes close to (landing_conflicts), for selection to clear first or reject."""
+    comes close to (landing_conflicts), for selection to clear first or reject. Each
+    pickup also records which pyramid slots (`slots`: name -> 4x4 brick pose) the hand
+    would hit at its grasp were they built (`Pickup.in_the_way_of`): the brick lies there
+    until it is picked (pyramid-irregular seed 109: a brick tipped beside the base row,
+    picked once the row stood, met it with a finger)."""
+    return [replace(p, in_the_way_of=hand_hits(at, p.yaw, slots)) if slots else p
+            for p, at in _pickups(brick, safe_z, others, outlines)]
+
+
+def _pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor],
+             outlines: Outlines) -> list[tuple[Pickup, ObjectDescriptor]]:
+    """brick_pickups' pickups, each with the brick as it lies when grasped."""
     if brick.state not in REORIENTATIONS:
-        grasps = [_grasp(brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}")
+        grasps = [(_grasp(brick, yaw, safe_z, f"grasp {brick.id} yaw {math.degrees(yaw):.0f}"), brick)
                   for yaw in wrist_fits(symmetric_yaws(yaw_of(brick.pose), 2), brick.position[:2])]
         return grasps + _slides(brick, safe_z, others, outlines)
     # Where it lands depends on the direction only, not on the strategy.
@@ -198,12 +252,12 @@ def brick_pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDes
                 yaw = closest_yaw(symmetric_yaws(yaw_of(landed.pose), 2), push_yaw, landed.position[:2])
                 label = (f"{strategy} {brick.id} {'+' if sign > 0 else '-'}thin axis at yaw "
                          f"{math.degrees(push_yaw):.0f}, grasp")
-                out.append(_grasp(landed, yaw, safe_z, label, pre, entry, near))
+                out.append((_grasp(landed, yaw, safe_z, label, pre, entry, near), landed))
     return out
 
 
 def _slides(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor],
-            outlines: Outlines) -> list[Pickup]:
+            outlines: Outlines) -> list[tuple[Pickup, ObjectDescriptor]]:
     """Slide pickups away from the nearest tall object under the palm's reach, if any."""
     R = brick.pose[:2, :2]
     blockers = [o for o in others if o.id != brick.id and top_z(o) > PALM_Z
@@ -223,7 +277,7 @@ def _slides(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescripto
         pre, entry = _slide(brick, d, push_yaw, safe_z)
         yaw = closest_yaw(symmetric_yaws(yaw_of(brick.pose), 2), push_yaw, landed.position[:2])
         label = f"slide {brick.id} away from {nearest.id} at yaw {math.degrees(push_yaw):.0f}, grasp"
-        out.append(_grasp(landed, yaw, safe_z, label, pre, entry, near))
+        out.append((_grasp(landed, yaw, safe_z, label, pre, entry, near), landed))
     return out
 
 

@@ -22,7 +22,7 @@ import numpy as np
 from bt_arbrain import skills
 from bt_arbrain.catalog import NOT_GRASPABLE
 from bt_arbrain.geometry import pose_from_xyzyaw
-from bt_arbrain.hand import HandState
+from bt_arbrain.hand import HAND_POINTS, HandState
 from bt_arbrain.skills import CostTerms
 from bt_arbrain.types import AtomicAction, ObjectDescriptor
 
@@ -34,16 +34,6 @@ Reachable = Callable[[Pose], bool]
 
 FINGER_DEPTH = 0.01  # m: fingertips below the grasp frame
 
-#: Sample points of the Panda hand in the grasp frame's yaw-aligned axes (x along yaw, y
-#: the closing axis, z up; m), from its URDF collision shapes: the fingers at every opening
-#: from shut to the 64 mm pre-grasp, and the palm's underside (3.5 cm above the grasp
-#: frame, 7.2 x 21 cm), sampled finer than the smallest object (3 cm). A tall neighbour
-#: under the palm blocks a grasp as surely as one under a finger.
-_FINGER_Y = (-0.049, -0.034, 0.034, 0.049)
-_PALM_X, _PALM_Y, _PALM_Z = (-0.036, -0.012, 0.012, 0.036), tuple(np.linspace(-0.105, 0.105, 11)), 0.035
-HAND_POINTS = np.array(
-    [(0.0, y, z) for y in _FINGER_Y for z in (-0.008, 0.02)] + [(x, y, _PALM_Z) for x in _PALM_X for y in _PALM_Y]
-)
 #: Farthest hand sample from the grasp frame (m), for the broad phase.
 HAND_REACH = float(np.linalg.norm(HAND_POINTS, axis=1).max())
 SHRINK = 0.003  # m: penetration tolerated before a contact counts as a collision

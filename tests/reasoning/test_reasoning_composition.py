@@ -233,3 +233,20 @@ def test_a_tip_that_lands_against_the_pyramid_is_rejected():
     assert towards and away
     assert all(u.rejected == "would set brick_6 down against the pyramid" for u in towards)
     assert not any(u.rejected for u in away)
+
+
+def test_a_tip_that_lands_where_the_hand_would_hit_the_pyramid_serves_only_the_slot_beside_it():
+    """Landing clear of the base row is not enough: the brick lies there until it is
+    picked, and picked once the row and the first level stand, a finger meets L0_1 and the
+    palm (21 cm along the closing axis) the first level (pyramid-irregular seed 109). Such
+    a pickup serves only L0_1, which is filled - and so the pickup runs - before them."""
+    scene = scenes.pyramid("flat")
+    x, y = scenes.PYRAMID_XY
+    scene.objects["brick_6"] = scenes.brick(6, x, y + 0.10, 0.0, state="side")
+    problem = problems("build a pyramid", scene)[0]
+    # brick_6 lies with its width axis up: its thin axis points -y, towards the base row.
+    towards = [o for o in _units(problem, "brick_6") if "+thin axis" in o.pickup.label]
+    away = [o for o in _units(problem, "brick_6") if "-thin axis" in o.pickup.label]
+    assert towards and all(o.pickup.in_the_way_of >= {"L0_1", "L1_0", "L1_1"} for o in towards)
+    assert {o.slot for o in towards} == {"L0_1"}
+    assert "L2_0" in {o.slot for o in away} and not any(o.pickup.in_the_way_of for o in away)
