@@ -17,7 +17,9 @@ import pybullet as p
 
 from bt_arbrain.types import RGBD
 
-from .world import SimWorld
+from .latency import PoseHistory
+from .lighting import DEFAULT_LIGHTING, Lighting
+from .world import DT, SimWorld
 
 #: Camera centre in the base frame (m).
 CAMERA_POSITION = (0.60, 0.0, 1.20)
@@ -41,6 +43,12 @@ class SimCamera:
 
     Noise (seeded by `rng`, settable at run time): depth_sigma (m) and color_sigma (0-255
     intensity units), both Gaussian per pixel.
+
+    Faults the simulator may set (the brain only sees their effect on the frames):
+    `calibration_error` (4x4): frames report T_base_cam @ calibration_error, not the pose
+    they were rendered from; `lighting` (sim.lighting.Lighting); `set_latency(age, drop)`:
+    each frame shows the world `age` s ago (its stamp says so), and a fraction `drop` of
+    captures return the previous frame again.
     """
 
     def __init__(self, world: SimWorld, width: int = DEFAULT_WIDTH, height: int = DEFAULT_HEIGHT,
@@ -63,6 +71,29 @@ class SimCamera:
         self.depth_sigma = 0.0
         self.color_sigma = 0.0
         self._rng = rng if rng is not None else np.random.default_rng(0)
+        self.calibration_error = np.eye(4)
+        self.lighting: Lighting = DEFAULT_LIGHTING
+        self.latency = 0.0
+        self.drop_rate = 0.0
+        self._history: PoseHistory | None = None
+        self._last: RGBD | None = None
+        self._drop_rng = np.random.default_rng(0)
+
+    @property
+    def reported_T_base_cam(self) -> np.ndarray:
+        """The calibration the frames carry (the true pose when there is no error)."""
+        return self.T_base_cam @ self.calibration_error
+
+    def set_latency(self, age: float, drop_rate: float = 0.0, rng: np.random.Generator | None = None) -> None:
+        """Deliver each frame `age` s (>= 0) after the moment it shows, and return the
+        previous frame again on a fraction `drop_rate` (0..1) of captures (drawn from `rng`)."""
+        if age < 0.0 or not 0.0 <= drop_rate <= 1.0:
+            raise ValueError("latency must be >= 0 and the drop rate in [0, 1]")
+        self.latency, self.drop_rate = float(age), float(drop_rate)
+        if rng is not None:
+            self._drop_rng = rng
+        if age > 0.0 and (self._history is None or self._history.steps * DT < age - 1e-9):
+            self._history = PoseHistory(self.world, age)
 
     def set_noise(self, depth_sigma: float = 0.0, color_sigma: float = 0.0) -> None:
         """Per-pixel Gaussian noise: depth (m) and colour (0-255 units)."""
@@ -74,10 +105,9 @@ class SimCamera:
         for fn in self.world.before_render:
             fn()
         return p.getCameraImage(self.width, self.height, self._view, self._proj, renderer=self.renderer,
-                                flags=flags, shadow=0, lightDirection=[0.4, 0.3, 1.0],
-                                physicsClientId=self.world.cid)
+                                flags=flags, physicsClientId=self.world.cid, **self.lighting.render_args())
 
-    def _frame(self, rgba: Any, zbuf: Any) -> RGBD:
+    def _frame(self, rgba: Any, zbuf: Any, stamp: float | None = None) -> RGBD:
         rgb = np.asarray(rgba, dtype=np.uint8).reshape(self.height, self.width, 4)[:, :, :3]
         d = np.asarray(zbuf, dtype=np.float64).reshape(self.height, self.width)
         # The z-buffer is OpenGL's non-linear depth in [0, 1]; invert the projection.
@@ -89,12 +119,22 @@ class SimCamera:
             rgb = np.clip(np.rint(noisy), 0, 255).astype(np.uint8)
         else:
             rgb = rgb.copy()
-        return RGBD(rgb=rgb, depth=depth, K=self.K.copy(), T_base_cam=self.T_base_cam.copy(), stamp=self.world.time)
+        return RGBD(rgb=rgb, depth=depth, K=self.K.copy(), T_base_cam=self.reported_T_base_cam,
+                    stamp=self.world.time if stamp is None else stamp)
 
     def capture(self) -> RGBD:
-        """One frame; stamp = simulated time (s)."""
-        _, _, rgba, zbuf, _ = self._render(p.ER_NO_SEGMENTATION_MASK)
-        return self._frame(rgba, zbuf)
+        """One frame; stamp = the simulated time (s) it shows."""
+        if self._last is not None and self.drop_rate > 0.0 and self._drop_rng.random() < self.drop_rate:
+            return self._last
+        if self.latency > 0.0 and self._history is not None:
+            with self._history.rewound(self.latency) as then:
+                _, _, rgba, zbuf, _ = self._render(p.ER_NO_SEGMENTATION_MASK)
+            frame = self._frame(rgba, zbuf, stamp=then)
+        else:
+            _, _, rgba, zbuf, _ = self._render(p.ER_NO_SEGMENTATION_MASK)
+            frame = self._frame(rgba, zbuf)
+        self._last = frame
+        return frame
 
     def capture_with_masks(self) -> tuple[RGBD, dict[str, np.ndarray]]:
         """One frame plus the ground-truth mask (bool HxW) of every visible named object,

@@ -50,6 +50,17 @@ class Faults:
             raise ValueError("actuation noise must be >= 0")
         self.robot.actuation_noise = float(sigma)
 
+    @property
+    def actuation_noise_tau(self) -> float:
+        """Correlation time (s) of the joint noise; 0: white, redrawn every step."""
+        return self.robot.actuation_noise_tau
+
+    @actuation_noise_tau.setter
+    def actuation_noise_tau(self, tau: float) -> None:
+        if tau < 0:
+            raise ValueError("actuation noise correlation time must be >= 0")
+        self.robot.actuation_noise_tau = float(tau)
+
     def schedule(self, at_time: float, action: Callable[[], None]) -> None:
         """Run `action()` once, at the first physics step at or after sim time `at_time` (s),
         e.g. `faults.schedule(3.0, faults.slip)` to drop an object mid-transport."""

@@ -58,8 +58,14 @@ class SimRobot:
         world.robot_uid = self.uid
         #: True when grasps are made kinematic (reports must say so).
         self.sticky_grasp = bool(sticky_grasp)
-        #: Standard deviation (rad) of Gaussian noise added to every joint command.
+        #: Standard deviation (rad) of the Gaussian joint error added to every command.
         self.actuation_noise = 0.0
+        #: Its correlation time (s): 0 draws it afresh every step (white); > 0 makes it a
+        #: smooth random wander of the same stationary deviation, the slowly varying servo
+        #: error of a real arm (see `_next_noise`).
+        self.actuation_noise_tau = 0.0
+        self._noise_state = np.zeros((2, 7))
+        self._noise_started = False
         self._rng = rng if rng is not None else np.random.default_rng(0)
         for j in FINGERS:
             p.changeDynamics(self.uid, j, lateralFriction=FINGER_FRICTION, physicsClientId=self.cid)
@@ -86,7 +92,7 @@ class SimRobot:
         """Position-control the arm towards q_target (rad) for one physics step."""
         q = np.asarray(q_target, dtype=float)
         if self.actuation_noise > 0.0:
-            q = q + self._rng.normal(0.0, self.actuation_noise, 7)
+            q = q + self._next_noise()
         self._q_cmd = q
         p.setJointMotorControlArray(self.uid, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=q.tolist(),
                                     forces=ARM_FORCES, positionGains=[POSITION_GAIN] * 7,
@@ -94,6 +100,32 @@ class SimRobot:
         self.world.step()
         if self.sticky_grasp and self._closing and self._attach is None:
             self._try_attach()
+
+    def _next_noise(self) -> np.ndarray:
+        """The joint error (rad) of this step.
+
+        White noise redrawn every 1/240 s through a stiff position servo shakes the hand
+        at hundreds of m/s^2, far past what any arm can do, and so does a first-order
+        (Ornstein-Uhlenbeck) error, whose increments are white. With tau > 0 the error is
+        white noise through two first-order low-passes of time constant tau,
+        x1' = a x1 + sqrt(1 - a^2) w and x2' = a x2 + (1 - a) x1 with a = exp(-dt / tau),
+        scaled to the stationary deviation sigma (var x2 = var x1 (1 + a^2) / (1 + a)^2):
+        a smooth wander at a real servo's bandwidth.
+        """
+        sigma, tau = self.actuation_noise, self.actuation_noise_tau
+        w = self._rng.normal(0.0, sigma, 7)
+        if tau <= 0.0:
+            return w
+        a = float(np.exp(-DT / tau))
+        if not self._noise_started:
+            # Start in the stationary distribution: x1 ~ N(0, sigma), x2 from its own.
+            self._noise_state = np.stack([w, self._rng.normal(0.0, sigma, 7) * np.sqrt((1 + a * a) / (1 + a) ** 2)])
+            self._noise_started = True
+        x1, x2 = self._noise_state
+        x1 = a * x1 + np.sqrt(1.0 - a * a) * w
+        x2 = a * x2 + (1.0 - a) * x1
+        self._noise_state = np.stack([x1, x2])
+        return x2 * ((1.0 + a) / np.sqrt(1.0 + a * a))
 
     def gripper_open(self, width: float = GRIPPER_MAX_WIDTH, speed: float = 0.1) -> None:
         """Start opening to `width` (m) at `speed` (m/s, both fingers together)."""

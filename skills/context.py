@@ -12,6 +12,7 @@ import numpy as np
 from bt_arbrain.catalog import GRIPPER_FULLY_CLOSED
 from bt_arbrain.control import CartesianQPController, PandaKinematics
 from bt_arbrain.control.contact import ContactParams
+from bt_arbrain.control.jitter import Spread, TrackingJitter
 from bt_arbrain.geometry import xyzyaw_of
 from bt_arbrain.hand import HandState, as_pose
 from bt_arbrain.robot import Robot
@@ -34,7 +35,9 @@ class SkillContext:
 
     Tracked state: hand (the planner's HandState, updated as actions finish), outcome (what
     the last action reported, e.g. {"contact": True}), q_command (the last joint command,
-    which the gripper skills hold so the arm does not sag between motions).
+    which the gripper skills hold so the arm does not sag between motions), jitter and
+    force_noise (the spread of the measured grasp frame while holding still and of the
+    contact force while pressing, measured across the run's motions; control.jitter).
     """
 
     robot: Robot
@@ -49,6 +52,15 @@ class SkillContext:
     timeout_margin: float = 2.0
     outcome: dict[str, Any] = field(default_factory=dict)
     q_command: np.ndarray | None = None
+    jitter: TrackingJitter | None = None
+    force_noise: Spread | None = None
+
+    def __post_init__(self) -> None:
+        dt = self.robot.control_period
+        if self.jitter is None:
+            self.jitter = TrackingJitter(dt)
+        if self.force_noise is None:
+            self.force_noise = Spread(dt, 0.25)
 
     @classmethod
     def create(

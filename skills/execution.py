@@ -154,9 +154,11 @@ class ArmMotion(SkillBehaviour):
         contact = None
         if spec.contact_force is not None:
             params = replace(ctx.contact, force=spec.contact_force)
-            contact = ContactController(ctx.controller, z_contact=waypoints[-1][2], params=params)
+            contact = ContactController(ctx.controller, z_contact=waypoints[-1][2], params=params,
+                                        force_noise=ctx.force_noise)
         tol = MOTION_TOLERANCES if spec.max_force is None else replace(MOTION_TOLERANCES, max_force=spec.max_force)
-        self.executor = MotionExecutor(ctx.robot, ctx.controller, traj, contact, tol, q_start=q_start)
+        self.executor = MotionExecutor(ctx.robot, ctx.controller, traj, contact, tol, q_start=q_start,
+                                       jitter=ctx.jitter)
         if spec.gripper_width is not None:
             ctx.robot.gripper_open(spec.gripper_width)
         return traj.duration + MOTION_TOLERANCES.settle_timeout
@@ -175,6 +177,10 @@ class ArmMotion(SkillBehaviour):
             return Status.RUNNING
         r = ex.result
         self.ctx.outcome.update(pos_err=r.pos_err, rot_err=r.rot_err)
+        if ex.contact is not None:
+            # The regulated force, low-passed: what the in_contact guard judges (one raw
+            # sample of a noisy arm's force may read anything).
+            self.ctx.outcome["contact_force"] = ex.contact.force
         if r.converged:
             self.feedback_message = f"reached ({r.pos_err * 1000:.1f} mm)"
             return Status.SUCCESS

@@ -16,6 +16,7 @@ from bt_arbrain.control import PandaKinematics
 from bt_arbrain.errors import ArbrainError
 from bt_arbrain.grounding import Grounder, GroundingError, bind_goal, make_single_call_planner
 from bt_arbrain.perception import perceive
+from bt_arbrain.perception.freshness import fresh_frame
 from bt_arbrain.robot import Camera, Robot
 from bt_arbrain.selection import Feasibility, PlanResult, SelectionError, SelectionReport, ik_reachable, plan
 from bt_arbrain.selection.cost import CostModel, sequence_cost
@@ -100,8 +101,10 @@ class Brain:
         return self.skill_ctx.robot_state()
 
     def perceive_scene(self) -> SceneState:
-        """Capture a frame and refresh S_t, keeping object identities from the last one."""
-        scene = perceive(self.camera.capture(), self.robot_state(), previous=self.state.scene)
+        """Capture a frame taken no earlier than now (the arm holds while an older one comes)
+        and refresh S_t, keeping object identities from the last one."""
+        frame = fresh_frame(self.camera, self.robot, self.skill_ctx.hold_command())
+        scene = perceive(frame, self.robot_state(), previous=self.state.scene)
         if self.config.ablation == "no-state-inference":
             for obj in scene.objects.values():  # the ablation: every brick believed flat
                 if obj.concept == "brick":

@@ -17,13 +17,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import ControlError
+from .jitter import ForceWatch, Spread
 from .qp_controller import CartesianQPController
 
 
 @dataclass(frozen=True)
 class ContactParams:
     """force: F_des (N); admittance: k ((m/s)/N); max_force: safe-stop bound on the filtered
-    force (N); max_depth: how far below `z_contact` the reference may sink before the surface
+    force (N), judged on a low-pass that lengthens with the measured force noise
+    (control.jitter.ForceWatch); max_depth: how far below `z_contact` the reference may sink before the surface
     counts as missing (m); max_speed: cap on |z_ref'| (m/s); filter_tau: time constant of the
     first-order low-pass on the measured force (s), which takes out contact-solver jitter."""
 
@@ -37,10 +39,12 @@ class ContactParams:
 
 class ContactController:
     """Wraps a CartesianQPController: replaces the target's z (and the twist's v_z) by the
-    admittance state. `z_contact` (m) is the expected grasp-frame height at first contact."""
+    admittance state. `z_contact` (m) is the expected grasp-frame height at first contact;
+    `force_noise`, shared across a run's contact motions, measures the force noise."""
 
     def __init__(
-        self, controller: CartesianQPController, z_contact: float, params: ContactParams = ContactParams()
+        self, controller: CartesianQPController, z_contact: float, params: ContactParams = ContactParams(),
+        force_noise: Spread | None = None,
     ) -> None:
         if not 0.0 < params.force < params.max_force:
             raise ValueError("need 0 < force < max_force")
@@ -52,6 +56,9 @@ class ContactController:
         self.z_ref: float | None = None
         #: Low-passed normal force (N).
         self.force = 0.0
+        #: Where the bound is judged: the same force, averaged as long as its noise needs.
+        self._pressing = False
+        self.watch = ForceWatch(controller.dt, params.filter_tau, params.max_force - params.force, force_noise)
 
     @property
     def force_error(self) -> float:
@@ -63,8 +70,13 @@ class ContactController:
         return the pose target and twist to track."""
         p = self.params
         self.force += self._alpha * (normal_force - self.force)
-        if self.force > p.max_force:
-            raise ControlError(f"contact force {self.force:.1f} N over its bound {p.max_force:.1f} N")
+        # Pressing once the regulated force has first come near its target; from then on
+        # its spread is the contact's noise.
+        self._pressing = self._pressing or self.force >= 0.5 * p.force
+        judged = self.watch.add(normal_force, self._pressing)
+        if judged > p.max_force:
+            raise ControlError(f"contact force {judged:.1f} N over its bound {p.max_force:.1f} N "
+                               f"(averaged over {self.watch.tau * 1e3:.0f} ms)")
         z_rate = float(np.clip(p.admittance * (self.force - p.force), -p.max_speed, p.max_speed))
         self.z_ref += z_rate * self.controller.dt
         if self.z_ref < self.z_contact - p.max_depth:

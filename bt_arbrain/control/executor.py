@@ -15,7 +15,7 @@ Non-blocking use (a py_trees behaviour ticks it):
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 import numpy as np
@@ -25,6 +25,7 @@ from bt_arbrain.robot import Robot
 
 from .contact import ContactController
 from .errors import ControlError
+from .jitter import MAX_POS_TOL, MAX_ROT_TOL, TrackingJitter, widened
 from .qp_controller import CartesianQPController
 
 
@@ -64,10 +65,23 @@ class Tolerances:
     max_tracking: float = 0.1
     max_force: float | None = 50.0
 
+    def widened_for(self, jitter: TrackingJitter | None) -> "Tolerances":
+        """These tolerances with pos and rot widened to JITTER_SIGMAS x the measured jitter
+        (never below their own values, never above control.jitter's caps)."""
+        if jitter is None:
+            return self
+        return replace(self, pos=widened(self.pos, jitter.pos_sigma, MAX_POS_TOL).value,
+                       rot=widened(self.rot, jitter.rot_sigma, MAX_ROT_TOL).value)
+
 
 class MotionExecutor:
     """Steps `trajectory` on `robot` through `controller` (or through `contact`, whose
-    controller then must be `controller`), integrating the command from `q_start`."""
+    controller then must be `controller`), integrating the command from `q_start`.
+
+    `jitter`, when given, is fed the measured and commanded grasp frames of every settle
+    period and widens the convergence tolerances to the spread it has measured (shared
+    across the motions of a run, so each motion starts from what the arm has shown so far).
+    """
 
     def __init__(
         self,
@@ -77,6 +91,7 @@ class MotionExecutor:
         contact: ContactController | None = None,
         tolerances: Tolerances = Tolerances(),
         q_start: np.ndarray | None = None,
+        jitter: TrackingJitter | None = None,
     ) -> None:
         if not math.isclose(controller.dt, robot.control_period, rel_tol=1e-6):
             raise ValueError(f"controller dt {controller.dt} s != robot control period {robot.control_period} s")
@@ -87,6 +102,7 @@ class MotionExecutor:
         self.trajectory = trajectory
         self.contact = contact
         self.tol = tolerances
+        self.jitter = jitter
         #: Last joint command (rad): what stop() holds, and what the next motion passes as
         #: q_start to continue the command signal exactly (default: the measured joints).
         start = robot.joint_positions() if q_start is None else q_start
@@ -143,18 +159,27 @@ class MotionExecutor:
             pos, rot = self.errors()
             self.result = MotionResult(False, pos, rot, self.time, self.q_command.copy(), stopped=True)
 
-    def errors(self) -> tuple[float, float]:
-        """(position m, rotation rad) error of the measured grasp frame from the goal; in
-        contact mode the goal's height is the admittance reference and only x, y count."""
-        T = self.controller.kin.fk(self.robot.joint_positions())
+    def errors(self, T: np.ndarray | None = None) -> tuple[float, float]:
+        """(position m, rotation rad) error of the measured grasp frame (T, measured now when
+        None) from the goal; in contact mode the goal's height is the admittance reference
+        and only x, y count."""
+        if T is None:
+            T = self.controller.kin.fk(self.robot.joint_positions())
         goal = self.trajectory.T_goal
         d = goal[:3, 3] - T[:3, 3]
         pos = math.hypot(d[0], d[1]) if self.contact is not None else float(np.linalg.norm(d))
         return pos, rotation_angle(goal[:3, :3], T[:3, :3])
 
     def _settle(self) -> None:
-        pos, rot = self.errors()
-        self._settled = self._settled + 1 if pos <= self.tol.pos and rot <= self.tol.rot else 0
+        kin = self.controller.kin
+        T = kin.fk(self.robot.joint_positions())
+        if self.jitter is not None and self.contact is None:
+            # Holding still (the trajectory has ended): what the measured frame does about
+            # the command now is the arm's jitter, not its tracking lag.
+            self.jitter.add(T, kin.fk(self.q_command))
+        tol = self.tol.widened_for(self.jitter)
+        pos, rot = self.errors(T)
+        self._settled = self._settled + 1 if pos <= tol.pos and rot <= tol.rot else 0
         if self._settled >= self.tol.settle_steps:
             self.result = MotionResult(True, pos, rot, self.time, self.q_command.copy())
         elif self.time >= self.trajectory.duration + self.tol.settle_timeout:
@@ -168,10 +193,11 @@ def execute(
     contact: ContactController | None = None,
     tolerances: Tolerances = Tolerances(),
     q_start: np.ndarray | None = None,
+    jitter: TrackingJitter | None = None,
 ) -> MotionResult:
     """Run a trajectory to completion (blocking). On ControlError the arm is held at its
     last command and the error is re-raised."""
-    ex = MotionExecutor(robot, controller, trajectory, contact, tolerances, q_start)
+    ex = MotionExecutor(robot, controller, trajectory, contact, tolerances, q_start, jitter)
     try:
         while not ex.step():
             pass

@@ -48,6 +48,11 @@ FAULT_LABELS: dict[str, str] = {
     "double-slip": "two grasp slips",
     "perception-noise": "perception noise",
     "actuation-noise": "actuation noise",
+    "actuation-noise-white": "white actuation noise",
+    "camera-miscalibration": "camera miscalibration",
+    "lighting": "lighting",
+    "latency": "camera latency",
+    "combined": "combined",
 }
 FAULTS: tuple[str, ...] = tuple(FAULT_LABELS)
 

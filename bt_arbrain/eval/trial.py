@@ -18,6 +18,7 @@ from bt_arbrain import sim
 from bt_arbrain.bt import Brain, BrainConfig, NodeSpec, PlanningFailed, Runner, TransitionLog, TreeError, TreeView
 from bt_arbrain.bt.ports import is_port
 from bt_arbrain.bt.yaml_io import load_tree, save_tree
+from bt_arbrain.control.margin import MarginWatch
 from bt_arbrain.errors import ArbrainError
 from bt_arbrain.geometry import pose_from_xyzyaw
 from bt_arbrain.goal_language import GoalLanguageError, parse_task
@@ -144,6 +145,8 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
             if log_file is not None:
                 runner.observe(TransitionLog(log_file, clock=scene.robot.time))
             runner.observe(lambda _tree: faults.tick())
+            margins = MarginWatch(brain.kinematics.limits)
+            runner.observe(lambda _tree: margins.add(scene.robot.joint_positions()))
             if recorder is not None:
                 runner.observe(recorder)
             if options.save_tree:
@@ -177,6 +180,9 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
             "task_from": "goals" if use_given else "command",
             "sticky_grasp": bool(getattr(scene.robot, "sticky_grasp", False)),
             "faults_injected": faults.injected,
+            # The closest any joint came to its limit (rad), sampled after every tick.
+            "joint_margin_rad": round(margins.worst.margin, 4) if margins.worst else None,
+            "joint_margin_joint": margins.worst.joint + 1 if margins.worst else None,
             "actions": [{"kind": a.kind, "target": a.target, "status": a.status, "sim_time_s": round(a.sim_time_s, 4),
                          "terms": a.terms} for a in brain.record.actions],
             "referee": report,

@@ -42,11 +42,14 @@ class ConceptModel:
 
 @dataclass(frozen=True)
 class PerceptionConfig:
-    """The whole concept file: plane-fit and segmentation settings plus concept models."""
+    """The whole concept file: plane-fit and segmentation settings plus concept models;
+    white_balance: the table's reference colour ("table_rgb", RGB 0-255) and the largest
+    per-channel gain ("max_gain"), or None to take frames as they come."""
 
     plane: dict[str, float]
     segmentation: dict[str, float]
     concepts: dict[str, ConceptModel]
+    white_balance: dict[str, Any] | None = None
 
     def resolve(self, names: Iterable[str] | None) -> list[ConceptModel]:
         """Concept models for `names` (all when None); PerceptionError on an unknown name."""
@@ -92,4 +95,6 @@ def load_config(path: str | Path = CONCEPTS_FILE) -> PerceptionConfig:
     raw = yaml.safe_load(Path(path).read_text())
     palette = {c: _ranges(r) for c, r in (raw.get("palette") or {}).items()}
     concepts = {name: _concept(name, c, palette) for name, c in raw["concepts"].items()}
-    return PerceptionConfig(dict(raw["plane"]), dict(raw["segmentation"]), concepts)
+    balance = raw.get("white_balance")
+    return PerceptionConfig(dict(raw["plane"]), dict(raw["segmentation"]), concepts,
+                            dict(balance) if balance else None)

@@ -26,6 +26,13 @@ plane:
   max_offset: 0.012       # fitted plane height at the points' centre (m)
   min_inliers: 400        # table pixels needed to fit and verify the plane
 
+# The table's median colour (RGB) under the light the colour ranges below were tuned in
+# (tiny renderer, light from (0.4, 0.3, 1), white); frames are scaled per channel to bring
+# the table back to it (perception/white_balance.py). Re-measure for a new set-up.
+white_balance:
+  table_rgb: [121, 121, 125]
+  max_gain: 2.0
+
 segmentation:
   min_pixels: 30          # smaller colour blobs are noise
   layer_step: 0.006       # neighbouring top-down cells further apart (m) are different objects

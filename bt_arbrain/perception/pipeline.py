@@ -18,6 +18,7 @@ from .regions import pyramid_area_region
 from .relations import infer_relations, support_of
 from .segmentation import ColorDepthSegmenter, Segment, Segmenter, frame_hsv, largest_component
 from .states import block_state, face_for_height
+from .table_level import leveled
 from .tracking import assign_ids
 
 #: Least top-face fill of its rectangle for a box (a disc fills pi/4 = 0.79).
@@ -82,6 +83,8 @@ def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequen
     without objects.
     """
     config = config or load_config()
+    # The table is z = 0: refine the calibrated camera pose on it before anything is measured.
+    rgbd = leveled(rgbd, config.plane)
     models = config.resolve(concepts)
     geom = frame_geometry(rgbd, config.plane)
     seg = segmenter or _segmenter(config)
@@ -125,7 +128,7 @@ def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequen
         claimed |= d.mask
     complete_covered(boxes, config.concepts)
     boxes = place_boxes(boxes, config.concepts, Surfaces(board_top, bowl_regions),
-                        FrameView(geom, frame_hsv(rgbd), claimed))
+                        FrameView(geom, frame_hsv(rgbd, geom.height, config.white_balance), claimed))
     ee = robot_state.ee_pose[:3, 3] if robot_state is not None else None
     width = robot_state.gripper_width if robot_state is not None else None
     for b in boxes:

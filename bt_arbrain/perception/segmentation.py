@@ -24,6 +24,7 @@ from .concepts import ConceptModel, PerceptionConfig, load_config
 from .errors import PerceptionError
 from .separation import separate
 from .states import face_for_height
+from .white_balance import balanced, table_gains
 
 
 @dataclass
@@ -64,12 +65,17 @@ def color_mask(hsv: np.ndarray, ranges: np.ndarray) -> np.ndarray:
 _last_hsv: tuple[RGBD, np.ndarray] | None = None
 
 
-def frame_hsv(rgbd: RGBD) -> np.ndarray:
-    """The frame's OpenCV HSV image (uint8 (H, W, 3)), cached for the last frame object
-    (the segmenter and the hidden-block colour evidence share it)."""
+def frame_hsv(rgbd: RGBD, height: np.ndarray | None = None, balance: dict[str, Any] | None = None) -> np.ndarray:
+    """The frame's OpenCV HSV image (uint8 (H, W, 3)), white-balanced on the table when
+    `balance` (PerceptionConfig.white_balance) and the frame's `height` map (m) are given;
+    cached for the last frame object (the segmenter and the hidden-block colour evidence
+    share it)."""
     global _last_hsv
     if _last_hsv is None or _last_hsv[0] is not rgbd:
-        _last_hsv = (rgbd, cv2.cvtColor(np.ascontiguousarray(rgbd.rgb), cv2.COLOR_RGB2HSV))
+        rgb = np.ascontiguousarray(rgbd.rgb)
+        if balance is not None and height is not None:
+            rgb = balanced(rgb, table_gains(rgb, height, np.asarray(balance["table_rgb"]), float(balance["max_gain"])))
+        _last_hsv = (rgbd, cv2.cvtColor(rgb, cv2.COLOR_RGB2HSV))
     return _last_hsv[1]
 
 
@@ -103,7 +109,7 @@ class ColorDepthSegmenter:
     def segment(self, rgbd: RGBD, concepts: Sequence[str]) -> list[Segment]:
         models = sorted(self.config.resolve(concepts), key=lambda m: m.kind not in CLAIMING_KINDS)
         geom = frame_geometry(rgbd, self.config.plane)
-        hsv = frame_hsv(rgbd)
+        hsv = frame_hsv(rgbd, geom.height, self.config.white_balance)
         height = np.nan_to_num(geom.height, nan=-1.0)
         kernel = np.ones((3, 3), np.uint8)
         claimed = np.zeros(height.shape, bool)

@@ -63,8 +63,10 @@ def depth_reached_or_contact(
 
 @predicate("in_contact")
 def in_contact(ctx: ConditionContext, min_force: float = 2.0) -> Result:
-    """An upward contact force of at least min_force N on the end effector (e.g. wiping)."""
-    fz = float(ctx.robot.force[2])
+    """An upward contact force of at least min_force N on the end effector (e.g. wiping):
+    the low-passed force a contact motion reports (outcome "contact_force"), else the force
+    measured now."""
+    fz = float(ctx.outcome.get("contact_force", ctx.robot.force[2]))
     if fz < min_force:
         return False, f"contact force {fz:.1f} N below {min_force:.1f} N"
     return True, f"in contact ({fz:.1f} N)"

@@ -6,6 +6,7 @@ import py_trees
 from py_trees.common import Status
 
 from bt_arbrain.params import Param
+from bt_arbrain.skills.homing import JointHoming
 from bt_arbrain.types import AtomicAction
 
 from ..brain import Brain
@@ -69,8 +70,8 @@ def rise(name: str, brain: Brain) -> SkillNode:
 
 @register_node
 class Observe(TreeNode, py_trees.composites.Sequence):
-    """Rise straight up clear of the objects, move out of the camera's view, perceive: a
-    memory sequence of those three nodes."""
+    """Rise straight up clear of the objects, move out of the camera's view, home the joints
+    if one is near its limit (skills.homing), perceive: a memory sequence of those nodes."""
 
     manifest = NodeManifest(
         "Observe", "leaf", "Rise, move the arm out of the camera's view, then perceive afresh.",
@@ -83,12 +84,14 @@ class Observe(TreeNode, py_trees.composites.Sequence):
         super().__init__(name, memory=True, children=[
             rise(f"{name}: rise", brain),
             SkillNode(f"{name}: clear view", brain, AtomicAction("move", xi={"pose": target})),
+            JointHoming(f"{name}: home", brain.skill_ctx),
             Perceive(f"{name}: perceive", brain)])
 
     @classmethod
     def build(cls, spec: NodeSpec, children: Children, ctx: BuildContext) -> py_trees.behaviour.Behaviour:
         node = cls(spec.name or "Observe", ctx.brain, spec.params.get("pose"))
         ports = Ports.of(node, spec, cls.manifest.outputs, ctx.scope)
-        for child in node.children[1:]:  # the pose is read by the move, the ids written by Perceive
+        # The pose is read by the move, the ids written by Perceive.
+        for child in (node.children[1], node.children[-1]):
             child.ports = ports  # type: ignore[attr-defined]
         return node

@@ -7,7 +7,8 @@ Every step is a node of the tree (visible in `--show-tree`, `--log` and the outc
     {-} Replan
         --> replans left?          budget check; records why the run is replanning
         -^- recover                a failed recovery motion is noted, not fatal
-            {-} recover motion     open, rise, clear view (Skill nodes)
+            {-} recover motion     open, rise, clear view, home if a joint is near its
+                                   limit (Skill nodes, skills.homing)
         --> replan: perceive
         --> plan again             ground, compose, select; RUNNING until swapped
 """
@@ -17,6 +18,7 @@ import py_trees
 from py_trees.common import Status
 
 from bt_arbrain.params import Param
+from bt_arbrain.skills.homing import JointHoming
 from bt_arbrain.types import AtomicAction
 
 from ..brain import Brain, PlanningFailed
@@ -114,6 +116,7 @@ class Replan(TreeNode, py_trees.composites.Sequence):
             SkillNode("recover: open", brain, AtomicAction("release", kappa={"width": RECOVERY_OPENING})),
             rise("recover: rise", brain),
             SkillNode("recover: clear view", brain, AtomicAction("move", xi={"pose": list(brain.config.observe_pose)})),
+            JointHoming("recover: home at the observe pose", brain.skill_ctx),
         ])
         super().__init__(name, memory=True, children=[
             ReplansLeft("replans left?", brain, max_replans),

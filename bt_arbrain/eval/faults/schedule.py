@@ -7,13 +7,16 @@ from typing import Any
 import numpy as np
 
 from .base import Fault
-from .noise import ActuationNoise, PerceptionNoise
+from .camera import CameraMiscalibration, Latency, LightingChange
+from .combined import Combined
+from .noise import ActuationNoise, PerceptionNoise, WhiteActuationNoise
 from .person import KnockUpperLevel, MoveUnhandled, TakeBack, TakeEraser
 from .slip import DoubleSlip, GraspSlip
 
 #: Every fault by name (eval.protocol.FAULTS lists the same names, with "none").
 FAULT_KINDS: dict[str, type[Fault]] = {f.name: f for f in (
-    MoveUnhandled, TakeBack, KnockUpperLevel, TakeEraser, GraspSlip, DoubleSlip, PerceptionNoise, ActuationNoise)}
+    MoveUnhandled, TakeBack, KnockUpperLevel, TakeEraser, GraspSlip, DoubleSlip, PerceptionNoise, ActuationNoise,
+    WhiteActuationNoise, CameraMiscalibration, LightingChange, Latency, Combined)}
 #: Trials' fault generators are seeded apart from the scene's: seed + this.
 SEED_OFFSET = 10_000
 
