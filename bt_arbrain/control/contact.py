@@ -51,14 +51,15 @@ class ContactController:
         self.controller = controller
         self.z_contact = float(z_contact)
         self.params = params
-        self._alpha = controller.dt / (params.filter_tau + controller.dt)
         #: Commanded grasp-frame height (m); None until the first step sets it from q.
         self.z_ref: float | None = None
         #: Low-passed normal force (N).
         self.force = 0.0
         #: Where the bound is judged: the same force, averaged as long as its noise needs.
-        self._pressing = False
-        self.watch = ForceWatch(controller.dt, params.filter_tau, params.max_force - params.force, force_noise)
+        # Pressing once the filtered force first comes near its target: from then on its
+        # spread is the contact's noise.
+        self.watch = ForceWatch(controller.dt, params.filter_tau, params.max_force - params.force, force_noise,
+                                pressing_at=0.5 * params.force)
 
     @property
     def force_error(self) -> float:
@@ -69,11 +70,8 @@ class ContactController:
         """Advance the admittance state one period with the measured normal force (N) and
         return the pose target and twist to track."""
         p = self.params
-        self.force += self._alpha * (normal_force - self.force)
-        # Pressing once the regulated force has first come near its target; from then on
-        # its spread is the contact's noise.
-        self._pressing = self._pressing or self.force >= 0.5 * p.force
-        judged = self.watch.add(normal_force, self._pressing)
+        judged = self.watch.add(normal_force)
+        self.force = self.watch.fast  # the watch's fast average is the filtered force
         if judged > p.max_force:
             raise ControlError(f"contact force {judged:.1f} N over its bound {p.max_force:.1f} N "
                                f"(averaged over {self.watch.tau * 1e3:.0f} ms)")

@@ -131,14 +131,20 @@ class ForceWatch:
     minus the force the controller regulates to.
     """
 
-    def __init__(self, dt: float, tau_min: float, margin: float, noise: Spread | None = None) -> None:
+    def __init__(self, dt: float, tau_min: float, margin: float, noise: Spread | None = None,
+                 pressing_at: float = 0.0) -> None:
         if margin <= 0.0 or tau_min < 0.0:
             raise ValueError("margin must be positive and tau_min >= 0")
         self.dt, self.tau_min, self.margin = float(dt), float(tau_min), float(margin)
         #: Spread (N) of the force averaged over tau_min, while pressing.
         self.noise = noise if noise is not None else Spread(dt, 0.25)
-        # Both averages start from rest, as the contact controller's own filter does.
-        self._fast = 0.0
+        #: Pressing (N): once the fast average first reaches it, samples measure the noise
+        #: (before, in free air, the force is just 0).
+        self.pressing_at = float(pressing_at)
+        self.pressing = False
+        #: The force averaged over tau_min (N): what a controller regulates on. Both averages
+        #: start from rest.
+        self.fast = 0.0
         #: The low-passed force the bound is judged on (N).
         self.value = 0.0
 
@@ -152,12 +158,12 @@ class ForceWatch:
         need = max(self.tau_min, self.dt) * (FORCE_SIGMAS * self.noise.sigma / self.margin) ** 2
         return min(max(self.tau_min, need), MAX_SAFETY_TAU)
 
-    def add(self, force: float, pressing: bool = True) -> float:
-        """One force sample (N); the averaged force (N) to judge the bound on. Only samples
-        taken while `pressing` measure the noise (in free air the force is just 0)."""
+    def add(self, force: float) -> float:
+        """One force sample (N); the averaged force (N) to judge the bound on."""
         force = float(force)
-        self._fast += self.dt / (self.tau_min + self.dt) * (force - self._fast)
-        if pressing:
-            self.noise.add(self._fast)
+        self.fast += self.dt / (self.tau_min + self.dt) * (force - self.fast)
+        self.pressing = self.pressing or self.fast >= self.pressing_at
+        if self.pressing:
+            self.noise.add(self.fast)
         self.value += self.dt / (self.tau + self.dt) * (force - self.value)
         return self.value
