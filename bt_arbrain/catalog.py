@@ -6,6 +6,7 @@ vertical). On a real robot, measure your objects and edit this file.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -97,6 +98,9 @@ PYRAMID = PyramidModel()
 
 #: Gripper: maximum opening between the fingers (m), Franka hand.
 GRIPPER_MAX_WIDTH = 0.08
+#: The parallel-jaw hand's yaw symmetry (rad): turned by half a turn, the fingers swap and
+#: it holds a box (every object here) the same way.
+GRASP_YAW_PERIOD = math.pi
 #: Below this opening (m) the fingers have closed on nothing (fully closed).
 GRIPPER_FULLY_CLOSED = 0.004
 

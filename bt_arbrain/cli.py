@@ -28,6 +28,7 @@ examples:
   arbrain tree nodes
   arbrain skills
   arbrain eval --scene pick-place --trials 10 --workers 2 --out runs/pp
+  arbrain eval --soak 20 --scene tabletop --seed 3 --fault actuation-noise --out runs/soak
   arbrain bench controller --json
   arbrain bench language --json
   arbrain session --scene tabletop --scene-opt blocks=red,green,blue --scene-opt bowls=red,blue
@@ -70,6 +71,9 @@ def _trial_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--expect", metavar="GOALS.json",
                    help="what the referee expects, in the goal language; without it a command other than the "
                         "scene's default is judged against the brain's own grounding (and says so)")
+    p.add_argument("--cost", default="paper", metavar="MODEL",
+                   help="what selection minimises: paper (the paper's α_d, α_θ, α_g), calibrated (per-skill "
+                        "times fitted on this simulator) or a file from calibrate --per-skill --out")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object (last line)")
 
 
@@ -117,6 +121,13 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--append", action="store_true",
                     help="add to a folder holding records of other code or trial definitions (they stay as they are)")
     ev.add_argument("--retry-errors", action="store_true", help="run again the trials whose record is a crash")
+    ev.add_argument("--cost", default="paper", metavar="MODEL",
+                    help="cost model selection minimises: paper, calibrated or a calibrate --per-skill file")
+    ev.add_argument("--soak", type=int, metavar="N",
+                    help="instead of a campaign: N commands in a row on one world never reset (one --scene, "
+                         "default tabletop; --seed picks the world; a person scatters the pieces between "
+                         "commands); writes soak.jsonl and summary.md/json to --out")
+    ev.add_argument("--seed", type=int, default=0, help="--soak: the world's seed (default 0)")
 
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
     bench.add_argument("which", choices=("controller", "perception", "planning", "language", "trial"))
@@ -141,10 +152,17 @@ def build_parser() -> argparse.ArgumentParser:
     ses.add_argument("--gui", action="store_true", help="open the pybullet GUI (needs a display)")
     ses.add_argument("--json", action="store_true", help="one JSON record per command")
 
-    cal = sub.add_parser("calibrate", help="fit the cost coefficients from logged executions")
+    cal = sub.add_parser("calibrate", help="fit the cost coefficients from logged executions",
+                         description="Fit the paper's cost form t = α_d d + α_θ θ + α_g g to executed actions "
+                                     "(one set of α for all), or with --per-skill a time model per skill kind with "
+                                     "its fit quality (R² per action, plan-level error, cross-validated) that "
+                                     "--cost FILE selects with.")
     cal.add_argument("files", nargs="+", help="trials.jsonl files from arbrain eval")
     cal.add_argument("--intercept", action="store_true",
                      help="also fit a constant time per action (the paper's model has none)")
+    cal.add_argument("--per-skill", action="store_true",
+                     help="fit t = c0 + α_d d + α_θ θ + α_g g per skill kind (a model --cost can use)")
+    cal.add_argument("--out", metavar="FILE.json", help="--per-skill: write the model here (for --cost FILE.json)")
     cal.add_argument("--json", action="store_true")
     return parser
 
@@ -197,7 +215,8 @@ def _run_trial(args: argparse.Namespace, command: str, tree_file: str | None = N
 
     spec = TrialSpec(scene=args.scene, seed=args.seed, variant=args.variant, planner=args.planner,
                      fault=args.fault, command=command, scene_opts=_scene_opts(args.scene_opt),
-                     goals=_task_file(args.goals, "task"), expect=_task_file(args.expect, "expectation"))
+                     goals=_task_file(args.goals, "task"), expect=_task_file(args.expect, "expectation"),
+                     cost=args.cost)
     options = RunOptions(show_tree=args.show_tree, log_path=args.log, record_path=args.record, gui=args.gui,
                          save_tree=getattr(args, "save_tree", None), tree_file=tree_file,
                          tree_stream=sys.stderr if args.json else sys.stdout)
@@ -258,6 +277,8 @@ def cmd_skills(_args: argparse.Namespace) -> int:
 
 
 def cmd_eval(args: argparse.Namespace) -> int:
+    if args.soak is not None:
+        return _soak(args)
     from bt_arbrain.eval.campaign import run_campaign
     from bt_arbrain.eval.protocol import PAPER_SCENES
     from bt_arbrain.eval.report import write_reports
@@ -266,7 +287,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         result = run_campaign(scenes=args.scene or list(PAPER_SCENES), variants=args.variant or ["full"],
                               faults=args.fault or ["none"], planner=args.planner, trials=args.trials,
                               out_dir=args.out, workers=args.workers, first_seed=args.first_seed,
-                              append=args.append, retry_errors=args.retry_errors)
+                              append=args.append, retry_errors=args.retry_errors, cost=args.cost)
     except ValueError as exc:
         raise CliError(str(exc)) from None
     paths = write_reports(args.out)
@@ -274,6 +295,25 @@ def cmd_eval(args: argparse.Namespace) -> int:
     print(f"{len(result.records)} trials ({result.ran} run, {result.skipped} already stored) in "
           f"{result.wall_time_s:.0f} s wall: {ok} succeeded (referee). Report: {paths['markdown']}")
     return 0
+
+
+def _soak(args: argparse.Namespace) -> int:
+    from bt_arbrain.eval.soak import run_soak
+    from bt_arbrain.eval.trial import BadInput
+
+    if len(args.scene) > 1 or len(args.fault) > 1 or args.variant:
+        raise CliError("--soak runs one world: give at most one --scene and one --fault, and no --variant")
+    scene = args.scene[0] if args.scene else "tabletop"
+    try:
+        summary = run_soak(scene, args.soak, seed=args.seed, fault=args.fault[0] if args.fault else "none",
+                           planner=args.planner, out=args.out)
+    except BadInput as exc:
+        raise CliError(str(exc)) from None
+    margin = summary["joint_margin_rad"]
+    print(f"soak: {summary['succeeded']}/{summary['commands']} commands succeeded (referee) on one {scene} world, "
+          f"smallest joint margin {margin if margin is not None else '-'} rad, {summary['replans']} replans, "
+          f"{summary['wall_time_s']:.0f} s wall. Report: {Path(args.out) / 'summary.md'}")
+    return 0 if summary["succeeded"] == summary["commands"] else 1
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -314,10 +354,15 @@ def cmd_session(args: argparse.Namespace) -> int:
 
 
 def cmd_calibrate(args: argparse.Namespace) -> int:
-    from bt_arbrain.eval.calibrate import calibrate_from_files
+    from bt_arbrain.eval.calibrate import calibrate_from_files, calibrate_per_skill_from_files
 
+    if args.out and not args.per_skill:
+        raise CliError("--out writes a per-skill model: add --per-skill")
     try:
-        result = calibrate_from_files(args.files, fit_intercept=args.intercept)
+        result = calibrate_per_skill_from_files(args.files) if args.per_skill else \
+            calibrate_from_files(args.files, fit_intercept=args.intercept)
+        if args.out:
+            Path(args.out).write_text(json.dumps(result, indent=2) + "\n")
     except (OSError, ValueError) as exc:
         raise CliError(str(exc)) from None
     print(json.dumps(result) if args.json else json.dumps(result, indent=2))

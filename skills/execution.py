@@ -20,6 +20,7 @@ from bt_arbrain.control import ControlError
 from bt_arbrain.control.contact import ContactController
 from bt_arbrain.control.executor import MotionExecutor, Tolerances
 from bt_arbrain.control.trajectory import PathTrajectory
+from bt_arbrain.control.wrist import choose_wrist_turns
 from bt_arbrain.geometry import pose_from_xyzyaw, xyzyaw_of
 from bt_arbrain.robot import Robot
 from bt_arbrain.types import AtomicAction
@@ -148,7 +149,11 @@ class ArmMotion(SkillBehaviour):
         q_start = ctx.hold_command()
         T_now = ctx.kinematics.fk(q_start)
         hand = ctx.hand.moved_to(xyzyaw_of(T_now))
-        waypoints = self.skill.waypoints(hand, self.action)
+        # The half-turn twin of a yaw where the short way would run a joint into its limit.
+        wrist = choose_wrist_turns(ctx.kinematics, q_start, self.skill.waypoints(hand, self.action))
+        waypoints = wrist.waypoints
+        if wrist.turned:
+            self.ctx.outcome["wrist_turned"] = wrist.turned
         traj = PathTrajectory([T_now, *(pose_from_xyzyaw(w) for w in waypoints)],
                               v_max=spec.speed or ctx.v_max, w_max=spec.yaw_speed or ctx.w_max)
         contact = None

@@ -19,7 +19,7 @@ from bt_arbrain.perception import perceive
 from bt_arbrain.perception.freshness import fresh_frame
 from bt_arbrain.robot import Camera, Robot
 from bt_arbrain.selection import Feasibility, PlanResult, SelectionError, SelectionReport, ik_reachable, plan
-from bt_arbrain.selection.cost import CostModel, sequence_cost
+from bt_arbrain.selection.cost import PAPER_COST, CostModel, sequence_cost
 from bt_arbrain.skills.context import SkillContext
 from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, RobotState, RunState, SceneState
 
@@ -40,7 +40,8 @@ class BrainConfig:
     view; clear_height (m): rise to this height before crossing the workspace;
     steps_per_tick: control periods a running skill advances per tick; time_limit_s:
     robot-clock seconds a run may take; seed: for the seeded-random selection ablation;
-    llm_options: given to an LLM backend (e.g. an injected client in tests)."""
+    llm_options: given to an LLM backend (e.g. an injected client in tests); cost_model:
+    what selection minimises (the paper's α by default, `selection.cost_model`)."""
 
     planner: str = "rules"
     ablation: str = "full"
@@ -50,6 +51,7 @@ class BrainConfig:
     time_limit_s: float = 900.0
     seed: int = 0
     llm_options: dict[str, Any] = field(default_factory=dict)
+    cost_model: CostModel = PAPER_COST
 
 
 class PlanningFailed(ArbrainError, RuntimeError):
@@ -134,7 +136,7 @@ class Brain:
                 result = self._single_call()
             else:
                 result = plan(self.command, self.state.scene, self.state.record, self.grounder, mode=mode,
-                              feasibility=self.feasibility, seed=self.config.seed)
+                              feasibility=self.feasibility, model=self.config.cost_model, seed=self.config.seed)
         except (GroundingError, CompositionError, SelectionError) as exc:
             raise PlanningFailed(str(exc)) from None
         self.state.task = self.state.task or result.task
@@ -147,7 +149,7 @@ class Brain:
         goals to verify, the run ends when the sequence does (the referee judges)."""
         planner = make_single_call_planner(self.config.planner, **self.config.llm_options)
         sequence = planner.plan(self.command, self.state.scene, self.state.record)
-        sequence.cost, terms = sequence_cost(CostModel(), self.skill_ctx.hand, sequence.actions)
+        sequence.cost, terms = sequence_cost(self.config.cost_model, self.skill_ctx.hand, sequence.actions)
         sequence.terms = {"d": terms.d, "theta": terms.theta, "g": terms.g}
         return PlanResult(GroundedTask(self.command, "single-call", []), sequence, SelectionReport("single-call"))
 

@@ -127,6 +127,12 @@ class PandaKinematics:
                 return q
         return None
 
+    def ik_local(self, T_target: np.ndarray, q0: np.ndarray, tol_pos: float = 1e-3, tol_rot: float = 1e-2,
+                 max_iter: int = 100) -> np.ndarray | None:
+        """The solution `ik` converges to from q0 alone (no restart from the nominal
+        posture), or None: the posture a motion from q0 ends in, turning the short way."""
+        return self._dls(T_target, np.asarray(q0, dtype=float), tol_pos, tol_rot, max_iter)
+
     def seed(self, T_target: np.ndarray) -> np.ndarray:
         """Nominal posture turned towards a (top-down) target: joint 1 to its azimuth, joint 7
         to its yaw (for the Panda's hand pointing down, yaw = q1 - (q7 - pi/4))."""

@@ -3,14 +3,19 @@
 Decision variable: joint velocity qd (rad/s) held for one period dt, q_next = q + qd dt.
 
     min_qd  ||J qd - v||^2_W  +  lambda ||qd||^2  +  mu ||qd - k_post (q_nom - q)||^2
+                              +  nu ||N (qd - k_null (q_nom - q))||^2
     s.t.    lo(q) <= qd dt <= hi(q)     (position limits on q + qd dt, |qd| <= v_max)
 
 with J the 6x7 LOCAL_WORLD_ALIGNED Jacobian of the grasp frame, W = diag(1,1,1, w_rot x3)
 and the desired twist v = v_ff + K [p* - p; log3(R* R^T)] (m/s, rad/s, base-frame axes),
-each half capped in norm. lambda damps the step near singularities; the posture term pulls
-the one redundant degree of freedom towards q_nom so the elbow does not drift. At rest
-(qd = 0) the damping costs nothing; the posture pull leaves a steady-state pose bias of
-about mu k_post |q - q_nom| / K (~2e-5 m per rad with the defaults), far below tolerance.
+each half capped in norm. lambda damps the step near singularities; the posture terms pull
+the one redundant degree of freedom towards q_nom so the elbow does not drift. The small
+full-space one (mu) leaves a steady-state pose bias of about mu k_post |q - q_nom| / K
+(~2e-5 m per rad with the defaults), far below tolerance; the strong one (nu) acts only in
+the task's null space, N = I - J+ J with a damped pseudo-inverse, so it never pulls the
+hand off its path. The full-space term alone is too weak where the shoulder and upper-arm
+axes line up (joint 2 near 0): there joints 1 and 3 spin against each other freely, and a
+long tour of the table folds the arm against its limits (tests/control/test_wrist.py).
 """
 from __future__ import annotations
 
@@ -34,7 +39,10 @@ class QPGains:
 
     kp_pos, kp_rot: pose-error feedback gains K [1/s]; w_rot: weight of the angular rows
     relative to the linear ones [m^2/rad^2]; damping: lambda [-]; posture_weight: mu [-];
-    posture_gain: k_post [1/s]; max_lin_speed [m/s] and max_ang_speed [rad/s] cap the
+    nullspace_weight: nu, the posture pull in the task's null space [-]; nullspace_gain:
+    its rate k_null [1/s] (the elbow's self-motion is k_null (q_nom - q), gentle enough not
+    to jolt a hand pressing on a surface); nullspace_damping: the pseudo-inverse's damping
+    [m^2]; posture_gain: k_post [1/s]; max_lin_speed [m/s] and max_ang_speed [rad/s] cap the
     desired twist so that a far target is approached along a straight line, not a
     limit-saturated curve.
     """
@@ -44,6 +52,9 @@ class QPGains:
     w_rot: float = 0.3
     damping: float = 1e-5
     posture_weight: float = 1e-4
+    nullspace_weight: float = 1.0
+    nullspace_gain: float = 0.5
+    nullspace_damping: float = 1e-4
     posture_gain: float = 1.0
     max_lin_speed: float = 0.5
     max_ang_speed: float = 2.0
@@ -86,6 +97,7 @@ class CartesianQPController:
         self._K = np.array([gains.kp_pos] * 3 + [gains.kp_rot] * 3)
         self._reg = (gains.damping + gains.posture_weight) * np.eye(kin.nq)
         self._posture = gains.posture_weight * gains.posture_gain
+        self._eye6, self._eye = np.eye(6), np.eye(kin.nq)
         #: Pose error [p* - p; log3(R* R^T)] (m, rad) at the q of the last step.
         self.last_error = np.zeros(6)
 
@@ -120,6 +132,12 @@ class CartesianQPController:
         JtW = J.T @ self._W
         H = JtW @ J + self._reg
         f = self._posture * (q - self.q_nominal) - JtW @ v
+        if self.gains.nullspace_weight > 0.0:
+            J_pinv = np.linalg.solve(J @ J.T + self.gains.nullspace_damping * self._eye6, J).T
+            N = self._eye - J_pinv @ J
+            P = self.gains.nullspace_weight * (N.T @ N)
+            H = H + P
+            f = f + P @ (self.gains.nullspace_gain * (q - self.q_nominal))
         lo, hi = self.qd_bounds(q)
         qd = self.solver.solve(H, f, lo, hi)
         if qd is None:

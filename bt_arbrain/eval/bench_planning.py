@@ -40,7 +40,7 @@ from bt_arbrain.geometry import object_pose, pose_from_xyzyaw, rot_z
 from bt_arbrain.goal_language import parse_task
 from bt_arbrain.grounding import GivenTaskGrounder, RulesGrounder
 from bt_arbrain.selection import Feasibility, ik_reachable, select
-from bt_arbrain.selection.cost import CostModel, sequence_cost
+from bt_arbrain.selection.cost import PAPER_COST, CostModel, sequence_cost
 from bt_arbrain.selection.evaluate import EvaluatedProblem
 from bt_arbrain.selection.search import brute_force, exhaustive
 from bt_arbrain.types import ObjectDescriptor, Relation, RobotState, SceneState
@@ -344,7 +344,7 @@ def run(repeats: int = REPEATS, instances: int = INSTANCES) -> dict[str, Any]:
     statement), with `cost_disagreement_s`, the largest difference between the planner's J
     of its plan and the reference's J of the same plan."""
     kin = PandaKinematics(URDF)
-    model = CostModel()
+    model = PAPER_COST
     cases = [run_case(name, build, command, kin, model, instances, repeats) for name, build, command in CASES]
     return {"cases": cases, "cost_model": asdict(model), "reachability": "Panda IK (pinocchio)",
             "instances": instances, "repeats": repeats}

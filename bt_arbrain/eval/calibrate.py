@@ -7,6 +7,13 @@ rotation (rad); g_h: gripper open/close operations (count). The coefficients are
 non-negative least squares, then read as the paper does: v̄ = 1/α_d, ω̄ = 1/α_θ, t̄_g = α_g.
 The optional constant c_0 (seconds per action) absorbs per-action overhead that none of the
 three terms explains (settling, verification, perception refresh); the paper's model has none.
+
+`calibrate_per_skill` fits the same form with c_0, once per skill kind (a Descend slows to
+touch, a Close waits for the fingers: one speed for all of them fits poorly), and reports the
+fit where it is used: per action (R², pooled over kinds), per plan (the median relative
+error of a trial's summed prediction against its executed time) and two-fold
+cross-validated (fitted on even-numbered records, checked on odd ones, and back). The
+result is a `selection.PerSkillCostModel` (`--cost FILE`).
 """
 from __future__ import annotations
 
@@ -20,6 +27,8 @@ import numpy as np
 
 from bt_arbrain.eval.reference import PAPER_ALPHA
 from bt_arbrain.eval.store import iter_jsonl
+from bt_arbrain.selection.cost import PAPER_COST, CostModel, PerSkillCostModel, SkillTime
+from bt_arbrain.skills import CostTerms
 
 TERMS = ("d", "theta", "g")
 COEFFICIENTS = ("alpha_d", "alpha_theta", "alpha_g")
@@ -170,3 +179,112 @@ def calibrate_from_files(paths: Iterable[str | Path], fit_intercept: bool = Fals
     lines are trial records or action entries); the result as a JSON-ready dict."""
     objects = [obj for p in paths for obj in iter_jsonl(Path(p))]
     return calibrate(objects, fit_intercept=fit_intercept).to_dict()
+
+
+# ---- per skill ---------------------------------------------------------------------------
+#: Fewest actions of a kind for it to get its own fit (fewer: the fallback prices it).
+MIN_PER_KIND = 8
+
+
+def _fit_skill(samples: list[ActionSample]) -> SkillTime:
+    """NNLS of t = c0 + a_d d + a_theta theta + a_g g on one kind's samples (a term that is
+    zero in every sample is left at 0)."""
+    A = np.array([[s.d, s.theta, s.g, 1.0] for s in samples])
+    t = np.array([s.time_s for s in samples])
+    used = [j for j in range(4) if np.any(A[:, j])]
+    coef = np.zeros(4)
+    coef[used] = nnls(A[:, used], t)
+    return SkillTime(alpha_d=float(coef[0]), alpha_theta=float(coef[1]), alpha_g=float(coef[2]),
+                     intercept_s=float(coef[3]))
+
+
+def fit_per_skill(samples: list[ActionSample]) -> PerSkillCostModel:
+    """A SkillTime per kind with at least MIN_PER_KIND samples, and one over all samples as
+    the fallback. ValueError with fewer than four samples in all."""
+    if len(samples) < 4:
+        raise ValueError(f"calibration needs at least 4 executed actions, got {len(samples)}")
+    kinds = sorted({s.kind for s in samples})
+    per_kind = {k: _fit_skill(group) for k in kinds
+                if len(group := [s for s in samples if s.kind == k]) >= MIN_PER_KIND}
+    return PerSkillCostModel(per_kind, _fit_skill(samples))
+
+
+def _r2(predicted: np.ndarray, executed: np.ndarray) -> float:
+    ss_tot = float(np.sum((executed - executed.mean()) ** 2))
+    return 1.0 - float(np.sum((executed - predicted) ** 2)) / ss_tot if ss_tot > 0 else float("nan")
+
+
+def plans_of(records: Iterable[dict[str, Any]]) -> list[list[ActionSample]]:
+    """Each trial record's executed actions, for the trials whose every action completed
+    (what was executed is then the plan, start to end); bare action lines are no plan."""
+    plans = []
+    for r in records:
+        entries = r.get("actions") if isinstance(r.get("actions"), list) else None
+        if not entries or any(e.get("status", "SUCCESS") != "SUCCESS" for e in entries):
+            continue
+        samples = action_samples([r])
+        if len(samples) == len(entries):
+            plans.append(samples)
+    return plans
+
+
+@dataclass(frozen=True)
+class FitQuality:
+    """How well a model predicts executed time: per action (R², RMSE s, n) and per plan
+    (median and 90th percentile of |predicted - executed| / executed over `plans` plans)."""
+
+    r2: float
+    rmse_s: float
+    n: int
+    plan_median_rel_error: float
+    plan_p90_rel_error: float
+    plans: int
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"r2": _finite_or_none(self.r2), "rmse_s": self.rmse_s, "n": self.n,
+                "plan_median_rel_error": _finite_or_none(self.plan_median_rel_error),
+                "plan_p90_rel_error": _finite_or_none(self.plan_p90_rel_error), "plans": self.plans}
+
+
+def quality(model: CostModel, samples: list[ActionSample], plans: list[list[ActionSample]]) -> FitQuality:
+    """The FitQuality of `model` on these actions and plans."""
+    def predict(s: ActionSample) -> float:
+        return model.action_cost(s.kind, CostTerms(s.d, s.theta, int(round(s.g))))
+
+    predicted = np.array([predict(s) for s in samples])
+    executed = np.array([s.time_s for s in samples])
+    rel = np.array([abs(sum(map(predict, p)) - sum(s.time_s for s in p)) / sum(s.time_s for s in p)
+                    for p in plans if sum(s.time_s for s in p) > 0])
+    return FitQuality(_r2(predicted, executed), float(np.sqrt(np.mean((predicted - executed) ** 2))), len(samples),
+                      float(np.median(rel)) if rel.size else float("nan"),
+                      float(np.percentile(rel, 90)) if rel.size else float("nan"), int(rel.size))
+
+
+def calibrate_per_skill(records: Iterable[dict[str, Any]]) -> dict[str, Any]:
+    """Fit a PerSkillCostModel to the records' executed actions; the model's dict (what
+    `--cost FILE` reads) with its fit quality in-sample, cross-validated and, beside it, the
+    paper's model on the same actions."""
+    records = list(records)
+    samples = action_samples(records)
+    model = fit_per_skill(samples)
+    halves = [[r for i, r in enumerate(records) if i % 2 == k] for k in (0, 1)]
+    folds = []
+    for train, test in (halves, halves[::-1]):
+        train_samples, test_samples = action_samples(train), action_samples(test)
+        if len(train_samples) >= 4 and test_samples:
+            folds.append(quality(fit_per_skill(train_samples), test_samples, plans_of(test)))
+    plans = plans_of(records)
+    fit = {"in_sample": quality(model, samples, plans).to_dict(),
+           "cross_validated": [f.to_dict() for f in folds],
+           "paper_alpha_on_same_actions": quality(PAPER_COST, samples, plans).to_dict(),
+           "per_kind": {k: {"n": sum(s.kind == k for s in samples),
+                            "rmse_s": float(np.sqrt(np.mean([(model.action_cost(k, CostTerms(s.d, s.theta, int(s.g)))
+                                                              - s.time_s) ** 2 for s in samples if s.kind == k])))}
+                        for k in sorted({s.kind for s in samples})},
+           "records": len(records)}
+    return PerSkillCostModel(model.skills, model.fallback, fit=fit).to_dict()
+
+
+def calibrate_per_skill_from_files(paths: Iterable[str | Path]) -> dict[str, Any]:
+    """`calibrate_per_skill` of the records in JSONL files (as `calibrate_from_files`)."""
+    return calibrate_per_skill(obj for p in paths for obj in iter_jsonl(Path(p)))

@@ -48,7 +48,8 @@ def trials_for(scene: str, trials: int | None) -> int:
 
 
 def plan_trials(scenes: Iterable[str], variants: Iterable[str], trials: int | None,
-                faults: Iterable[str] = ("none",), planner: str = "rules", first_seed: int = 0) -> list[TrialKey]:
+                faults: Iterable[str] = ("none",), planner: str = "rules", first_seed: int = 0,
+                cost: str = "paper") -> list[TrialKey]:
     """The campaign's trials. Seeds first_seed..first_seed+N-1 per condition: every variant
     and fault of a scene sees the same N initial scenes, so their differences are paired
     comparisons (a later first_seed gives held-out scenes)."""
@@ -61,7 +62,7 @@ def plan_trials(scenes: Iterable[str], variants: Iterable[str], trials: int | No
         raise ValueError(f"trials must be at least 1, got {trials}")
     if first_seed < 0:
         raise ValueError(f"first seed must be >= 0, got {first_seed}")
-    return [TrialKey(scene, variant, planner, fault, seed)
+    return [TrialKey(scene, variant, planner, fault, seed, cost)
             for scene in scenes for variant in variants for fault in faults
             for seed in range(first_seed, first_seed + trials_for(scene, trials))]
 
@@ -198,11 +199,12 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
                  workers: int = 1, faults: Iterable[str] = ("none",),
                  planner: str = "rules", run_trial: TrialFn | None = None,
                  progress: bool = True, first_seed: int = 0, append: bool = False,
-                 retry_errors: bool = False) -> CampaignResult:
+                 retry_errors: bool = False, cost: str = "paper") -> CampaignResult:
     """Run (or resume) a campaign into out_dir and return its records.
 
     scenes/variants/faults: names from `protocol`; trials: N per condition (None: the paper's),
-    seeds from first_seed;
+    seeds from first_seed; cost: the cost model selection minimises ("paper", "calibrated"
+    or a calibrate --per-skill file);
     workers: trials run at once, each in a fresh process (0: sequentially in this process);
     run_trial: the trial function (default: `bt_arbrain.eval.trial.run_trial`); with workers > 0
     it must be picklable (a module-level function); progress: show progress on stderr.
@@ -218,7 +220,7 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
     """
     if workers < 0:
         raise ValueError(f"workers must be >= 0, got {workers}")
-    keys = plan_trials(scenes, variants, trials, faults, planner, first_seed)
+    keys = plan_trials(scenes, variants, trials, faults, planner, first_seed, cost)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     path = out / TRIALS_FILE

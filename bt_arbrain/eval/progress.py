@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 import time
-from typing import Any, TextIO
+from typing import Any, Callable, TextIO
 
 
 def format_duration(seconds: float) -> str:
@@ -35,11 +35,14 @@ def trial_line(record: dict[str, Any]) -> str:
 
 
 class Progress:
-    """Progress of `total` trials, of which `skipped` were already done before this run."""
+    """Progress of `total` trials, of which `skipped` were already done before this run;
+    `describe` turns a finished record into its line when the stream is not a terminal."""
 
     BAR_WIDTH = 24
 
-    def __init__(self, total: int, skipped: int = 0, stream: TextIO | None = None, enabled: bool = True):
+    def __init__(self, total: int, skipped: int = 0, stream: TextIO | None = None, enabled: bool = True,
+                 describe: Callable[[dict[str, Any]], str] = trial_line):
+        self.describe = describe
         self.total = total
         self.done = skipped
         self.done_here = 0
@@ -61,7 +64,7 @@ class Progress:
         if self.tty:
             self._draw()
         else:
-            print(f"[{self.done}/{self.total}] {trial_line(record)}", file=self.stream, flush=True)
+            print(f"[{self.done}/{self.total}] {self.describe(record)}", file=self.stream, flush=True)
 
     def close(self) -> None:
         """End the bar's line on a terminal."""

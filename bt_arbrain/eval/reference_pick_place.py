@@ -31,7 +31,7 @@ from bt_arbrain.catalog import BLOCK, BOWL
 from bt_arbrain.composition.common import grasp_z, safe_height
 from bt_arbrain.composition.pick_place import DROP_LIFT
 from bt_arbrain.geometry import wrap_angle, yaw_of
-from bt_arbrain.selection.cost import CostModel
+from bt_arbrain.selection.cost import LinearCostModel
 from bt_arbrain.types import AtomicAction, SceneState
 
 GRID_STEP = 0.02  # m: spacing of the candidate drop spots
@@ -96,7 +96,7 @@ def _approach(prev: Sequence[float], xy: Sequence[float], safe_z: float) -> floa
 
 
 def plan_cost(inst: _Instance, order: Sequence[str], yaws: Sequence[float], spots: Sequence[Sequence[float]],
-              model: CostModel) -> float:
+              model: LinearCostModel) -> float:
     """J (s) of one plan, from the motion above (every block placed on the bowl's floor)."""
     d = theta = 0.0
     prev = inst.start
@@ -127,7 +127,8 @@ def _spot_tuples(spots: np.ndarray, n: int) -> np.ndarray:
     return np.array(tuples, dtype=int).reshape(-1, n)
 
 
-def reference_optimum(scene: SceneState, region_name: str, model: CostModel, max_blocks: int = 4) -> ReferencePlan:
+def reference_optimum(scene: SceneState, region_name: str, model: LinearCostModel,
+                      max_blocks: int = 4) -> ReferencePlan:
     """The cheapest plan putting every block of `scene` into `region_name`, over every order,
     grasp yaw and grid drop-spot assignment. The cost separates: yaws only change theta,
     spots only change d, so each order's best yaws and best spots are found apart."""
@@ -166,7 +167,8 @@ def _turning(start_yaw: float, yaws: Sequence[float]) -> float:
     return total
 
 
-def cost_of_actions(scene: SceneState, region_name: str, actions: Sequence[AtomicAction], model: CostModel) -> float:
+def cost_of_actions(scene: SceneState, region_name: str, actions: Sequence[AtomicAction],
+                    model: LinearCostModel) -> float:
     """The reference's J (s) of a plan the planner chose: its order, grasp yaws and drop spots
     read off the actions, then costed by `plan_cost`, which shares no code with the skills'
     cost terms, so a disagreement shows an error in one of the two statements."""

@@ -17,7 +17,8 @@ is refused with its reason and nothing moves; a "how many" question is answered.
 
 Records (`--json`, one per command): {"index", "command", "grounded" (the goals, in the
 goal language), "refused", "answer", "success", "task_progress", "judged_against",
-"sim_time_s", "wall_time_s", "replans", "actions_executed", "failure_reason"}.
+"sim_time_s", "wall_time_s", "replans", "actions_executed", "failure_reason",
+"joint_margin_rad", "joint_margin_joint"} (the closest a joint came to its limit, and which).
 """
 from __future__ import annotations
 
@@ -25,13 +26,14 @@ import json
 import sys
 import time
 from dataclasses import dataclass
-from typing import IO, Any, Iterable, Iterator
+from typing import IO, Any, Callable, Iterable, Iterator
 
 from py_trees.common import Status
 
 from bt_arbrain import sim
 from bt_arbrain.bt import Brain, BrainConfig, PlanningFailed, Runner
 from bt_arbrain.bt.nodes.perceive import Observe
+from bt_arbrain.control.margin import MarginWatch
 from bt_arbrain.goal_language import GoalLanguageError, parse_task
 from bt_arbrain.grounding import GroundingError, RulesGrounder, make_grounder, task_to_json
 from bt_arbrain.grounding.equivalence import describe, same_task
@@ -79,6 +81,8 @@ class Session:
 
     def __init__(self, scene: str, seed: int = 0, scene_opts: Iterable[tuple[str, str]] = (), planner: str = "rules",
                  gui: bool = False) -> None:
+        #: Post-tick handlers added to every command's tree (e.g. a fault schedule's tick).
+        self.observers: list[Callable[[Any], None]] = []
         try:
             self.scene = sim.make_scene(scene, seed=seed, options=dict(scene_opts), gui=gui)
         except ValueError as exc:
@@ -117,7 +121,7 @@ class Session:
         record: dict[str, Any] = {"index": self.index, "command": line.command, "grounded": None, "refused": None,
                                   "answer": None, "success": False, "task_progress": 0.0, "judged_against": None,
                                   "sim_time_s": 0.0, "wall_time_s": 0.0, "replans": 0, "actions_executed": 0,
-                                  "failure_reason": ""}
+                                  "failure_reason": "", "joint_margin_rad": None, "joint_margin_joint": None}
         brain = Brain(self.scene.robot, self.scene.camera, line.command, BrainConfig(planner=self.planner),
                       self._grounder())
         self._clear_view(brain)
@@ -139,7 +143,12 @@ class Session:
             record["refused"] = record["failure_reason"] = f"expectation: {exc}"
             return record
         t0 = self.scene.robot.time()
-        outcome = Runner(brain, first).run()
+        runner = Runner(brain, first)
+        for observer in self.observers:
+            runner.observe(observer)
+        margins = MarginWatch(brain.kinematics.limits)
+        runner.observe(lambda _tree: margins.add(self.scene.robot.joint_positions()))
+        outcome = runner.run()
         record["sim_time_s"] = round(self.scene.robot.time() - t0, 3)
         self.scene.world.settle(REFEREE_SETTLE_S)
         report = self.scene.referee.report()
@@ -148,6 +157,8 @@ class Session:
                       failure_reason="" if report["success"] else (outcome.reason or "the referee judged the task "
                                                                                      "unfinished"),
                       wall_time_s=round(time.perf_counter() - wall0, 3))
+        if margins.worst is not None:  # the closest any joint came to its limit (rad), after every tick
+            record.update(joint_margin_rad=round(margins.worst.margin, 4), joint_margin_joint=margins.worst.joint + 1)
         self._remember(brain)
         return record
 

@@ -24,15 +24,18 @@ class TrialKey:
     planner: str
     fault: str
     seed: int
+    cost: str = "paper"  # the cost model selection minimises (selection.cost_model)
 
     @classmethod
     def of(cls, record: dict[str, Any]) -> "TrialKey":
-        """The key of a trial record (KeyError when a field is missing)."""
-        return cls(record["scene"], record["variant"], record["planner"], record["fault"], int(record["seed"]))
+        """The key of a trial record (KeyError when a field is missing; records from before
+        the cost model was a choice were selected under the paper's)."""
+        return cls(record["scene"], record["variant"], record["planner"], record["fault"], int(record["seed"]),
+                   record.get("cost", "paper"))
 
     def fields(self) -> dict[str, Any]:
         return {"scene": self.scene, "variant": self.variant, "planner": self.planner,
-                "fault": self.fault, "seed": self.seed}
+                "fault": self.fault, "seed": self.seed, "cost": self.cost}
 
 
 def _jsonable(value: Any) -> Any:

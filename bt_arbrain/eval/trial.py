@@ -23,7 +23,7 @@ from bt_arbrain.errors import ArbrainError
 from bt_arbrain.geometry import pose_from_xyzyaw
 from bt_arbrain.goal_language import GoalLanguageError, parse_task
 from bt_arbrain.grounding import GivenTaskGrounder, Grounder, make_grounder, task_to_json
-from bt_arbrain.selection import PlanResult
+from bt_arbrain.selection import CostModel, PlanResult, cost_model
 from bt_arbrain.types import GroundedTask
 
 from .faults import FaultSchedule
@@ -60,7 +60,8 @@ class TrialSpec:
     """What defines a trial. goals: a task in the goal language (JSON text) to carry out
     instead of grounding the command (with `goals_if_refused`, only when the planner
     cannot ground the command); expect: what the referee expects (JSON text) and
-    expect_source: its JUDGED_AGAINST name."""
+    expect_source: its JUDGED_AGAINST name; cost: the cost model selection minimises
+    ("paper", "calibrated" or a `calibrate --per-skill` file; `selection.cost_model`)."""
 
     scene: str
     seed: int = 0
@@ -73,6 +74,7 @@ class TrialSpec:
     goals_if_refused: bool = False
     expect: str = ""
     expect_source: str = "expectation"
+    cost: str = "paper"
 
 
 @dataclass
@@ -102,6 +104,14 @@ def validate_spec(spec: TrialSpec) -> None:
         raise BadInput(f"the {spec.scene} scene has no default command: give one, or a task with --goals TASK.json")
     if spec.expect_source not in JUDGED_AGAINST:
         raise BadInput(f"unknown expectation source {spec.expect_source!r}")
+    _cost_model(spec.cost)
+
+
+def _cost_model(which: str) -> CostModel:
+    try:
+        return cost_model(which)
+    except ValueError as exc:
+        raise BadInput(str(exc)) from None
 
 
 def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, Any]:
@@ -120,7 +130,7 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         faults = FaultSchedule(spec, scene)
         given = _given_task(spec)
         use_given = given is not None and not (spec.goals_if_refused and spec.command)
-        config = BrainConfig(planner=spec.planner, ablation=spec.variant)
+        config = BrainConfig(planner=spec.planner, ablation=spec.variant, cost_model=_cost_model(spec.cost))
         brain = Brain(scene.robot, scene.camera, command, config, given if use_given else _grounder(spec.planner))
         brain.perceive_scene()
         try:
@@ -167,6 +177,7 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
             "planner": spec.planner,
             "variant": spec.variant,
             "fault": spec.fault,
+            "cost": spec.cost,
             "success": bool(report["success"]),
             "task_progress": round(float(report["progress"]), 2),
             "sim_time_s": round(sim_time_s, 3),

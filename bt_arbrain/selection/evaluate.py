@@ -16,7 +16,7 @@ from bt_arbrain.composition import Option, PlanProblem
 from bt_arbrain.hand import HandState
 from bt_arbrain.skills import CostTerms
 
-from .cost import CostModel, sequence_terms
+from .cost import CostModel, sequence_cost
 from .feasibility import Feasibility, Obstacles, Trace, trace
 
 ExitKey = tuple
@@ -83,8 +83,8 @@ class EvaluatedProblem:
         walk = self._trace(option)
         segments = walk.segments
         poses = [option.entry, *walk.poses, (*option.exit.pose[:2], self.problem.safe_z, option.exit.pose[3])]
-        unit = Unit(option, self.model.of(walk.terms), walk.terms, self.key(option.exit), consumes=option.consumes,
-                    poses=poses)
+        body_cost = sum(self.model.action_cost(kind, terms) for kind, terms in walk.steps)
+        unit = Unit(option, body_cost, walk.terms, self.key(option.exit), consumes=option.consumes, poses=poses)
         unit.rejected = self.feasibility.outside_workspace(poses)
         landing = option.pickup.lands_near if option.pickup is not None else frozenset()
         if not unit.rejected and landing - self.movable:
@@ -106,7 +106,8 @@ class EvaluatedProblem:
         if head is None:
             head = self._pickups[key] = trace(option.entry_state, option.pickup.actions)
         tail = trace(head.end, option.body[len(option.pickup.actions):])
-        return Trace(head.terms + tail.terms, head.poses + tail.poses, head.segments + tail.segments, tail.end)
+        return Trace(head.terms + tail.terms, head.poses + tail.poses, head.segments + tail.segments, tail.end,
+                     head.steps + tail.steps)
 
     def conn(self, start: HandState, index: int) -> float:
         """Cost (s) of the approach Move from `start` to unit `index`'s entry. The cache is
@@ -116,8 +117,8 @@ class EvaluatedProblem:
         key = (id(start), id(option.entry_state))
         cost = self._conn.get(key)
         if cost is None:
-            terms = sequence_terms(start, [self.problem.connect(start, option, checked=False)])
-            cost = self._conn[key] = self.model.of(terms)
+            cost = self._conn[key] = sequence_cost(self.model, start,
+                                                   [self.problem.connect(start, option, checked=False)])[0]
         return cost
 
     def moves(self, done: frozenset[str], used: frozenset[str]) -> list[int]:
@@ -162,12 +163,14 @@ class EvaluatedProblem:
 
     def entry_bound(self) -> tuple[dict[int, float], dict[int, float]]:
         """Per usable unit, lower bounds (s) on its approach from the start and from any unit's
-        exit: a_d times the path length, which rises to safe_z first from a lower exit."""
+        exit: the approach Move's seconds per metre times the path length, which rises to
+        safe_z first from a lower exit."""
         safe_z = self.problem.safe_z
+        rate = self.model.approach_s_per_m
         exits = {tuple(round(v, 4) for v in u.option.exit.pose[:3]) for u in self.units if not u.rejected}
 
         def bound(e: tuple, entry: tuple) -> float:
-            return self.model.alpha_d * (max(0.0, safe_z - e[2])
+            return rate * (max(0.0, safe_z - e[2])
                                          + math.hypot(math.dist(e[:2], entry[:2]), entry[2] - max(e[2], safe_z)))
 
         start = self.problem.start.pose[:3]

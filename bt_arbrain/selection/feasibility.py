@@ -113,12 +113,14 @@ class Segment:
 @dataclass
 class Trace:
     """A sequence walked from a hand state: its summed cost terms, every pose it passes
-    through, its straight segments and the hand state it ends in."""
+    through, its straight segments, the hand state it ends in and each action's
+    (kind, terms), what a per-skill cost model prices."""
 
     terms: CostTerms
     poses: list[Pose]
     segments: list[Segment]
     end: HandState
+    steps: list[tuple[str, CostTerms]] = field(default_factory=list)
 
 
 def trace(start: HandState, actions: Sequence[AtomicAction]) -> Trace:
@@ -126,10 +128,13 @@ def trace(start: HandState, actions: Sequence[AtomicAction]) -> Trace:
     poses: list[Pose] = []
     segments: list[Segment] = []
     terms = CostTerms()
+    steps: list[tuple[str, CostTerms]] = []
     state = start
     for a in actions:
         skill = skills.get(a.kind)
-        terms = terms + skill.cost_terms(state, a)
+        step = skill.cost_terms(state, a)
+        steps.append((a.kind, step))
+        terms = terms + step
         prev = state.pose
         for wp in skill.waypoints(state, a):
             poses.append(wp)
@@ -137,7 +142,7 @@ def trace(start: HandState, actions: Sequence[AtomicAction]) -> Trace:
                 segments.append(Segment(tuple(prev[:3]), tuple(wp[:3]), state.holding, float(wp[3])))  # type: ignore[arg-type]
             prev = wp
         state = skill.predict(state, a)
-    return Trace(terms, poses, segments, state)
+    return Trace(terms, poses, segments, state, steps)
 
 
 class Obstacles:

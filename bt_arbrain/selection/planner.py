@@ -17,7 +17,7 @@ from bt_arbrain.grounding import Grounder
 from bt_arbrain.grounding.factory import make_grounder
 from bt_arbrain.types import ActionSequence, ExecutionRecord, GroundedTask, SceneState
 
-from .cost import CostModel
+from .cost import PAPER_COST, CostModel
 from .feasibility import Feasibility
 from .select import MODES, SelectionReport, select
 
@@ -45,7 +45,7 @@ def plan(
     mode: str = "cost",
     *,
     feasibility: Feasibility | None = None,
-    model: CostModel = CostModel(),
+    model: CostModel = PAPER_COST,
     seed: int = 0,
 ) -> PlanResult:
     """Gamma, Psi and argmin J in one call. Raises GroundingError (the command),

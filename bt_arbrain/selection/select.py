@@ -23,7 +23,7 @@ from bt_arbrain.hand import HandState
 from bt_arbrain.types import ActionSequence, ObjectDescriptor
 
 from . import search
-from .cost import CostModel, sequence_cost
+from .cost import PAPER_COST, CostModel, sequence_cost
 from .evaluate import EvaluatedProblem
 from .feasibility import Feasibility, Obstacles, pose_key, trace
 
@@ -65,7 +65,7 @@ def select(
     candidates: PlanProblem | Sequence[PlanProblem] | Sequence[ActionSequence],
     *,
     mode: str = "cost",
-    model: CostModel = CostModel(),
+    model: CostModel = PAPER_COST,
     feasibility: Feasibility | None = None,
     seed: int = 0,
     exact_limit: int = 8,

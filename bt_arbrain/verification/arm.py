@@ -8,6 +8,7 @@ from typing import Sequence
 
 import numpy as np
 
+from bt_arbrain.catalog import GRASP_YAW_PERIOD
 from bt_arbrain.geometry import wrap_angle, yaw_of
 
 from .context import ConditionContext
@@ -19,18 +20,26 @@ POS_TOL = 0.005
 YAW_TOL = 0.035  # 2 degrees
 
 
+def grasp_yaw_error(target: float, measured: float) -> float:
+    """|target - measured| (rad) up to the grasp's yaw symmetry, in [0, GRASP_YAW_PERIOD / 2]."""
+    d = abs(wrap_angle(target - measured)) % GRASP_YAW_PERIOD
+    return min(d, GRASP_YAW_PERIOD - d)
+
+
 @predicate("ee_at_pose")
 def ee_at_pose(
     ctx: ConditionContext, pose: Sequence[float], pos_tol: float = POS_TOL, yaw_tol: float = YAW_TOL,
     check_z: bool = True,
 ) -> Result:
     """End effector within pos_tol (m) and yaw_tol (rad) of pose [x, y, z, yaw]; check_z=False
-    ignores height (contact motions, where the force sets it)."""
+    ignores height (contact motions, where the force sets it). The yaw is compared modulo
+    the grasp's symmetry (GRASP_YAW_PERIOD): a motion may reach a yaw by its half-turn twin
+    to keep the wrist off its limit (control.wrist)."""
     err = np.asarray(pose[:3], dtype=float) - ee_xyz(ctx)
     if not check_z:
         err[2] = 0.0
     dist = float(np.linalg.norm(err))
-    dyaw = abs(wrap_angle(float(pose[3]) - yaw_of(ctx.robot.ee_pose)))
+    dyaw = grasp_yaw_error(float(pose[3]), yaw_of(ctx.robot.ee_pose))
     if dist > pos_tol:
         return False, f"end effector {dist * 1000:.1f} mm from the target (tolerance {pos_tol * 1000:.1f} mm)"
     if dyaw > yaw_tol:
@@ -40,8 +49,8 @@ def ee_at_pose(
 
 @predicate("ee_yaw_at")
 def ee_yaw_at(ctx: ConditionContext, yaw: float, tol: float = YAW_TOL) -> Result:
-    """End-effector yaw within tol (rad) of yaw."""
-    dyaw = abs(wrap_angle(float(yaw) - yaw_of(ctx.robot.ee_pose)))
+    """End-effector yaw within tol (rad) of yaw (modulo the grasp's symmetry, as ee_at_pose)."""
+    dyaw = grasp_yaw_error(float(yaw), yaw_of(ctx.robot.ee_pose))
     if dyaw > tol:
         return False, f"yaw off by {math.degrees(dyaw):.1f} deg (tolerance {math.degrees(tol):.1f})"
     return True, f"yaw within {math.degrees(dyaw):.1f} deg"

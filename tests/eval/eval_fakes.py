@@ -29,7 +29,7 @@ def fake_trial(spec: Any) -> dict[str, Any]:
     actions = synthetic_actions(rng, 6)
     sim_time = sum(a["sim_time_s"] for a in actions)
     return {"command": "synthetic", "scene": spec.scene, "seed": spec.seed, "planner": spec.planner,
-            "variant": spec.variant, "fault": spec.fault, "success": success,
+            "variant": spec.variant, "fault": spec.fault, "cost": spec.cost, "success": success,
             "task_progress": 100.0 if success else 50.0, "sim_time_s": sim_time, "wall_time_s": 0.01,
             "replans": spec.seed % 3, "actions_executed": len(actions), "plan_cost_s": sim_time / 1.25,
             "failure_reason": "" if success else "synthetic failure", "sticky_grasp": False, "actions": actions}

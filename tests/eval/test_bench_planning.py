@@ -14,9 +14,9 @@ from bt_arbrain.eval import bench_planning as bench
 from bt_arbrain.eval.reference_pick_place import GRID_STEP, cost_of_actions, reference_optimum
 from bt_arbrain.grounding import RulesGrounder
 from bt_arbrain.selection import Feasibility, select
-from bt_arbrain.selection.cost import CostModel
+from bt_arbrain.selection.cost import PAPER_COST
 
-MODEL = CostModel()
+MODEL = PAPER_COST
 
 
 @pytest.mark.parametrize("n, seed", [(1, 0), (2, 3), (3, 1), (4, 2)])

@@ -10,7 +10,7 @@ from bt_arbrain.composition import CompositionError, compose
 from bt_arbrain.composition.common import PREGRASP_MARGIN, top_z
 from bt_arbrain.composition.pick_place import OCCUPIED_GAP, SPOT_GAP, drop_spots
 from bt_arbrain.grounding import RulesGrounder
-from bt_arbrain.selection import CostModel, Feasibility, plan
+from bt_arbrain.selection import PAPER_COST, Feasibility, plan
 from bt_arbrain.selection.evaluate import EvaluatedProblem
 
 G = RulesGrounder()
@@ -216,7 +216,7 @@ def test_a_tip_that_lands_against_a_brick_waits_for_it_to_be_used():
     near = {o.pickup.label.split(" at ")[0]: o.pickup.lands_near for o in _units(problem, "brick_2")}
     assert near["shove brick_2 +thin axis"] == near["roll brick_2 +thin axis"] == {"brick_1"}
     assert near["shove brick_2 -thin axis"] == {"brick_5"}
-    ev = EvaluatedProblem(problem, CostModel(), Feasibility())
+    ev = EvaluatedProblem(problem, PAPER_COST, Feasibility())
     units = [u for u in ev.units if u.option.resource == "brick_2" and u.option.pickup.lands_near]
     assert units and all(u.option.pickup.lands_near <= u.needs for u in units)
 
@@ -227,7 +227,7 @@ def test_a_tip_that_lands_against_the_pyramid_is_rejected():
     # A side brick 3 cm from the base row: rolled towards it, it would land on the L0_1 slot.
     scene.objects["brick_6"] = scenes.brick(6, x, y + 0.065, 0.0, state="side")
     problem = problems("build a pyramid", scene)[0]
-    ev = EvaluatedProblem(problem, CostModel(), Feasibility())
+    ev = EvaluatedProblem(problem, PAPER_COST, Feasibility())
     towards = [u for u in ev.units if u.option.resource == "brick_6" and "the pyramid" in u.option.pickup.lands_near]
     away = [u for u in ev.units if u.option.resource == "brick_6" and not u.option.pickup.lands_near]
     assert towards and away

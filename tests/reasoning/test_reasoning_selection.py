@@ -11,7 +11,7 @@ from bt_arbrain.composition import compose
 from bt_arbrain.geometry import object_pose
 from bt_arbrain.grounding import RulesGrounder
 from bt_arbrain.hand import HandState
-from bt_arbrain.selection import CostModel, Feasibility, SelectionError, plan, search, select, sequence_cost
+from bt_arbrain.selection import PAPER_COST, Feasibility, SelectionError, plan, search, select, sequence_cost
 from bt_arbrain.selection.evaluate import EvaluatedProblem
 from bt_arbrain.types import ActionSequence, AtomicAction, ExecutionRecord, ObjectDescriptor
 
@@ -23,7 +23,7 @@ def problems(command, scene):
 
 
 def test_cost_model_is_the_papers():
-    model = CostModel()
+    model = PAPER_COST
     assert (model.alpha_d, model.alpha_theta, model.alpha_g) == (27.39, 2.72, 1.23)
     start = HandState((0.4, 0.0, 0.3, 0.0))
     actions = [AtomicAction("move", xi={"pose": [0.4, 0.5, 0.3, 1.0]}), AtomicAction("close", kappa={"width": 0.04})]
@@ -61,7 +61,7 @@ def test_dp_equals_explicit_brute_force_for_three_blocks():
 @pytest.mark.parametrize("layout", ["flat", "irregular"])
 def test_pyramid_dp_equals_brute_force_over_orders_and_assignments(layout):
     for problem in problems("build a pyramid", scenes.pyramid(layout)):
-        ev = EvaluatedProblem(problem, CostModel(), Feasibility())
+        ev = EvaluatedProblem(problem, PAPER_COST, Feasibility())
         exact, brute = search.exact(ev), search.brute_force(ev)
         assert exact.cost == pytest.approx(brute.cost, abs=1e-9)
         assert search.realise(ev, exact).cost == pytest.approx(exact.cost, abs=1e-9)
@@ -70,7 +70,7 @@ def test_pyramid_dp_equals_brute_force_over_orders_and_assignments(layout):
 def test_reported_cost_is_the_chained_sequence_cost():
     scene = scenes.pyramid("irregular")
     best, report = select(problems("build a pyramid", scene))
-    cost, _ = sequence_cost(CostModel(), HandState(scenes.HAND), best.actions)
+    cost, _ = sequence_cost(PAPER_COST, HandState(scenes.HAND), best.actions)
     assert best.cost == pytest.approx(cost) == pytest.approx(report.cost)
     assert [r["cost"] for r in report.ranking] == sorted(r["cost"] for r in report.ranking)
 
@@ -120,7 +120,7 @@ def test_object_on_top_of_a_block_blocks_its_grasp():
 
 def test_lower_brick_of_a_stack_waits_for_the_top_one():
     top_first = problems("build a pyramid", scenes.pyramid("irregular"))[0]
-    ev = EvaluatedProblem(top_first, CostModel(), Feasibility())
+    ev = EvaluatedProblem(top_first, PAPER_COST, Feasibility())
     assert {u.needs for u in ev.units if u.option.resource == "brick_3"} == {frozenset({"brick_4"})}
     assert all(not u.needs for u in ev.units if u.option.resource == "brick_4")
 

@@ -12,7 +12,7 @@ from bt_arbrain.composition import CompositionError, compose
 from bt_arbrain.composition.common import PALM_REACH
 from bt_arbrain.goal_language import parse_task
 from bt_arbrain.grounding import GivenTaskGrounder, GroundingError
-from bt_arbrain.selection import CostModel, Feasibility, plan, search
+from bt_arbrain.selection import PAPER_COST, Feasibility, plan, search
 from bt_arbrain.selection.evaluate import EvaluatedProblem
 from bt_arbrain.types import ExecutionRecord
 
@@ -195,7 +195,7 @@ def test_open_roles_are_assigned_at_the_optimum(case):
                  for b in blocks]
     result = planned(scene, *goals)
     task = GivenTaskGrounder(parse_task({"goals": goals})).ground("test", scene)
-    reference = min(search.exhaustive(EvaluatedProblem(p, CostModel(), Feasibility())).cost
+    reference = min(search.exhaustive(EvaluatedProblem(p, PAPER_COST, Feasibility())).cost
                     for p in compose(task, scene))
     assert result.sequence.cost == pytest.approx(reference, rel=1e-9)
     values = [list(b.values())[0] for b in result.sequence.bindings.values()] if case != "any two in the bowl" else \

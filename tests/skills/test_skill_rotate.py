@@ -9,7 +9,8 @@ from py_trees.common import Status
 from skill_helpers import HOME, act
 
 from bt_arbrain import skills
-from bt_arbrain.geometry import wrap_angle, yaw_of
+from bt_arbrain.geometry import yaw_of
+from bt_arbrain.verification.arm import grasp_yaw_error
 
 Rotate = skills.get("rotate")
 
@@ -31,6 +32,7 @@ def test_theta_is_the_shortest_way_round():
 
 # ---- in the simulator -------------------------------------------------------------------
 def test_rotate_turns_plus_and_minus_90_degrees_in_place(skill_bench):
+    """Each rotation ends at its yaw modulo the grasp's half-turn symmetry, in place."""
     bench = skill_bench("pick-place", blocks="1")
     assert bench.run(act("move", xi={"pose": [0.45, 0.15, 0.20, 0.0]})).status == Status.SUCCESS
     for yaw in (math.pi / 2, 0.0, -math.pi / 2):
@@ -38,6 +40,8 @@ def test_rotate_turns_plus_and_minus_90_degrees_in_place(skill_bench):
         a = act("rotate", xi={"yaw": yaw})
         run = bench.run(a)
         assert run.status == Status.SUCCESS, run.message
-        assert abs(wrap_angle(yaw_of(run.state.ee_pose) - yaw)) < 0.01
+        # The same grasp: the yaw or, where it would run joint 7 near its limit (-90 deg
+        # here), its half-turn twin (control.wrist).
+        assert grasp_yaw_error(yaw, yaw_of(run.state.ee_pose)) < 0.01
         assert np.linalg.norm(run.state.ee_pose[:3, 3] - before) < 0.002  # in place
         assert bench.check(Rotate.verification(a)[0])[0]

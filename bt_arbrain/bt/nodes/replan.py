@@ -7,8 +7,9 @@ Every step is a node of the tree (visible in `--show-tree`, `--log` and the outc
     {-} Replan
         --> replans left?          budget check; records why the run is replanning
         -^- recover                a failed recovery motion is noted, not fatal
-            {-} recover motion     open, rise, clear view, home if a joint is near its
-                                   limit (Skill nodes, skills.homing)
+            {-} recover motion     open, rise, clear view (in joint space if the Cartesian
+                                   move stalls), home if a joint is near its limit
+                                   (Skill nodes, skills.homing)
         --> replan: perceive
         --> plan again             ground, compose, select; RUNNING until swapped
 """
@@ -115,7 +116,11 @@ class Replan(TreeNode, py_trees.composites.Sequence):
         motion = py_trees.composites.Sequence("recover motion", memory=True, children=[
             SkillNode("recover: open", brain, AtomicAction("release", kappa={"width": RECOVERY_OPENING})),
             rise("recover: rise", brain),
-            SkillNode("recover: clear view", brain, AtomicAction("move", xi={"pose": list(brain.config.observe_pose)})),
+            py_trees.composites.Selector("recover: clear view", memory=True, children=[
+                SkillNode("recover: clear view", brain,
+                          AtomicAction("move", xi={"pose": list(brain.config.observe_pose)})),
+                JointHoming("recover: clear view in joint space", brain.skill_ctx, target=brain.config.observe_pose),
+            ]),
             JointHoming("recover: home at the observe pose", brain.skill_ctx),
         ])
         super().__init__(name, memory=True, children=[
