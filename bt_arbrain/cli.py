@@ -65,6 +65,13 @@ def _trial_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gui", action="store_true", help="open the pybullet GUI (needs a display)")
     p.add_argument("--record", metavar="FILE.mp4", help="write a video of the run from the scene camera")
     p.add_argument("--log", metavar="FILE.jsonl", help="record every node status transition")
+    p.add_argument("--rerun", metavar="FILE.rrd",
+                   help="write a Rerun recording: frames, segments, objects, plans, the hand's path, forces, joints "
+                        "and the tree's transitions on the robot clock (open with `rerun FILE.rrd`; needs the "
+                        "rerun extra)")
+    p.add_argument("--rerun-connect", metavar="ADDR",
+                   help="stream the recording live to a running Rerun viewer, e.g. "
+                        "rerun+http://127.0.0.1:9876/proxy")
     p.add_argument("--goals", metavar="TASK.json",
                    help="carry out a task written in the goal language (docs/goal-language.md) instead of "
                         "grounding the command")
@@ -151,6 +158,8 @@ def build_parser() -> argparse.ArgumentParser:
                                                       "{\"command\", \"expect\"} carries an expectation)")
     ses.add_argument("--gui", action="store_true", help="open the pybullet GUI (needs a display)")
     ses.add_argument("--json", action="store_true", help="one JSON record per command")
+    ses.add_argument("--rerun", metavar="FILE.rrd", help="log every command to one Rerun recording (rerun extra)")
+    ses.add_argument("--rerun-connect", metavar="ADDR", help="stream the recording to a running Rerun viewer")
 
     cal = sub.add_parser("calibrate", help="fit the cost coefficients from logged executions",
                          description="Fit the paper's cost form t = α_d d + α_θ θ + α_g g to executed actions "
@@ -217,7 +226,9 @@ def _run_trial(args: argparse.Namespace, command: str, tree_file: str | None = N
                      fault=args.fault, command=command, scene_opts=_scene_opts(args.scene_opt),
                      goals=_task_file(args.goals, "task"), expect=_task_file(args.expect, "expectation"),
                      cost=args.cost)
+    _check_rerun(args)
     options = RunOptions(show_tree=args.show_tree, log_path=args.log, record_path=args.record, gui=args.gui,
+                         rerun_path=args.rerun, rerun_connect=args.rerun_connect,
                          save_tree=getattr(args, "save_tree", None), tree_file=tree_file,
                          tree_stream=sys.stderr if args.json else sys.stdout)
     try:
@@ -225,6 +236,16 @@ def _run_trial(args: argparse.Namespace, command: str, tree_file: str | None = N
     except BadInput as exc:
         raise CliError(str(exc)) from None
     return _print_result(result, args.json)
+
+
+def _check_rerun(args: argparse.Namespace) -> None:
+    """A recording needs the rerun extra: say so before anything runs."""
+    if not (getattr(args, "rerun", None) or getattr(args, "rerun_connect", None)):
+        return
+    import importlib.util
+
+    if importlib.util.find_spec("rerun") is None:
+        raise CliError("--rerun needs the Rerun SDK: pip install 'bt_arbrain[rerun]'")
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -345,8 +366,10 @@ def cmd_session(args: argparse.Namespace) -> int:
                 raise CliError(f"{args.script}: cannot read the script ({exc.strerror})") from None
         else:
             lines = interactive_lines(sys.stdin)
+        _check_rerun(args)
         records = run_session(args.scene, args.seed, _scene_opts(args.scene_opt), lines, planner=args.planner,
-                              as_json=args.json, gui=args.gui)
+                              as_json=args.json, gui=args.gui, rerun_path=args.rerun,
+                              rerun_connect=args.rerun_connect)
     except BadInput as exc:
         raise CliError(str(exc)) from None
     ran = [r for r in records if r["grounded"] is not None]

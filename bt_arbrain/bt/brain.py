@@ -21,7 +21,16 @@ from bt_arbrain.robot import Camera, Robot
 from bt_arbrain.selection import Feasibility, PlanResult, SelectionError, SelectionReport, ik_reachable, plan
 from bt_arbrain.selection.cost import PAPER_COST, CostModel, sequence_cost
 from bt_arbrain.skills.context import SkillContext
-from bt_arbrain.types import Condition, ExecutionRecord, GroundedGoal, GroundedTask, RobotState, RunState, SceneState
+from bt_arbrain.types import (
+    RGBD,
+    Condition,
+    ExecutionRecord,
+    GroundedGoal,
+    GroundedTask,
+    RobotState,
+    RunState,
+    SceneState,
+)
 
 #: A verified pyramid slot is undone only when plainly empty: no brick centre within
 #: SLOT_GONE (m) of it, and nothing within SLOT_COVER (m, xy) of it more than SLOT_COVER_Z
@@ -74,6 +83,7 @@ class Brain:
         self.skill_ctx = SkillContext.create(robot, self.kinematics, steps_per_tick=config.steps_per_tick,
                                              perceive=self.perceive_scene)
         self.state = RunState()
+        self.last_frame: RGBD | None = None  # the frame S_t was perceived from
         self._last_failure = ""
 
     # ---- the run state, by name --------------------------------------------------------
@@ -107,6 +117,7 @@ class Brain:
         and refresh S_t, keeping object identities from the last one."""
         frame = fresh_frame(self.camera, self.robot, self.skill_ctx.hold_command())
         scene = perceive(frame, self.robot_state(), previous=self.state.scene)
+        self.last_frame = frame
         if self.config.ablation == "no-state-inference":
             for obj in scene.objects.values():  # the ablation: every brick believed flat
                 if obj.concept == "brick":

@@ -94,6 +94,7 @@ class Runner:
         self.tree.replace_subtree(self.slot.id, subtree)
         self._close_ports(self.slot)
         self.slot = subtree
+        self.plan = plan_result  # the plan now running (observers compare it by identity)
         self.brain.plan_installed(plan_result.sequence.bindings)
         return spec
 

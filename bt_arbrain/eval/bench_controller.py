@@ -12,6 +12,11 @@ the limits held where they bind.
   closest approach to each kind of bound: position margin (rad, min over joints and steps
   of the distance to the nearer bound; about 0 where a bound was reached) and speed margin
   (rad/s, min of bound - |speed|; about 0 where the speed bound bound).
+- Posture: a tour of TOUR_POSES random top-down poses with random yaws over the table,
+  each reached along a straight line at the simulator's 240 Hz and held (at most 3 s)
+  until within 1.5 mm, the wrist choosing each yaw (control.wrist): the smallest
+  joint-limit margin over the tour (rad) and the targets missed, beside the same tour
+  with every yaw driven as asked ("tour_unturned_*").
 Kinematic model throughout: q <- q_next, no physics.
 
     python -m bt_arbrain.eval.bench_controller        # prints the JSON of run(compare=True)
@@ -26,14 +31,18 @@ import os
 import sys
 import time
 import warnings
+from dataclasses import dataclass
 from typing import Iterator
 
 import numpy as np
 import pybullet_data
 
 from bt_arbrain.control import CartesianQPController, ControlError, LinearTrajectory, PandaKinematics
+from bt_arbrain.control.margin import limit_margin
 from bt_arbrain.control.solvers import BoxQPSolver, make_solver
-from bt_arbrain.geometry import pose_from_xyzyaw, rotation_angle
+from bt_arbrain.control.wrist import choose_wrist_turns
+from bt_arbrain.geometry import pose_from_xyzyaw, rotation_angle, yaw_of
+from bt_arbrain.verification.arm import grasp_yaw_error
 
 DT = 1e-3
 START = (0.4, -0.1, 0.25, 0.0)
@@ -46,6 +55,13 @@ UNREACHABLE = (1.2, 0.3, 0.4, 3.0)
 GRAZE_START = (0.45, 0.0, 0.3, 0.0)
 GRAZE_YAW_RATE = 1.0  # rad/s of commanded yaw, held for GRAZE_S
 GRAZE_S = 6.0
+#: The posture tour: poses, the table box they are drawn from (x, y, z ranges, m), the
+#: control period (s), the hold before a target counts as missed (s) and its tolerance (m).
+TOUR_POSES = 80
+TOUR_BOX = ((0.35, 0.65), (-0.25, 0.25), (0.05, 0.35))
+TOUR_DT = 1.0 / 240.0
+TOUR_HOLD_S = 3.0
+TOUR_TOL = 1.5e-3
 #: Backends compared by `run(compare=True)`; the first is the controller's default.
 SOLVERS = ("daqp", "osqp", "qpsolvers+daqp", "qpsolvers+osqp")
 URDF = os.path.join(pybullet_data.getDataPath(), "franka_panda", "panda.urdf")
@@ -175,16 +191,74 @@ def _grazing_run(kin: PandaKinematics, solver: str) -> dict:
     return {**bounds.figures("grazing_"), "grazing_refused_steps": refused}
 
 
+@dataclass(frozen=True)
+class TourResult:
+    """A posture tour: the smallest joint-limit margin (rad) and its joint (1-based), the
+    targets not reached within TOUR_TOL after TOUR_HOLD_S, and the largest yaw error at
+    the targets modulo the grasp's half-turn symmetry (rad)."""
+
+    min_margin_rad: float
+    joint: int
+    missed: int
+    max_yaw_error_rad: float
+
+
+def random_tour(kin: PandaKinematics, seed: int = 4, poses: int = TOUR_POSES, wrist: bool = True,
+                solver: str = "daqp") -> TourResult:
+    """Drive the tour of `poses` random targets (seeded) from the nominal posture; `wrist`:
+    let `choose_wrist_turns` pick each yaw's half-turn twin where the planned one would
+    run a joint into its limit."""
+    rng = np.random.default_rng(seed)
+    ctrl = CartesianQPController(kin, TOUR_DT, solver=solver)
+    q = kin.nominal.copy()
+    worst = limit_margin(q, kin.limits)
+    missed, yaw_err = 0, 0.0
+
+    def track(q_next: np.ndarray) -> np.ndarray:
+        nonlocal worst
+        m = limit_margin(q_next, kin.limits)
+        worst = m if m.margin < worst.margin else worst
+        return q_next
+
+    for _ in range(poses):
+        target = tuple(float(rng.uniform(*r)) for r in TOUR_BOX) + (float(rng.uniform(-math.pi, math.pi)),)
+        chosen = choose_wrist_turns(kin, q, [target]).waypoints[0] if wrist else target
+        T_goal = pose_from_xyzyaw(chosen)
+        traj = LinearTrajectory(kin.fk(q), T_goal, v_max=0.5, w_max=2.0)
+        for k in range(int(math.ceil(traj.duration / TOUR_DT))):
+            T, twist = traj.sample(k * TOUR_DT)
+            q = track(ctrl.step(q, T, twist))
+        for _ in range(int(TOUR_HOLD_S / TOUR_DT)):
+            if np.linalg.norm(kin.fk(q)[:3, 3] - T_goal[:3, 3]) < TOUR_TOL:
+                break
+            q = track(ctrl.step(q, T_goal))
+        reached = kin.fk(q)
+        missed += int(np.linalg.norm(reached[:3, 3] - T_goal[:3, 3]) >= TOUR_TOL)
+        yaw_err = max(yaw_err, grasp_yaw_error(target[3], yaw_of(reached)))
+    return TourResult(worst.margin, worst.joint + 1, missed, yaw_err)
+
+
+def _tour_run(kin: PandaKinematics, solver: str) -> dict:
+    out = {}
+    for prefix, wrist in (("tour_", True), ("tour_unturned_", False)):
+        t = random_tour(kin, wrist=wrist, solver=solver)
+        out |= {f"{prefix}min_limit_margin_rad": t.min_margin_rad, f"{prefix}margin_joint": t.joint,
+                f"{prefix}targets_missed": t.missed, f"{prefix}max_yaw_error_rad": t.max_yaw_error_rad}
+    return out | {"tour_poses": TOUR_POSES}
+
+
 def run(solver: str = "daqp", compare: bool = False) -> dict:
     """Benchmark the controller with `solver`: the standard motion {"step_us_median",
     "step_us_p99", "max_limit_violation" (rad), "position_margin_rad", "speed_margin_rad_s",
     "final_pos_err_mm", "final_rot_err_deg", "solver", "steps"}, the limit cases
-    ("unreachable_*", "grazing_*": the same limit figures, refused steps); with
+    ("unreachable_*", "grazing_*": the same limit figures, refused steps), the posture
+    tour ("tour_*", "tour_unturned_*": smallest limit margin, its joint, targets missed); with
     compare=True also {"comparison": {solver name: the standard and unreachable runs}} over
     SOLVERS ("qpsolvers+osqp" is OSQP with its default tolerances)."""
     kin = PandaKinematics(URDF)
     _standard_run(kin, solver)  # warm-up: imports, first-call allocations
-    result = _standard_run(kin, solver) | _unreachable_run(kin, solver) | _grazing_run(kin, solver)
+    result = (_standard_run(kin, solver) | _unreachable_run(kin, solver) | _grazing_run(kin, solver)
+              | _tour_run(kin, solver))
     if compare:
         result["comparison"] = {}
         for name in SOLVERS:

@@ -83,6 +83,8 @@ class Session:
                  gui: bool = False) -> None:
         #: Post-tick handlers added to every command's tree (e.g. a fault schedule's tick).
         self.observers: list[Callable[[Any], None]] = []
+        #: A Rerun RecordingStream every command is logged to (`rerun_recorder.open_recording`).
+        self.recording: Any = None
         try:
             self.scene = sim.make_scene(scene, seed=seed, options=dict(scene_opts), gui=gui)
         except ValueError as exc:
@@ -148,7 +150,16 @@ class Session:
             runner.observe(observer)
         margins = MarginWatch(brain.kinematics.limits)
         runner.observe(lambda _tree: margins.add(self.scene.robot.joint_positions()))
+        recorder = None
+        if self.recording is not None:
+            from .rerun_recorder import RerunRecorder  # imports rerun: only when recording
+
+            recorder = RerunRecorder(brain, runner, self.recording)
+            runner.observe(recorder)
+            self.recording.log("session/command", recorder.rr.TextLog(f"[{self.index}] {line.command}"))
         outcome = runner.run()
+        if recorder is not None:
+            recorder.finish()
         record["sim_time_s"] = round(self.scene.robot.time() - t0, 3)
         self.scene.world.settle(REFEREE_SETTLE_S)
         report = self.scene.referee.report()
@@ -255,14 +266,26 @@ def interactive_lines(stream: IO[str], prompt: str = "arbrain> ") -> Iterator[st
 
 def run_session(scene: str, seed: int, scene_opts: Iterable[tuple[str, str]], lines: Iterable[str],
                 planner: str = "rules", as_json: bool = False, out: IO[str] = sys.stdout,
-                gui: bool = False) -> list[dict[str, Any]]:
-    """Run every command of `lines` on one world, printing each verdict as it comes."""
+                gui: bool = False, rerun_path: str | None = None,
+                rerun_connect: str | None = None) -> list[dict[str, Any]]:
+    """Run every command of `lines` on one world, printing each verdict as it comes; with
+    `rerun_path` / `rerun_connect`, every command is logged to one Rerun recording."""
     records = []
     with Session(scene, seed, scene_opts, planner, gui) as session:
-        for line in read_lines(lines):
-            record = session.run(line)
-            records.append(record)
-            print(json.dumps(record) if as_json else verdict_text(record), file=out, flush=True)
+        if rerun_path or rerun_connect:
+            from .rerun_recorder import open_recording
+
+            session.recording = open_recording(rerun_path, rerun_connect)
+        try:
+            for line in read_lines(lines):
+                record = session.run(line)
+                records.append(record)
+                print(json.dumps(record) if as_json else verdict_text(record), file=out, flush=True)
+        finally:
+            if session.recording is not None:
+                from .rerun_recorder import close_recording
+
+                close_recording(session.recording)
     return records
 
 

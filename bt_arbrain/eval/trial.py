@@ -88,6 +88,8 @@ class RunOptions:
     gui: bool = False
     save_tree: str | None = None
     tree_file: str | None = None  # exec: run this tree instead of compiling a plan
+    rerun_path: str | None = None  # write a Rerun recording (.rrd) of the run
+    rerun_connect: str | None = None  # stream the recording to a Rerun viewer at this address
     extra: dict[str, Any] = field(default_factory=dict)
 
 
@@ -145,6 +147,7 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         t_start = scene.robot.time()
         log_file = open(options.log_path, "w") if options.log_path else None
         recorder = VideoRecorder(scene, options.record_path) if options.record_path else None
+        rerun = None
         try:
             try:
                 runner = Runner(brain, first, root_file=root_file, plan_spec=plan_spec)
@@ -159,6 +162,11 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
             runner.observe(lambda _tree: margins.add(scene.robot.joint_positions()))
             if recorder is not None:
                 runner.observe(recorder)
+            if options.rerun_path or options.rerun_connect:
+                from .rerun_recorder import RerunRecorder, open_recording  # imports rerun: only when asked
+
+                rerun = RerunRecorder(brain, runner, open_recording(options.rerun_path, options.rerun_connect))
+                runner.observe(rerun)
             if options.save_tree:
                 save_tree(runner.plan_spec, options.save_tree, command=command)
             outcome = runner.run()
@@ -167,6 +175,11 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
                 log_file.close()
             if recorder:
                 recorder.close()
+            if rerun is not None:
+                from .rerun_recorder import close_recording
+
+                rerun.finish()
+                close_recording(rerun.rec)
         sim_time_s = scene.robot.time() - t_start
         scene.world.settle(REFEREE_SETTLE_S)  # the referee judges a world at rest, not mid-bounce
         report = scene.referee.report()

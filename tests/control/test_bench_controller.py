@@ -30,3 +30,14 @@ def test_an_unreachable_target_drives_joints_to_their_speed_bounds_without_cross
 def test_a_wrist_turn_past_its_range_stops_on_the_position_bound(report):
     assert report["grazing_position_margin_rad"] == pytest.approx(0.0, abs=1e-6)
     assert report["grazing_max_limit_violation"] <= 1e-9 and report["grazing_refused_steps"] == 0
+
+
+def test_a_long_random_tour_stays_inside_the_limit_margin(report):
+    """The posture tour (80 random top-down poses over the table, random yaws, QP on the
+    kinematic model at 240 Hz, each target held until within 1.5 mm, the wrist choosing
+    each yaw): every target is reached, and no joint comes within 0.1 rad of its limit.
+    Driving every yaw as asked, the same tour folds the arm against its limits."""
+    assert report["tour_poses"] == 80
+    assert report["tour_targets_missed"] == 0 and report["tour_max_yaw_error_rad"] < 0.02
+    assert report["tour_min_limit_margin_rad"] >= 0.1
+    assert report["tour_unturned_min_limit_margin_rad"] < 0.1 and report["tour_unturned_targets_missed"] > 0

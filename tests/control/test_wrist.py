@@ -1,19 +1,14 @@
 """The wrist's half-turn choice: turns that would run a joint into its limit take the twin
-yaw; a long random tour of top-down poses stays inside the limit margin with it."""
+yaw, turns with room are driven as planned. (The long random tour that stays inside the
+limit margin with it is the controller bench's, tests/control/test_bench_controller.py.)"""
 from __future__ import annotations
 
 import math
 
-import numpy as np
-
-from bt_arbrain.control import CartesianQPController
 from bt_arbrain.control.margin import limit_margin
-from bt_arbrain.control.trajectory import LinearTrajectory
 from bt_arbrain.control.wrist import WRIST_MARGIN, choose_wrist_turns
 from bt_arbrain.geometry import pose_from_xyzyaw, wrap_angle, yaw_of
 from bt_arbrain.verification.arm import grasp_yaw_error
-
-DT = 1.0 / 240.0
 
 
 def posture_at(kin, xyz, q7):
@@ -73,34 +68,3 @@ def test_grasp_yaw_error_is_modulo_half_a_turn():
     assert math.isclose(grasp_yaw_error(0.0, 0.3), 0.3)
     assert math.isclose(grasp_yaw_error(0.0, math.pi - 0.3), 0.3)
     assert grasp_yaw_error(1.0, -2.0) <= math.pi / 2
-
-
-def test_a_long_random_tour_stays_inside_the_limit_margin(kin):
-    """80 random top-down poses over the table, random yaws, each reached along a straight
-    line by the QP controller (kinematic model, 240 Hz) and then held (at most 3 s) until
-    within 1.5 mm, the wrist choosing each yaw: every target is reached and no joint ever
-    comes within 0.1 rad of its limit. (Without the choice the same tour folds the arm
-    against its limits: margin 0.02 rad, a dozen targets missed by 4-60 cm.)"""
-    rng = np.random.default_rng(4)
-    ctrl = CartesianQPController(kin, DT)
-    q = kin.nominal.copy()
-    worst = limit_margin(q, kin.limits).margin
-    for _ in range(80):
-        target = (rng.uniform(0.35, 0.65), rng.uniform(-0.25, 0.25), rng.uniform(0.05, 0.35),
-                  rng.uniform(-math.pi, math.pi))
-        (chosen,) = choose_wrist_turns(kin, q, [target]).waypoints
-        T_goal = pose_from_xyzyaw(chosen)
-        traj = LinearTrajectory(kin.fk(q), T_goal, v_max=0.5, w_max=2.0)
-        for k in range(int(math.ceil(traj.duration / DT))):
-            T, twist = traj.sample(k * DT)
-            q = ctrl.step(q, T, twist)
-            worst = min(worst, limit_margin(q, kin.limits).margin)
-        for _ in range(int(3.0 / DT)):
-            if np.linalg.norm(kin.fk(q)[:3, 3] - T_goal[:3, 3]) < 1.5e-3:
-                break
-            q = ctrl.step(q, T_goal)
-            worst = min(worst, limit_margin(q, kin.limits).margin)
-        reached = kin.fk(q)
-        assert np.linalg.norm(reached[:3, 3] - T_goal[:3, 3]) < 1.5e-3
-        assert grasp_yaw_error(target[3], yaw_of(reached)) < 0.02
-    assert worst >= 0.1

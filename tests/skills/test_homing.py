@@ -82,3 +82,20 @@ def test_min_jerk_starts_and_ends_at_rest():
     eps = 1e-4
     assert (min_jerk(eps) - min_jerk(0.0)) / eps < 1e-6
     assert (min_jerk(1.0) - min_jerk(1.0 - eps)) / eps < 1e-6
+
+
+def test_joint_space_move_to_a_target_pose_and_its_refusal():
+    """The recovery's fallback: from a folded posture, the hand is brought to the target
+    pose in joint space; a pose no posture reaches is refused with FAILURE, nothing moved."""
+    scene, ctx, _ = drifted_context()
+    kin = ctx.kinematics
+    target = (0.3, 0.1, 0.4, 0.5)
+    assert run(JointHoming("to target", ctx, target=target)) == Status.SUCCESS
+    reached = kin.fk(scene.robot.joint_positions())
+    np.testing.assert_allclose(reached[:3, 3], target[:3], atol=3e-3)
+    assert limit_margin(scene.robot.joint_positions(), kin.limits).margin > 0.3
+    q_before = scene.robot.joint_positions().copy()
+    node = JointHoming("out of reach", ctx, target=(1.5, 0.0, 0.4, 0.0))
+    assert run(node) == Status.FAILURE and "refused" in node.feedback_message
+    np.testing.assert_allclose(scene.robot.joint_positions(), q_before, atol=2e-3)
+    scene.close()
