@@ -63,7 +63,10 @@ def _trial_args(p: argparse.ArgumentParser) -> None:
     p.add_argument("--fault", default="none", help=f"injected disturbance: {', '.join(FAULTS)}")
     p.add_argument("--show-tree", action="store_true", help="draw the behaviour tree live as statuses change")
     p.add_argument("--gui", action="store_true", help="open the pybullet GUI (needs a display)")
-    p.add_argument("--record", metavar="FILE.mp4", help="write a video of the run from the scene camera")
+    p.add_argument("--record", metavar="FILE.mp4",
+                   help="write a captioned video of the run (robot time, goals verified, replans, running action)")
+    p.add_argument("--record-view", default="perspective", choices=("perspective", "overhead"),
+                   help="--record films the arm and table in perspective (default) or the brain's overhead camera")
     p.add_argument("--log", metavar="FILE.jsonl", help="record every node status transition")
     p.add_argument("--rerun", metavar="FILE.rrd",
                    help="write a Rerun recording: frames, segments, objects, plans, the hand's path, forces, joints "
@@ -227,7 +230,8 @@ def _run_trial(args: argparse.Namespace, command: str, tree_file: str | None = N
                      goals=_task_file(args.goals, "task"), expect=_task_file(args.expect, "expectation"),
                      cost=args.cost)
     _check_rerun(args)
-    options = RunOptions(show_tree=args.show_tree, log_path=args.log, record_path=args.record, gui=args.gui,
+    options = RunOptions(show_tree=args.show_tree, log_path=args.log, record_path=args.record,
+                         record_view=args.record_view, gui=args.gui,
                          rerun_path=args.rerun, rerun_connect=args.rerun_connect,
                          save_tree=getattr(args, "save_tree", None), tree_file=tree_file,
                          tree_stream=sys.stderr if args.json else sys.stdout)

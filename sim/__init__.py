@@ -16,11 +16,13 @@ from .scene import Scene  # noqa: E402
 from .scenes import SCENES, make_scene, scene_options  # noqa: E402
 from .scenes.options import SceneOptionError  # noqa: E402
 from .scripted import hold, ik, move_hand  # noqa: E402
+from .spectator import Spectator, SpectatorView  # noqa: E402
 from .tasks import TabletopTrial, tabletop_trial, tabletop_trials  # noqa: E402
 from .world import DT, SimWorld  # noqa: E402
 
 __all__ = [
     "DT", "HOME_Q", "SCENES", "CleanBoardReferee", "GoalReferee", "PickPlaceReferee", "PyramidReferee", "Referee",
-    "Scene", "SceneOptionError", "SimCamera", "SimRobot", "SimWorld", "TabletopTrial", "default_goals",
+    "Scene", "SceneOptionError", "SimCamera", "SimRobot", "SimWorld", "Spectator", "SpectatorView", "TabletopTrial",
+    "default_goals",
     "goal_referee", "hold", "ik", "make_scene", "move_hand", "scene_options", "tabletop_trial", "tabletop_trials",
 ]

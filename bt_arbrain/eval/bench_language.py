@@ -37,6 +37,7 @@ import numpy as np
 import yaml
 
 from bt_arbrain.catalog import BOWL
+from bt_arbrain.eval.progress import terminal_bar
 from bt_arbrain.geometry import object_pose, pose_from_xyzyaw
 from bt_arbrain.goal_language import GoalLanguageError, TaskSpec, parse_task
 from bt_arbrain.goal_language import task_to_json as spec_to_json
@@ -310,6 +311,7 @@ def run(planner: str = "rules", corpus: Path | str | None = None, replay: bool =
     if planner == "rules":
         grammar.clear_cache()
         _warm_up(make)
+    bar = terminal_bar(len(entries) * (2 if planner == "rules" else 1))
     for entry in entries:
         scene = scenes.setdefault(entry.scene, SCENES[entry.scene]())
         ground = make(entry)
@@ -317,12 +319,15 @@ def run(planner: str = "rules", corpus: Path | str | None = None, replay: bool =
         verdict, got = judge(entry, scene, ground)
         ms = (time.perf_counter() - t0) * 1000.0
         outcomes.append(Outcome(entry, verdict, got, ms))
+        bar.advance()
     if planner == "rules":  # every command again, its parse not remembered from the run above
         for entry in entries:
             grammar.clear_cache()
             t0 = time.perf_counter()
             judge(entry, scenes[entry.scene], make(entry))
             cold.append((time.perf_counter() - t0) * 1000.0)
+            bar.advance()
+    bar.close()
     return summary(outcomes, planner, cold, replay)
 
 

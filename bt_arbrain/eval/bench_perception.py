@@ -38,6 +38,7 @@ from typing import Any, Callable
 import numpy as np
 
 from bt_arbrain import catalog
+from bt_arbrain.eval.progress import terminal_bar
 from bt_arbrain.geometry import object_pose, rotation_angle, yaw_distance, yaw_of
 from bt_arbrain.perception import perceive
 from bt_arbrain.perception.tracking import greedy_match
@@ -371,6 +372,7 @@ def run(n_scenes: int = 52, depth_noise: float = 0.0, seed0: int = 0, n_stages: 
     for j in range(n_tabletop):
         case = TABLETOP_CASES[j % len(TABLETOP_CASES)]
         jobs.append((f"tabletop{case.__name__}", "tabletop", tabletop_options(j), seed0 + TABLETOP_SEED + j, case))
+    bar = terminal_bar(len(jobs))
     for group, name, options, seed, case in jobs:
         tally = groups.setdefault(group, Tally())
         scene = make_scene(name, seed, {**options, "depth_noise": str(depth_noise)})
@@ -379,6 +381,8 @@ def run(n_scenes: int = 52, depth_noise: float = 0.0, seed0: int = 0, n_stages: 
             tally.add(score_scene(state, scene.ground_truth(), scene.regions()))
         finally:
             scene.close()
+            bar.advance()
+    bar.close()
     total = Tally()
     for tally in groups.values():
         total.merge(tally)

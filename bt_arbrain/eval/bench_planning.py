@@ -35,6 +35,7 @@ import pybullet_data
 from bt_arbrain.catalog import BLOCK, BOARD, BOWL, BRICK, ERASER, PYRAMID
 from bt_arbrain.composition import compose
 from bt_arbrain.control import PandaKinematics
+from bt_arbrain.eval.progress import terminal_bar
 from bt_arbrain.eval.reference_pick_place import cost_of_actions, reference_optimum
 from bt_arbrain.geometry import object_pose, pose_from_xyzyaw, rot_z
 from bt_arbrain.goal_language import parse_task
@@ -345,7 +346,12 @@ def run(repeats: int = REPEATS, instances: int = INSTANCES) -> dict[str, Any]:
     of its plan and the reference's J of the same plan."""
     kin = PandaKinematics(URDF)
     model = PAPER_COST
-    cases = [run_case(name, build, command, kin, model, instances, repeats) for name, build, command in CASES]
+    bar = terminal_bar(len(CASES))
+    cases = []
+    for name, build, command in CASES:
+        cases.append(run_case(name, build, command, kin, model, instances, repeats))
+        bar.advance()
+    bar.close()
     return {"cases": cases, "cost_model": asdict(model), "reachability": "Panda IK (pinocchio)",
             "instances": instances, "repeats": repeats}
 

@@ -25,6 +25,7 @@ from typing import Any, Iterable
 
 import numpy as np
 
+from bt_arbrain.eval.progress import terminal_bar
 from bt_arbrain.eval.reference import PAPER_ALPHA
 from bt_arbrain.eval.store import iter_jsonl
 from bt_arbrain.selection.cost import PAPER_COST, CostModel, PerSkillCostModel, SkillTime
@@ -177,8 +178,7 @@ def calibrate(records: Iterable[dict[str, Any]], fit_intercept: bool = False) ->
 def calibrate_from_files(paths: Iterable[str | Path], fit_intercept: bool = False) -> dict[str, Any]:
     """Calibrate from JSONL files (campaign `trials.jsonl`, or `arbrain run --log` files whose
     lines are trial records or action entries); the result as a JSON-ready dict."""
-    objects = [obj for p in paths for obj in iter_jsonl(Path(p))]
-    return calibrate(objects, fit_intercept=fit_intercept).to_dict()
+    return calibrate(_read(paths), fit_intercept=fit_intercept).to_dict()
 
 
 # ---- per skill ---------------------------------------------------------------------------
@@ -287,4 +287,17 @@ def calibrate_per_skill(records: Iterable[dict[str, Any]]) -> dict[str, Any]:
 
 def calibrate_per_skill_from_files(paths: Iterable[str | Path]) -> dict[str, Any]:
     """`calibrate_per_skill` of the records in JSONL files (as `calibrate_from_files`)."""
-    return calibrate_per_skill(obj for p in paths for obj in iter_jsonl(Path(p)))
+    return calibrate_per_skill(_read(paths))
+
+
+def _read(paths: Iterable[str | Path]) -> list[dict[str, Any]]:
+    """Every JSON line of the files, with a bar per file on a terminal (campaign files run
+    to tens of megabytes)."""
+    paths = list(paths)
+    bar = terminal_bar(len(paths))
+    objects = []
+    for p in paths:
+        objects += list(iter_jsonl(Path(p)))
+        bar.advance()
+    bar.close()
+    return objects

@@ -66,6 +66,14 @@ class Progress:
         else:
             print(f"[{self.done}/{self.total}] {self.describe(record)}", file=self.stream, flush=True)
 
+    def advance(self, n: int = 1) -> None:
+        """Count n finished items that are not trials (a benchmark's scenes or cases): the
+        bar moves on a terminal; nothing is printed otherwise."""
+        self.done += n
+        self.done_here += n
+        if self.tty:
+            self._draw()
+
     def close(self) -> None:
         """End the bar's line on a terminal."""
         if self.tty:
@@ -85,3 +93,10 @@ class Progress:
         # \r plus clear-to-end-of-line redraws in place without leaving stale characters.
         self.stream.write("\r" + self.status() + "\x1b[K")
         self.stream.flush()
+
+
+def terminal_bar(total: int, stream: TextIO | None = None) -> Progress:
+    """A bar for long non-campaign work (benchmarks, calibration): drawn on a terminal,
+    silent otherwise (a log or a pipe keeps only the result). Move it with `advance()`."""
+    out = stream if stream is not None else sys.stderr
+    return Progress(total, stream=out, enabled=hasattr(out, "isatty") and out.isatty())

@@ -41,6 +41,7 @@ from bt_arbrain.grounding.semantics import Answer, Discourse
 from bt_arbrain.sim.goal_referee import GoalReferee, default_goals
 from bt_arbrain.sim.truth import placements
 
+from .rerun_recorder import RerunRecorder, close_recording, open_recording
 from .trial import REFEREE_SETTLE_S, BadInput
 
 #: Ticks allowed to move the arm out of the camera's view between commands.
@@ -152,8 +153,6 @@ class Session:
         runner.observe(lambda _tree: margins.add(self.scene.robot.joint_positions()))
         recorder = None
         if self.recording is not None:
-            from .rerun_recorder import RerunRecorder  # imports rerun: only when recording
-
             recorder = RerunRecorder(brain, runner, self.recording)
             runner.observe(recorder)
             self.recording.log("session/command", recorder.rr.TextLog(f"[{self.index}] {line.command}"))
@@ -273,8 +272,6 @@ def run_session(scene: str, seed: int, scene_opts: Iterable[tuple[str, str]], li
     records = []
     with Session(scene, seed, scene_opts, planner, gui) as session:
         if rerun_path or rerun_connect:
-            from .rerun_recorder import open_recording
-
             session.recording = open_recording(rerun_path, rerun_connect)
         try:
             for line in read_lines(lines):
@@ -283,8 +280,6 @@ def run_session(scene: str, seed: int, scene_opts: Iterable[tuple[str, str]], li
                 print(json.dumps(record) if as_json else verdict_text(record), file=out, flush=True)
         finally:
             if session.recording is not None:
-                from .rerun_recorder import close_recording
-
                 close_recording(session.recording)
     return records
 

@@ -12,10 +12,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import IO, Any
 
+import cv2
+import numpy as np
 import py_trees
 
 from bt_arbrain import sim
 from bt_arbrain.bt import Brain, BrainConfig, NodeSpec, PlanningFailed, Runner, TransitionLog, TreeError, TreeView
+from bt_arbrain.bt.nodes.skill import SkillNode
 from bt_arbrain.bt.ports import is_port
 from bt_arbrain.bt.yaml_io import load_tree, save_tree
 from bt_arbrain.control.margin import MarginWatch
@@ -28,6 +31,7 @@ from bt_arbrain.types import GroundedTask
 
 from .faults import FaultSchedule
 from .protocol import FAULTS, PLANNERS, SCENES, VARIANTS
+from .rerun_recorder import RerunRecorder, close_recording, open_recording
 
 #: The command each scene's family is run with when none is given.
 DEFAULT_COMMANDS = {
@@ -85,6 +89,7 @@ class RunOptions:
     tree_stream: IO[str] | None = None
     log_path: str | None = None
     record_path: str | None = None
+    record_view: str = "perspective"  # what --record films (RECORD_VIEWS)
     gui: bool = False
     save_tree: str | None = None
     tree_file: str | None = None  # exec: run this tree instead of compiling a plan
@@ -146,7 +151,7 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
         judged_against = _set_expectation(spec, scene, first.task)
         t_start = scene.robot.time()
         log_file = open(options.log_path, "w") if options.log_path else None
-        recorder = VideoRecorder(scene, options.record_path) if options.record_path else None
+        recorder = VideoRecorder(scene, options.record_path, options.record_view) if options.record_path else None
         rerun = None
         try:
             try:
@@ -161,10 +166,9 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
             margins = MarginWatch(brain.kinematics.limits)
             runner.observe(lambda _tree: margins.add(scene.robot.joint_positions()))
             if recorder is not None:
+                recorder.runner = runner
                 runner.observe(recorder)
             if options.rerun_path or options.rerun_connect:
-                from .rerun_recorder import RerunRecorder, open_recording  # imports rerun: only when asked
-
                 rerun = RerunRecorder(brain, runner, open_recording(options.rerun_path, options.rerun_connect))
                 runner.observe(rerun)
             if options.save_tree:
@@ -176,8 +180,6 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
             if recorder:
                 recorder.close()
             if rerun is not None:
-                from .rerun_recorder import close_recording
-
                 rerun.finish()
                 close_recording(rerun.rec)
         sim_time_s = scene.robot.time() - t_start
@@ -288,28 +290,64 @@ def _set_expectation(spec: TrialSpec, scene: sim.Scene, task: GroundedTask) -> s
     return source
 
 
+#: What `--record` films: the spectator's perspective view of arm and table (the default),
+#: or the brain's own overhead camera.
+RECORD_VIEWS = ("perspective", "overhead")
+
+
 class VideoRecorder:
-    """Writes the scene camera's colour frames to an MP4, 5 frames per simulated second:
-    an observer of the run's tree (a post-tick handler)."""
+    """Writes an MP4 of the run, 5 frames per simulated second, each with a caption line
+    (robot time, goals verified, replans, the running action): an observer of the run's
+    tree (a post-tick handler). `view`: one of RECORD_VIEWS."""
 
     PERIOD_S = 0.2
+    CAPTION_PX = 32  # a multiple of 8, as video codecs want the frame height
 
-    def __init__(self, scene: sim.Scene, path: str) -> None:
+    def __init__(self, scene: sim.Scene, path: str, view: str = "perspective") -> None:
         import imageio.v2 as imageio  # an optional video backend: imported only to record
 
+        if view not in RECORD_VIEWS:
+            raise BadInput(f"unknown --record-view {view!r} (choose from: {', '.join(RECORD_VIEWS)})")
         self.scene = scene
+        self._capture = sim.Spectator(scene.world).capture if view == "perspective" else \
+            (lambda: scene.camera.capture().rgb)
         self.writer = imageio.get_writer(path, fps=int(1 / self.PERIOD_S), macro_block_size=8)
+        self.runner: Runner | None = None  # set by run_trial: the caption reads it
         self._next = 0.0
 
-    def __call__(self, _tree: py_trees.trees.BehaviourTree) -> None:
-        """Post-tick: append a frame when its period has passed."""
+    def __call__(self, tree: py_trees.trees.BehaviourTree) -> None:
+        """Post-tick: append a captioned frame when its period has passed."""
         now = self.scene.robot.time()
         if now >= self._next:
-            self.writer.append_data(self.scene.camera.capture().rgb)
+            self.writer.append_data(captioned(self._capture(), self.caption(tree), self.CAPTION_PX))
             self._next = now + self.PERIOD_S
+
+    def caption(self, tree: py_trees.trees.BehaviourTree) -> str:
+        """"t=  12.30 s  goals 2/6  replans 0  | 03 descend brick_2": the runner's status
+        line and the running action (the skill node the deepest running node belongs to;
+        that node itself when it is no skill's, e.g. perception)."""
+        head = self.runner.status_line() if self.runner is not None else f"t={self.scene.robot.time():7.2f} s"
+        node = tip = tree.tip()
+        while node is not None and not isinstance(node, SkillNode):
+            node = node.parent
+        shown = node or tip
+        return f"{head}  | {shown.name}" if shown is not None else head
 
     def close(self) -> None:
         self.writer.close()
+
+
+def captioned(rgb: np.ndarray, text: str, band_px: int = 28) -> np.ndarray:
+    """The frame with a dark band on top holding `text` (white, one line, cut to fit)."""
+    h, w = rgb.shape[:2]
+    out = np.empty((h + band_px, w, 3), dtype=np.uint8)
+    out[:band_px] = 24
+    out[band_px:] = rgb
+    scale = 0.5 * w / 640
+    max_chars = int(w / (11 * scale))
+    cv2.putText(out, text[:max_chars], (8, int(band_px * 0.7)), cv2.FONT_HERSHEY_SIMPLEX, scale, (255, 255, 255), 1,
+                cv2.LINE_AA)
+    return out
 
 
 __all__ = ["TrialSpec", "RunOptions", "run_trial", "BadInput", "SCENES", "VARIANTS", "FAULTS", "PLANNERS",

@@ -16,6 +16,7 @@ LAZY_ALLOWED = {
     "anthropic": "LLM backend, 1-3 s to import",
     "httpx": "HTTP client of the OpenAI-compatible backend",
     "imageio": "video writer, only with --record",
+    "rerun": "Rerun recordings (an optional extra), only with --rerun",
     "imageio.v2": "video writer, only with --record",
     "matplotlib": "plots of a campaign report",
     "matplotlib.pyplot": "plots of a campaign report",

@@ -11,7 +11,7 @@ from eval_fakes import InterruptAfter, crashing_trial, fake_trial
 from bt_arbrain.eval import campaign
 from bt_arbrain.eval.campaign import StoreMismatch, plan_trials, run_campaign
 from bt_arbrain.eval.metrics import by_category
-from bt_arbrain.eval.progress import Progress, format_duration
+from bt_arbrain.eval.progress import Progress, format_duration, terminal_bar
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
 from bt_arbrain.eval.version import code_version
 
@@ -127,6 +127,17 @@ def test_progress_redraws_a_bar_with_eta_on_a_terminal():
     bar.close()
     assert stream.getvalue().count("\r") == 2 and stream.getvalue().endswith("\n")
     assert format_duration(3725) == "1h02m" and format_duration(185) == "3m05s"
+
+
+def test_a_benchmarks_bar_draws_on_a_terminal_and_is_silent_elsewhere():
+    tty, log = FakeTTY(), io.StringIO()
+    for stream in (tty, log):
+        bar = terminal_bar(2, stream=stream)
+        bar.advance()
+        bar.advance()
+        bar.close()
+    assert "2/2" in tty.getvalue() and "100%" in tty.getvalue() and tty.getvalue().endswith("\n")
+    assert log.getvalue() == ""
 
 
 def test_trials_the_runner_would_refuse_stop_the_campaign_before_it_starts(tmp_path):

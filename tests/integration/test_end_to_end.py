@@ -2,6 +2,7 @@
 the simulator's referee (not the brain's belief)."""
 from __future__ import annotations
 
+import numpy as np
 import pytest
 
 from bt_arbrain.eval.campaign import trial_spec
@@ -41,7 +42,7 @@ def test_tabletop_command_end_to_end(category: str):
 
 
 def test_record_writes_a_video(tmp_path):
-    from bt_arbrain.eval.trial import RunOptions
+    from bt_arbrain.eval.trial import RunOptions, VideoRecorder
 
     video = tmp_path / "run.mp4"
     rec = run_trial(TrialSpec("clean-board", seed=1), RunOptions(record_path=str(video)))
@@ -49,5 +50,10 @@ def test_record_writes_a_video(tmp_path):
     import imageio.v2 as imageio
 
     reader = imageio.get_reader(str(video))
+    first = np.asarray(reader.get_data(0))
     frames = sum(1 for _ in reader)
     assert frames >= int(rec["sim_time_s"] / 0.2) - 2  # 5 frames per simulated second
+    # The spectator's perspective view under a caption band: dark, with white text in it.
+    assert first.shape == (480 + VideoRecorder.CAPTION_PX, 640, 3)
+    band = first[:VideoRecorder.CAPTION_PX].max(axis=2)
+    assert np.median(band) < 60 and (band > 200).sum() > 50
