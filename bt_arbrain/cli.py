@@ -133,6 +133,9 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--retry-errors", action="store_true", help="run again the trials whose record is a crash")
     ev.add_argument("--cost", default="paper", metavar="MODEL",
                     help="cost model selection minimises: paper, calibrated or a calibrate --per-skill file")
+    ev.add_argument("--ray", nargs="?", const="", default=None, metavar="ADDRESS",
+                    help="run the trials as Ray tasks (one per trial, each in a fresh worker process): on a local "
+                         "instance with --workers CPUs, or on the cluster at ADDRESS (needs the ray extra)")
     ev.add_argument("--soak", type=int, metavar="N",
                     help="instead of a campaign: N commands in a row on one world never reset (one --scene, "
                          "default tabletop; --seed picks the world; a person scatters the pieces between "
@@ -304,6 +307,11 @@ def cmd_skills(_args: argparse.Namespace) -> int:
 def cmd_eval(args: argparse.Namespace) -> int:
     if args.soak is not None:
         return _soak(args)
+    if args.ray is not None:
+        import importlib.util
+
+        if importlib.util.find_spec("ray") is None:
+            raise CliError("--ray needs Ray: pip install 'bt_arbrain[ray]'")
     from bt_arbrain.eval.campaign import run_campaign
     from bt_arbrain.eval.protocol import PAPER_SCENES
     from bt_arbrain.eval.report import write_reports
@@ -312,7 +320,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
         result = run_campaign(scenes=args.scene or list(PAPER_SCENES), variants=args.variant or ["full"],
                               faults=args.fault or ["none"], planner=args.planner, trials=args.trials,
                               out_dir=args.out, workers=args.workers, first_seed=args.first_seed,
-                              append=args.append, retry_errors=args.retry_errors, cost=args.cost)
+                              append=args.append, retry_errors=args.retry_errors, cost=args.cost, ray=args.ray)
     except ValueError as exc:
         raise CliError(str(exc)) from None
     paths = write_reports(args.out)

@@ -21,6 +21,7 @@ from typing import Any, Callable, Iterable
 
 from bt_arbrain.eval.progress import Progress
 from bt_arbrain.eval.protocol import DEFAULT_TRIALS, FAULTS, PLANNERS, SCENES, VARIANTS, check_names
+from bt_arbrain.eval.ray_runner import run_in_ray
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
 from bt_arbrain.eval.trial import TrialSpec, run_trial, validate_spec
 from bt_arbrain.eval.version import code_version
@@ -199,7 +200,7 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
                  workers: int = 1, faults: Iterable[str] = ("none",),
                  planner: str = "rules", run_trial: TrialFn | None = None,
                  progress: bool = True, first_seed: int = 0, append: bool = False,
-                 retry_errors: bool = False, cost: str = "paper") -> CampaignResult:
+                 retry_errors: bool = False, cost: str = "paper", ray: str | None = None) -> CampaignResult:
     """Run (or resume) a campaign into out_dir and return its records.
 
     scenes/variants/faults: names from `protocol`; trials: N per condition (None: the paper's),
@@ -207,7 +208,9 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
     or a calibrate --per-skill file);
     workers: trials run at once, each in a fresh process (0: sequentially in this process);
     run_trial: the trial function (default: `bt_arbrain.eval.trial.run_trial`); with workers > 0
-    it must be picklable (a module-level function); progress: show progress on stderr.
+    it must be picklable (a module-level function); progress: show progress on stderr;
+    ray: run the trials as Ray tasks instead (`ray_runner`): "" for a local instance (with
+    `workers` CPUs), or a cluster's address.
     Raises ValueError for unknown names or, with the default run_trial, trials it would refuse
     (before any trial runs); KeyboardInterrupt stops the campaign with every
     finished trial stored.
@@ -245,7 +248,10 @@ def run_campaign(scenes: Iterable[str], variants: Iterable[str], trials: int | N
         bar.update(record)
 
     try:
-        if workers == 0:
+        if ray is not None:
+            run_in_ray(todo, execute_trial, trial_fn, failure_record, on_record, stamps, address=ray or None,
+                       workers=workers or None)
+        elif workers == 0:
             for key in todo:
                 on_record(execute_trial(trial_fn, key, stamps[key]))
         else:

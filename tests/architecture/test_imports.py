@@ -17,6 +17,7 @@ LAZY_ALLOWED = {
     "httpx": "HTTP client of the OpenAI-compatible backend",
     "imageio": "video writer, only with --record",
     "rerun": "Rerun recordings (an optional extra), only with --rerun",
+    "ray": "Ray campaigns (an optional extra), only with --ray",
     "imageio.v2": "video writer, only with --record",
     "matplotlib": "plots of a campaign report",
     "matplotlib.pyplot": "plots of a campaign report",
