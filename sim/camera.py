@@ -19,6 +19,7 @@ from bt_arbrain.types import RGBD
 
 from .latency import PoseHistory
 from .lighting import DEFAULT_LIGHTING, Lighting
+from .timing import ENGINE, clock
 from .world import DT, SimWorld
 
 #: Camera centre in the base frame (m).
@@ -104,8 +105,12 @@ class SimCamera:
     def _render(self, flags: int) -> tuple[Any, ...]:
         for fn in self.world.before_render:
             fn()
-        return p.getCameraImage(self.width, self.height, self._view, self._proj, renderer=self.renderer,
-                                flags=flags, physicsClientId=self.world.cid, **self.lighting.render_args())
+        t0 = clock()
+        image = p.getCameraImage(self.width, self.height, self._view, self._proj, renderer=self.renderer,
+                                 flags=flags, physicsClientId=self.world.cid, **self.lighting.render_args())
+        ENGINE.render_s += clock() - t0
+        ENGINE.renders += 1
+        return image
 
     def _frame(self, rgba: Any, zbuf: Any, stamp: float | None = None) -> RGBD:
         rgb = np.asarray(rgba, dtype=np.uint8).reshape(self.height, self.width, 4)[:, :, :3]

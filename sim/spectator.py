@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as p
 
+from .timing import ENGINE, clock
 from .world import SimWorld
 
 
@@ -42,7 +43,10 @@ class Spectator:
         """One RGB frame, uint8 (height, width, 3)."""
         for fn in self.world.before_render:
             fn()
+        t0 = clock()
         _, _, rgba, _, _ = p.getCameraImage(self.view.width, self.view.height, self._view, self._proj,
                                             renderer=p.ER_TINY_RENDERER, flags=p.ER_NO_SEGMENTATION_MASK,
                                             physicsClientId=self.world.cid)
+        ENGINE.render_s += clock() - t0
+        ENGINE.renders += 1
         return np.asarray(rgba, dtype=np.uint8).reshape(self.view.height, self.view.width, 4)[:, :, :3].copy()

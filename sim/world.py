@@ -17,6 +17,7 @@ import pybullet_data
 from bt_arbrain.geometry import rot_z, yaw_of
 
 from . import bodies
+from .timing import ENGINE, clock
 
 #: Physics step (s).
 DT = 1.0 / 240.0
@@ -109,7 +110,10 @@ class SimWorld:
     def step(self, n: int = 1) -> None:
         """Advance the physics by n steps of DT, running the step hooks."""
         for _ in range(n):
+            t0 = clock()
             p.stepSimulation(physicsClientId=self.cid)
+            ENGINE.physics_s += clock() - t0
+            ENGINE.steps += 1
             self.steps += 1
             for every, fn in self._hooks:
                 if self.steps % every == 0:
@@ -176,7 +180,10 @@ class SimWorld:
         state = p.saveState(physicsClientId=self.cid)
         try:
             for _ in range(int(round(seconds / DT))):
+                t0 = clock()
                 p.stepSimulation(physicsClientId=self.cid)
+                ENGINE.physics_s += clock() - t0
+                ENGINE.steps += 1
             return {i: self.pose(i)[:3, 3].copy() for i in obj_ids}
         finally:
             p.restoreState(stateId=state, physicsClientId=self.cid)

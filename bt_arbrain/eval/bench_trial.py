@@ -1,19 +1,52 @@
-"""`arbrain bench trial`: wall time and real-time factor of one seeded trial per scene."""
+"""`arbrain bench trial`: where one seeded trial per scene spends its wall time.
+
+Per scene, in the same run: the trial's wall time (scene build to the referee's verdict),
+split into the simulator's own share -- time inside pybullet's `stepSimulation` and
+`getCameraImage` only (`sim.timing`) -- and the brain's share, everything else (control,
+skills, ticking, perception, planning, logging, the harness); the real-time factor
+(simulated seconds per wall second); and how many physics steps and frames it took.
+Process start-up is measured apart: a fresh interpreter importing what `arbrain run` needs.
+"""
 from __future__ import annotations
 
+import subprocess
+import sys
+import time
 from typing import Any
+
+from bt_arbrain.sim.timing import ENGINE
 
 from .protocol import PAPER_SCENES
 from .trial import TrialSpec, run_trial
 
+#: What a fresh `arbrain run` imports before it builds a scene.
+STARTUP_CODE = "import bt_arbrain.cli, bt_arbrain.eval.trial"
+
+
+def startup_s(repeats: int = 3) -> float:
+    """Best-of-`repeats` wall seconds of a fresh interpreter importing STARTUP_CODE."""
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, "-c", STARTUP_CODE], check=True, capture_output=True)
+        best = min(best, time.perf_counter() - t0)
+    return best
+
 
 def run(seed: int = 0) -> dict[str, Any]:
-    """{"scenes": [{"scene", "wall_s", "sim_s", "rtf", "success", "task_progress"}]}; rtf is
-    simulated seconds per wall second (above 1: faster than real time)."""
+    """{"startup_s", "scenes": [{"scene", "wall_s", "sim_share_s" (physics_s + render_s),
+    "physics_s", "render_s", "brain_share_s", "brain_over_sim", "sim_s", "rtf", "steps",
+    "renders", "success", "task_progress"}]}; rtf: simulated seconds per wall second."""
     rows = []
     for scene in PAPER_SCENES:
+        ENGINE.reset()
         rec = run_trial(TrialSpec(scene=scene, seed=seed))
         wall, sim_s = rec["wall_time_s"], rec["sim_time_s"]
-        rows.append({"scene": scene, "wall_s": wall, "sim_s": sim_s, "rtf": round(sim_s / wall, 2) if wall else None,
-                     "success": rec["success"], "task_progress": rec["task_progress"]})
-    return {"scenes": rows}
+        engine = ENGINE.total_s
+        brain = max(0.0, wall - engine)
+        rows.append({"scene": scene, "wall_s": wall, "sim_share_s": round(engine, 3),
+                     "physics_s": round(ENGINE.physics_s, 3), "render_s": round(ENGINE.render_s, 3),
+                     "brain_share_s": round(brain, 3), "brain_over_sim": round(brain / engine, 2) if engine else None,
+                     "sim_s": sim_s, "rtf": round(sim_s / wall, 2) if wall else None, "steps": ENGINE.steps,
+                     "renders": ENGINE.renders, "success": rec["success"], "task_progress": rec["task_progress"]})
+    return {"startup_s": round(startup_s(), 3), "scenes": rows}
