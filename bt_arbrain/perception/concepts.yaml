@@ -109,4 +109,6 @@ concepts:
     id: "pyramid_area"
     height: [-0.01, 0.006]
     colors:
-      light_blue: [[95, 40, 150, 112, 140, 255]]
+      # H from 85: in a bright light the rendered area clips to (204, 255, 255), hue 90 (a
+      # camera overexposes the same way); cyan blocks stay apart by saturation (>= 150).
+      light_blue: [[85, 40, 150, 112, 140, 255]]

@@ -62,6 +62,21 @@ def test_objects_keep_their_colours_under_another_light(light):
     scene.close()
 
 
+@pytest.mark.parametrize("light", [Lighting(direction=(0.36, -0.11, 0.93), color=kelvin_rgb(7400), intensity=1.35,
+                                            kelvin=7400),
+                                   Lighting(color=kelvin_rgb(4500), intensity=0.64, kelvin=4500)])
+def test_the_pyramid_area_is_found_under_a_bright_or_dim_light(light):
+    """A bright light overexposes the light-blue area to (204, 255, 255), which reads cyan
+    (hue 90): it is still the area, its size measured right, and the bricks are all found."""
+    scene = make_scene("pyramid-flat", 8)
+    scene.camera.lighting = light
+    state = perceive(scene.camera.capture())
+    assert "pyramid_area" in state.regions
+    np.testing.assert_allclose(state.regions["pyramid_area"]["measured_size"], [0.32, 0.10], atol=0.01)
+    assert sum(o.concept == "brick" for o in state.objects.values()) == 6
+    scene.close()
+
+
 def test_table_gains_undo_a_channel_scaling_and_keep_clipped_whites():
     rng = np.random.default_rng(0)
     ref = np.array([121.0, 121.0, 125.0])
