@@ -8,7 +8,7 @@ brain's state after every tick; no brain code imports rerun, and a run without `
 never imports it (the `rerun` extra: `pip install bt_arbrain[rerun]`). Everything is logged
 on the robot's clock, the timeline "robot_time" (s).
 
-Entity paths: the table in docs/evaluation.md, "Rerun recordings" (camera frames and
+Entity paths: the table in docs/visualisation.md, "Rerun recordings" (camera frames and
 segments under world/camera, perceived boxes under world/objects, regions, the plan's
 waypoints and selection text, the hand, gripper, force and joint series, the tree's
 transitions as a text log).

@@ -17,14 +17,20 @@ def comparable(records: list[dict]) -> dict[TrialKey, dict]:
 
 
 def test_ray_runs_the_same_trials_to_the_same_records_and_resumes(tmp_path):
+    """A 4-trial campaign under --ray, stopped after 2 (a campaign of the first 2 seeds) and
+    resumed: only the other 2 run, and the records equal --workers' (but for how a dead
+    trial's process is named)."""
     scenes = ["pick-place"]
-    by_ray = run_campaign(scenes, ["full"], 3, tmp_path / "ray", workers=2, run_trial=crashing_trial,
+    first = run_campaign(scenes, ["full"], 2, tmp_path / "ray", workers=2, run_trial=crashing_trial,
+                         progress=False, ray="")
+    assert first.ran == 2
+    by_ray = run_campaign(scenes, ["full"], 4, tmp_path / "ray", workers=2, run_trial=crashing_trial,
                           progress=False, ray="")
-    by_processes = run_campaign(scenes, ["full"], 3, tmp_path / "mp", workers=2, run_trial=crashing_trial,
+    assert by_ray.ran == 2 and by_ray.skipped == 2
+    by_processes = run_campaign(scenes, ["full"], 4, tmp_path / "mp", workers=2, run_trial=crashing_trial,
                                 progress=False)
-    assert by_ray.ran == 3
     ray_records, mp_records = comparable(by_ray.records), comparable(by_processes.records)
-    assert set(ray_records) == set(mp_records)
+    assert set(ray_records) == set(mp_records) and len(ray_records) == 4
     for key, record in ray_records.items():
         if key.seed == 2:  # the trial kills its own process: a failure either way, the reason says how
             assert record["error"] and "died" in record["failure_reason"]
@@ -33,6 +39,3 @@ def test_ray_runs_the_same_trials_to_the_same_records_and_resumes(tmp_path):
             assert record == mp_records[key]
     assert ray_records[TrialKey("pick-place", "full", "rules", "none", 0)]["command"] == \
         fake_trial(TrialKey("pick-place", "full", "rules", "none", 0))["command"]
-    again = run_campaign(scenes, ["full"], 3, tmp_path / "ray", workers=2, run_trial=crashing_trial,
-                         progress=False, ray="")
-    assert again.ran == 0 and again.skipped == 3
