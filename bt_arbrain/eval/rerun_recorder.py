@@ -36,6 +36,13 @@ PATH_STEP = 0.002
 #: The whole strip is logged again at most this often (s, robot time): logging it every
 #: tick would write the path's length squared.
 PATH_PERIOD_S = 1.0
+#: The per-tick streams (hand, gripper, force, joints) are buffered and sent as columns
+#: every this many ticks (about 1 s of robot time at 8 control periods a tick): one call
+#: per stream instead of one per tick and stream keeps a recording's cost small.
+FLUSH_TICKS = 30
+#: The arm is sampled every this many ticks (15 Hz at 8 control periods of 1/240 s a
+#: tick): reading the contact force queries every contact point, the recording's main cost.
+ARM_EVERY_TICKS = 2
 
 
 def quaternion_xyzw(R: np.ndarray) -> list[float]:
@@ -94,6 +101,8 @@ class RerunRecorder:
         self._path: list[np.ndarray] = []
         self._path_logged = -np.inf
         self._objects: set[str] = set()
+        self._buffer: dict[str, list[Any]] = {k: [] for k in ("t", "xyz", "R", "width", "force", "q")}
+        self._ticks = 0
         limits = brain.kinematics.limits
         self._lower, self._upper = np.asarray(limits.hard_lower), np.asarray(limits.hard_upper)
         self.rec.log("joints/limits", rr.TextDocument("\n".join(
@@ -116,7 +125,9 @@ class RerunRecorder:
         if plan is not None and plan is not self._plan:
             self._plan = plan
             self.plan(plan)
-        self.arm()
+        if self._ticks % ARM_EVERY_TICKS == 0:
+            self.arm()
+        self._ticks += 1
         for change in self.transitions.changed(tree):
             rec.log("tree/transitions", rr.TextLog(
                 f"{change['node']}: {change['from']} -> {change['to']}"
@@ -124,7 +135,8 @@ class RerunRecorder:
                 level="ERROR" if change["to"] == "FAILURE" else "INFO"))
 
     def finish(self) -> None:
-        """Log the whole path once more (the run's last second of it included)."""
+        """Send what is buffered and log the whole path once more (its last second too)."""
+        self.flush_arm()
         if len(self._path) > 1:
             self.rec.log("world/hand_path", self.rr.LineStrips3D([np.array(self._path)]))
 
@@ -198,23 +210,44 @@ class RerunRecorder:
 
     # ---- what the arm did --------------------------------------------------------------
     def arm(self) -> None:
-        """The hand's pose and path, the gripper, the contact force, the joints."""
-        rr, rec = self.rr, self.rec
+        """The hand's pose and path, the gripper, the contact force, the joints: buffered,
+        sent every FLUSH_TICKS ticks (`flush_arm`)."""
         state = self.brain.robot_state()
         T = np.asarray(state.ee_pose, dtype=float)
-        rec.log("world/hand", rr.Transform3D(translation=T[:3, 3], mat3x3=T[:3, :3]))
+        now = float(self.brain.robot.time())
+        b = self._buffer
+        b["t"].append(now)
+        b["xyz"].append(T[:3, 3].copy())
+        b["R"].append(T[:3, :3].copy())
+        b["width"].append(float(state.gripper_width))
+        b["force"].append(float(np.asarray(state.force)[2]))
+        b["q"].append(np.asarray(state.q, dtype=float).copy())
+        if len(b["t"]) >= FLUSH_TICKS // ARM_EVERY_TICKS:
+            self.flush_arm()
         if not self._path or np.linalg.norm(self._path[-1] - T[:3, 3]) >= PATH_STEP:
             self._path.append(T[:3, 3].copy())
             self._path = self._path[-PATH_POINTS:]
-        now = float(self.brain.robot.time())
         if len(self._path) > 1 and now - self._path_logged >= PATH_PERIOD_S:
-            rec.log("world/hand_path", rr.LineStrips3D([np.array(self._path)]))
+            self.rec.log("world/hand_path", self.rr.LineStrips3D([np.array(self._path)]))
             self._path_logged = now
-        rec.log("hand/gripper_width_m", rr.Scalars([float(state.gripper_width)]))
-        rec.log("hand/contact_force_n", rr.Scalars([float(np.asarray(state.force)[2])]))
-        q = np.asarray(state.q, dtype=float)
-        rec.log("joints/q_rad", rr.Scalars(q))
-        rec.log("joints/margin_rad", rr.Scalars(np.minimum(q - self._lower, self._upper - q)))
+
+    def flush_arm(self) -> None:
+        """Send the buffered per-tick streams as columns on the robot_time timeline."""
+        b = self._buffer
+        if not b["t"]:
+            return
+        rr, rec = self.rr, self.rec
+        times = [rr.TimeColumn("robot_time", duration=np.array(b["t"]))]
+        q = np.array(b["q"])
+        rec.send_columns("world/hand", indexes=times,
+                         columns=rr.Transform3D.columns(translation=np.array(b["xyz"]), mat3x3=np.array(b["R"])))
+        rec.send_columns("hand/gripper_width_m", indexes=times, columns=rr.Scalars.columns(scalars=b["width"]))
+        rec.send_columns("hand/contact_force_n", indexes=times, columns=rr.Scalars.columns(scalars=b["force"]))
+        rec.send_columns("joints/q_rad", indexes=times, columns=rr.Scalars.columns(scalars=q))
+        rec.send_columns("joints/margin_rad", indexes=times,
+                         columns=rr.Scalars.columns(scalars=np.minimum(q - self._lower, self._upper - q)))
+        for values in b.values():
+            values.clear()
 
 
 def waypoints_of(start: HandState, actions: Sequence[Any]) -> np.ndarray:
