@@ -249,10 +249,15 @@ def _check_rerun(args: argparse.Namespace) -> None:
     """A recording needs the rerun extra: say so before anything runs."""
     if not (getattr(args, "rerun", None) or getattr(args, "rerun_connect", None)):
         return
+    _need_extra("rerun", "--rerun", "the Rerun SDK", "rerun")
+
+
+def _need_extra(module: str, flag: str, what: str, extra: str) -> None:
+    """An optional extra a flag needs: say so before anything runs (exit 2)."""
     import importlib.util
 
-    if importlib.util.find_spec("rerun") is None:
-        raise CliError("--rerun needs the Rerun SDK: pip install 'bt_arbrain[rerun]'")
+    if importlib.util.find_spec(module) is None:
+        raise CliError(f"{flag} needs {what}: pip install 'bt_arbrain[{extra}]'")
 
 
 def cmd_run(args: argparse.Namespace) -> int:
@@ -308,10 +313,7 @@ def cmd_eval(args: argparse.Namespace) -> int:
     if args.soak is not None:
         return _soak(args)
     if args.ray is not None:
-        import importlib.util
-
-        if importlib.util.find_spec("ray") is None:
-            raise CliError("--ray needs Ray: pip install 'bt_arbrain[ray]'")
+        _need_extra("ray", "--ray", "Ray", "ray")
     from bt_arbrain.eval.campaign import run_campaign
     from bt_arbrain.eval.protocol import PAPER_SCENES
     from bt_arbrain.eval.report import write_reports

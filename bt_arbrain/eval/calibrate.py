@@ -45,6 +45,11 @@ class ActionSample:
     g: float
     time_s: float
 
+    @property
+    def terms(self) -> CostTerms:
+        """The cost terms a model prices (g back to a count of operations)."""
+        return CostTerms(self.d, self.theta, int(round(self.g)))
+
 
 def _sample(entry: dict[str, Any]) -> ActionSample | None:
     """An action entry {"kind", "sim_time_s", "terms": {"d","theta","g"}} as a sample; None for
@@ -249,7 +254,7 @@ class FitQuality:
 def quality(model: CostModel, samples: list[ActionSample], plans: list[list[ActionSample]]) -> FitQuality:
     """The FitQuality of `model` on these actions and plans."""
     def predict(s: ActionSample) -> float:
-        return model.action_cost(s.kind, CostTerms(s.d, s.theta, int(round(s.g))))
+        return model.action_cost(s.kind, s.terms)
 
     predicted = np.array([predict(s) for s in samples])
     executed = np.array([s.time_s for s in samples])
@@ -278,7 +283,7 @@ def calibrate_per_skill(records: Iterable[dict[str, Any]]) -> dict[str, Any]:
            "cross_validated": [f.to_dict() for f in folds],
            "paper_alpha_on_same_actions": quality(PAPER_COST, samples, plans).to_dict(),
            "per_kind": {k: {"n": sum(s.kind == k for s in samples),
-                            "rmse_s": float(np.sqrt(np.mean([(model.action_cost(k, CostTerms(s.d, s.theta, int(s.g)))
+                            "rmse_s": float(np.sqrt(np.mean([(model.action_cost(k, s.terms)
                                                               - s.time_s) ** 2 for s in samples if s.kind == k])))}
                         for k in sorted({s.kind for s in samples})},
            "records": len(records)}
