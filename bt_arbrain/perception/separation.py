@@ -105,6 +105,67 @@ def split_rectangles(xy: np.ndarray, n: int, size: tuple[float, float], iters: i
     return labels
 
 
+def _rect_fill(pts: np.ndarray) -> tuple[float, float]:
+    """(fill, long side m) of points (N, 2): their convex hull's area over its tightest
+    rectangle's, and that rectangle's longer side."""
+    hull = cv2.convexHull(pts.astype(np.float32))
+    (_, _), (w, h), _ = cv2.minAreaRect(hull)
+    return float(cv2.contourArea(hull)) / max(w * h, 1e-12), max(w, h)
+
+
+def _partition_score(xy: np.ndarray, labels: np.ndarray, n: int, size: tuple[float, float]) -> float:
+    """How well a partition explains the points as boxes of one face: the least fill of a
+    part's rectangle, or -1 when a part is longer than the face (or has too few points)."""
+    worst = 1.0
+    for k in range(n):
+        part = xy[labels == k]
+        if len(part) < 3:
+            return -1.0
+        fill, long = _rect_fill(part)
+        if long > size[0] + JOIN_TOL:
+            return -1.0
+        worst = min(worst, fill)
+    return worst
+
+
+def end_anchored_splits(xy: np.ndarray, n: int, size: tuple[float, float]) -> list[np.ndarray]:
+    """Partitions of a line of boxes laid end to end (points (N, 2)) into n parts: full
+    faces counted from one end and the rest, the visible part of a box covered at the
+    other end -- one candidate per end. Empty when the points are not one face wide."""
+    yaw = principal_yaw(xy, square=False)
+    axis = np.array([math.cos(yaw), math.sin(yaw)])
+    along, across = xy @ axis, xy @ np.array([-axis[1], axis[0]])
+    lo, hi = np.percentile(across, [1.0, 99.0])
+    if hi - lo > size[1] + JOIN_TOL:
+        return []
+    t0, t1 = float(along.min()), float(along.max())
+    from_low = np.minimum(((along - t0) // size[0]).astype(int), n - 1)
+    from_high = np.minimum(((t1 - along) // size[0]).astype(int), n - 1)
+    return [from_low, from_high]
+
+
+#: A k-means partition replaces an end-anchored one only when it fits this much better
+#: (fill): boxes come whole, so a line of 1.7 faces is a face and a covered box's visible
+#: part far more often than two 0.85-face halves.
+ANCHOR_PREFERENCE = 0.02
+
+
+def split_boxes(xy: np.ndarray, n: int, size: tuple[float, float]) -> np.ndarray:
+    """Partition points (N, 2) of boxes touching at one height into n parts (labels 0..n-1):
+    the end-anchored partitions of a line and the rectangle k-means one, the best fitting
+    by `_partition_score`."""
+    candidates = end_anchored_splits(xy, n, size)
+    best, best_score = None, -math.inf
+    for labels in candidates:
+        score = _partition_score(xy, labels, n, size)
+        if score > best_score:
+            best, best_score = labels, score
+    kmeans = split_rectangles(xy, n, size)
+    if best is None or _partition_score(xy, kmeans, n, size) > best_score + ANCHOR_PREFERENCE:
+        return kmeans
+    return best
+
+
 #: Two parts of one face: their union's rectangle may exceed the face by this (m) (cells
 #: on its border hold side faces and pixel noise; about three 2 mm cells),
 #: and their convex hull must fill this much of it (two ends of a brick under a block do;
@@ -119,8 +180,7 @@ def _fits_face(pts: np.ndarray, face: tuple[float, float]) -> bool:
     long, short = max(w, h), min(w, h)
     if long > face[0] + JOIN_TOL or short > face[1] + JOIN_TOL:
         return False
-    hull = cv2.convexHull(pts.astype(np.float32))
-    return float(cv2.contourArea(hull)) >= JOIN_FILL * max(w * h, 1e-12)
+    return _rect_fill(pts)[0] >= JOIN_FILL
 
 
 def join_parts(cells: np.ndarray, grid: np.ndarray, centers: np.ndarray, cell: float, step: float,
@@ -186,7 +246,7 @@ def separate(xy: np.ndarray, h: np.ndarray, cell: float, step: float, face_of: F
         if n_faces < min_face_fraction:
             continue
         n = max(1, int(round(n_faces)))
-        parts = split_rectangles(centers[idx], n, face) if n > 1 else np.zeros(idx.size, int)
+        parts = split_boxes(centers[idx], n, face) if n > 1 else np.zeros(idx.size, int)
         out[idx] = next_label + parts
         next_label += n
     return out[flat]

@@ -199,6 +199,24 @@ def test_two_ends_of_a_brick_under_a_block_are_one_brick():
     assert len(set(labels)) == 2
 
 
+def test_a_brick_and_the_visible_part_of_a_covered_one_end_to_end_split_at_their_seam():
+    """Touching at one height, 1.5 faces long: a whole face and the rest, not two halves."""
+    from bt_arbrain.perception.separation import split_boxes
+
+    g = np.mgrid[-0.04:0.04:0.002, -0.02:0.02:0.002].reshape(2, -1).T
+    turn = np.radians(2.0)  # laid by hand: the two are not quite in line
+    whole = g @ np.array([[np.cos(turn), np.sin(turn)], [-np.sin(turn), np.cos(turn)]])
+    part = g[g[:, 0] < 0.0] + (0.0805, 0.0)  # the rest of this brick is under another
+    for pts, n_whole in ((np.vstack([whole, part]), len(whole)), (np.vstack([part * (-1, 1), whole]), len(part))):
+        labels = split_boxes(pts, 2, catalog.BRICK.size[:2])
+        mask = np.zeros(len(pts), bool)
+        mask[n_whole:n_whole + len(whole)] = True
+        whole_label = np.bincount(labels[mask]).argmax()
+        # Each keeps nearly all of its own points (two halves would give the whole 75 %).
+        assert np.mean(labels[mask] == whole_label) > 0.93
+        assert np.mean(labels[~mask] != whole_label) > 0.93
+
+
 def test_color_mask_of_no_pixels_is_empty_not_an_error():
     """A hidden level's side-face window can hold no pixel of the right height under the top
     (tabletop seed 10): the mask is empty and side_color says it cannot tell."""
