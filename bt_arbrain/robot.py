@@ -23,6 +23,8 @@ class Robot(Protocol):
     ee_frame: str
     #: Control period (s): one `command` call advances time by this much.
     control_period: float
+    #: Which arm, for its datasheet limits: "fer" (Franka Emika Panda) or "fr3".
+    arm_model: str
 
     def urdf_path(self) -> str:
         """Path of the URDF describing this arm (kinematics for the controller and IK)."""
@@ -53,6 +55,12 @@ class Robot(Protocol):
 
     def gripper_width(self) -> float:
         """Measured opening between the fingers (m)."""
+        ...
+
+    def gripper_busy(self) -> bool:
+        """Whether a gripper command was sent that the hand has not yet finished carrying
+        out (a real hand starts moving some time after the call; the width alone cannot
+        tell "not started" from "done")."""
         ...
 
     def contact_force(self) -> np.ndarray:

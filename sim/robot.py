@@ -47,6 +47,7 @@ class SimRobot:
     joint_names: tuple[str, ...] = tuple(f"panda_joint{i}" for i in range(1, 8))
     ee_frame: str = "panda_grasptarget_hand"
     control_period: float = DT
+    arm_model: str = "fer"
 
     def __init__(self, world: SimWorld, q0: np.ndarray = HOME_Q, sticky_grasp: bool = False,
                  rng: np.random.Generator | None = None) -> None:
@@ -141,6 +142,10 @@ class SimRobot:
 
     def gripper_width(self) -> float:
         return float(sum(s[0] for s in p.getJointStates(self.uid, FINGERS, physicsClientId=self.cid)))
+
+    def gripper_busy(self) -> bool:
+        """Never: a command sets the finger motors' targets, which act from the next step."""
+        return False
 
     def contact_force(self) -> np.ndarray:
         """External force (N, base frame) on hand + fingers + a held object from other bodies:

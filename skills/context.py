@@ -67,7 +67,7 @@ class SkillContext:
         cls, robot: Robot, kinematics: PandaKinematics | None = None, **settings: Any
     ) -> SkillContext:
         """A context for `robot`; the hand state starts from what the robot measures."""
-        kin = kinematics or PandaKinematics(robot.urdf_path(), ee_frame=robot.ee_frame)
+        kin = kinematics or PandaKinematics.for_robot(robot)
         ctrl = CartesianQPController(kin, dt=robot.control_period)
         pose = as_pose(xyzyaw_of(kin.fk(robot.joint_positions())))
         gripper = "open" if robot.gripper_width() > GRIPPER_FULLY_CLOSED else "closed"

@@ -228,7 +228,7 @@ class GripperMotion(SkillBehaviour):
         width, now = robot.gripper_width(), robot.time()
         if abs(width - self._ref_width) > GRIPPER_STILL:
             self._ref_width, self._ref_time = width, now
-        elif now - self._ref_time >= GRIPPER_SETTLE_S:
+        elif now - self._ref_time >= GRIPPER_SETTLE_S and not robot.gripper_busy():
             self.ctx.outcome["width"] = width
             self.feedback_message = f"gripper settled at {width * 1000:.1f} mm"
             return Status.SUCCESS

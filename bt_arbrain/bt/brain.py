@@ -78,7 +78,7 @@ class Brain:
         self.command = command
         self.config = config
         self.grounder = grounder
-        self.kinematics = PandaKinematics(robot.urdf_path(), ee_frame=robot.ee_frame)
+        self.kinematics = PandaKinematics.for_robot(robot)
         self.feasibility = Feasibility(ik_reachable(self.kinematics))  # caches IK across replans
         self.skill_ctx = SkillContext.create(robot, self.kinematics, steps_per_tick=config.steps_per_tick,
                                              perceive=self.perceive_scene)

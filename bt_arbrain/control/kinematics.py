@@ -8,7 +8,7 @@ angular parts expressed in base-frame axes, which pairs with the error
 from __future__ import annotations
 
 import math
-from typing import Sequence
+from typing import TYPE_CHECKING, Sequence
 
 import numpy as np
 import pinocchio as pin
@@ -16,6 +16,9 @@ import pinocchio as pin
 from bt_arbrain.geometry import wrap_angle, yaw_of
 
 from .limits import FER_READY, JointLimits
+
+if TYPE_CHECKING:
+    from bt_arbrain.robot import Robot
 
 ARM_JOINTS = tuple(f"panda_joint{i}" for i in range(1, 8))
 _LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
@@ -82,6 +85,12 @@ class PandaKinematics:
         self.joint_names = names
         self.limits = limits if limits is not None else JointLimits.fer()
         self.nominal = np.clip(FER_READY, self.limits.lower, self.limits.upper)
+
+    @classmethod
+    def for_robot(cls, robot: "Robot") -> "PandaKinematics":
+        """The model of `robot`'s arm: its URDF, grasp frame, joint order and datasheet limits."""
+        return cls(robot.urdf_path(), ee_frame=robot.ee_frame, arm_joints=robot.joint_names,
+                   limits=JointLimits.of(robot.arm_model))
 
     @property
     def nq(self) -> int:
