@@ -18,6 +18,8 @@ LAZY_ALLOWED = {
     "imageio": "video writer, only with --record",
     "rerun": "Rerun recordings (an optional extra), only with --rerun",
     "ray": "Ray campaigns (an optional extra), only with --ray",
+    "pylibfranka": "the Franka arm (an optional extra), only with --robot franka",
+    "pyrealsense2": "the RealSense camera (an optional extra), only with --camera realsense",
     "imageio.v2": "video writer, only with --record",
     "matplotlib": "plots of a campaign report",
     "matplotlib.pyplot": "plots of a campaign report",
@@ -30,7 +32,7 @@ LAZY_ALLOWED = {
 LAZY_PAIRS = {("bt_arbrain.sim._quiet", "pybullet")}  # imported with its banner sent to /dev/null
 #: The command line loads each subcommand's module when that subcommand runs, so
 #: `arbrain --help` and `arbrain tree validate` do not pay for pybullet and pinocchio.
-LAZY_MODULES = {"bt_arbrain.cli"}
+LAZY_MODULES = {"bt_arbrain.cli", "bt_arbrain.cli_hardware"}
 #: The brain: everything but the simulator, the evaluation harness and the command line.
 NOT_BRAIN = ("bt_arbrain.sim", "bt_arbrain.eval", "bt_arbrain.cli")
 

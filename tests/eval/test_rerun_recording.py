@@ -54,11 +54,13 @@ def test_a_recording_holds_what_the_brain_saw_planned_and_did(tmp_path):
 
 
 def test_an_offline_run_imports_no_optional_backend():
-    """An offline trial without --rerun imports neither the LLM SDKs nor rerun nor ray."""
+    """An offline trial without --rerun imports neither the LLM SDKs nor rerun nor ray nor
+    the hardware libraries."""
     code = ("import sys; from bt_arbrain.eval.campaign import trial_spec; from bt_arbrain.eval.store import TrialKey; "
             "from bt_arbrain.eval.trial import run_trial; "
             "r = run_trial(trial_spec(TrialKey('tabletop', 'full', 'rules', 'none', 1))); assert r['success']; "
-            "loaded = [m for m in ('anthropic', 'httpx', 'openai', 'rerun', 'ray') if m in sys.modules]; "
+            "loaded = [m for m in ('anthropic', 'httpx', 'openai', 'rerun', 'ray', 'pylibfranka', 'pyrealsense2', "
+            "'franky_sim', 'mujoco') if m in sys.modules]; "
             "assert not loaded, loaded")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
