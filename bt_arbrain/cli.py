@@ -12,6 +12,8 @@ import sys
 from pathlib import Path
 from typing import Any, Sequence
 
+from bt_arbrain import cli_hardware
+from bt_arbrain.cli_hardware import HardwareCliError
 from bt_arbrain.errors import ArbrainError
 
 EXAMPLES = """\
@@ -33,6 +35,10 @@ examples:
   arbrain bench language --json
   arbrain session --scene tabletop --scene-opt blocks=red,green,blue --scene-opt bowls=red,blue
   arbrain session --scene tabletop --script commands.txt --json
+  arbrain skill run lift --xi z=0.35 --robot franka --robot-ip 172.16.0.2
+  arbrain calibrate-camera --out cam.json
+  arbrain run "put all blocks in the bowl" --robot franka --robot-ip 172.16.0.2 --camera realsense \
+      --camera-calibration cam.json
 """
 
 
@@ -85,6 +91,7 @@ def _trial_args(p: argparse.ArgumentParser) -> None:
                    help="what selection minimises: paper (the paper's α_d, α_θ, α_g), calibrated (per-skill "
                         "times fitted on this simulator) or a file from calibrate --per-skill --out")
     p.add_argument("--json", action="store_true", help="print the result as one JSON object (last line)")
+    cli_hardware.add_robot_args(p)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -143,7 +150,7 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument("--seed", type=int, default=0, help="--soak: the world's seed (default 0)")
 
     bench = sub.add_parser("bench", help="speed and accuracy benchmarks")
-    bench.add_argument("which", choices=("controller", "perception", "planning", "language", "trial"))
+    bench.add_argument("which", choices=("controller", "perception", "planning", "language", "trial", "franka"))
     bench.add_argument("--json", action="store_true", help="print one JSON object")
     bench.add_argument("--planner", default="rules",
                        help="language: the grounder over the corpus (rules; anthropic / openai live when configured)")
@@ -151,6 +158,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="language: an LLM planner answers from the recorded replies (no network)")
     bench.add_argument("--corpus", metavar="FILE.yaml",
                        help="language: another corpus (default tests/language/corpus.yaml)")
+    bench.add_argument("--robot-ip", metavar="ADDR",
+                       help="franka: the arm, or a running franky-sim (`franky-sim` prints its address)")
 
     ses = sub.add_parser("session", help="commands one after another on the same simulated world",
                          description="Read commands one per line (a prompt on a terminal, stdin otherwise, or "
@@ -166,6 +175,9 @@ def build_parser() -> argparse.ArgumentParser:
     ses.add_argument("--json", action="store_true", help="one JSON record per command")
     ses.add_argument("--rerun", metavar="FILE.rrd", help="log every command to one Rerun recording (rerun extra)")
     ses.add_argument("--rerun-connect", metavar="ADDR", help="stream the recording to a running Rerun viewer")
+    cli_hardware.add_robot_args(ses)
+    cli_hardware.add_skill_parser(sub)
+    cli_hardware.add_calibrate_camera_parser(sub)
 
     cal = sub.add_parser("calibrate", help="fit the cost coefficients from logged executions",
                          description="Fit the paper's cost form t = α_d d + α_θ θ + α_g g to executed actions "
@@ -186,7 +198,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return COMMANDS[args.cmd](args)
-    except CliError as exc:
+    except (CliError, HardwareCliError) as exc:
         print(f"arbrain: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
@@ -226,6 +238,8 @@ def _task_file(path: str | None, what: str) -> str:
 
 
 def _run_trial(args: argparse.Namespace, command: str, tree_file: str | None = None) -> int:
+    if cli_hardware.on_hardware(args):
+        return cli_hardware.run_on_hardware(args, command, tree_file)
     from bt_arbrain.eval.trial import BadInput, RunOptions, TrialSpec, run_trial
 
     spec = TrialSpec(scene=args.scene, seed=args.seed, variant=args.variant, planner=args.planner,
@@ -362,6 +376,13 @@ def cmd_bench(args: argparse.Namespace) -> int:
             raise CliError(str(exc)) from None
         if "skipped" in result:
             print(f"arbrain: bench language: {result['skipped']}", file=sys.stderr)
+    elif args.which == "franka":
+        if not args.robot_ip:
+            raise CliError("bench franka needs --robot-ip ADDR (an arm, or a running franky-sim)")
+        try:
+            result = module.run(args.robot_ip)
+        except ValueError as exc:  # FrankaUnavailable
+            raise CliError(str(exc)) from None
     else:
         result = module.run()
     print(json.dumps(result) if args.json else json.dumps(result, indent=2))
@@ -380,6 +401,8 @@ def cmd_session(args: argparse.Namespace) -> int:
                 raise CliError(f"{args.script}: cannot read the script ({exc.strerror})") from None
         else:
             lines = interactive_lines(sys.stdin)
+        if cli_hardware.on_hardware(args):
+            return cli_hardware.session_on_hardware(args, lines)
         _check_rerun(args)
         records = run_session(args.scene, args.seed, _scene_opts(args.scene_opt), lines, planner=args.planner,
                               as_json=args.json, gui=args.gui, rerun_path=args.rerun,
@@ -407,7 +430,8 @@ def cmd_calibrate(args: argparse.Namespace) -> int:
 
 
 COMMANDS = {"run": cmd_run, "exec": cmd_exec, "tree": cmd_tree, "skills": cmd_skills, "eval": cmd_eval,
-            "bench": cmd_bench, "session": cmd_session, "calibrate": cmd_calibrate}
+            "bench": cmd_bench, "session": cmd_session, "calibrate": cmd_calibrate,
+            "skill": cli_hardware.cmd_skill, "calibrate-camera": cli_hardware.cmd_calibrate_camera}
 
 if __name__ == "__main__":  # pragma: no cover
     sys.exit(main())

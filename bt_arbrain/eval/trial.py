@@ -19,11 +19,10 @@ import py_trees
 from bt_arbrain import sim
 from bt_arbrain.bt import Brain, BrainConfig, NodeSpec, PlanningFailed, Runner, TransitionLog, TreeError, TreeView
 from bt_arbrain.bt.nodes.skill import SkillNode
-from bt_arbrain.bt.ports import is_port
-from bt_arbrain.bt.yaml_io import load_tree, save_tree
+from bt_arbrain.bt.tree_file import prepare_tree_file
+from bt_arbrain.bt.yaml_io import save_tree
 from bt_arbrain.control.margin import MarginWatch
 from bt_arbrain.errors import ArbrainError
-from bt_arbrain.geometry import pose_from_xyzyaw
 from bt_arbrain.goal_language import GoalLanguageError, parse_task
 from bt_arbrain.grounding import GivenTaskGrounder, Grounder, make_grounder, task_to_json
 from bt_arbrain.selection import CostModel, PlanResult, cost_model
@@ -219,31 +218,13 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
 
 
 def _tree_file(path: str | None, brain: Brain) -> tuple[Path | None, NodeSpec | None]:
-    """exec: a file with a PlanSlot is a root tree; any other tree is run as the plan.
-    Its target poses are checked for reachability first (BadInput, nothing moved)."""
+    """exec: the file as a root tree or as the plan (BadInput when invalid or unreachable)."""
     if path is None:
         return None, None
     try:
-        spec = load_tree(path)
+        return prepare_tree_file(path, brain)
     except TreeError as exc:
         raise BadInput(str(exc)) from None
-    _check_reachable(spec, brain)
-    if any(n.type == "PlanSlot" for n in spec.walk()):
-        return Path(path), None
-    return None, spec
-
-
-def _check_reachable(spec: NodeSpec, brain: Brain) -> None:
-    """exec: every literal target pose of the file's skills must be reachable by IK before
-    the first tick, so an unreachable pose is bad input, not a half-executed plan."""
-    q0 = brain.robot.joint_positions()
-    for node in spec.walk():
-        xi = (node.params.get("xi") or {}) if node.type == "Skill" else {}
-        poses = [xi["pose"]] if "pose" in xi else list(xi.get("path", []))
-        for pose in poses:
-            if isinstance(pose, list) and not any(is_port(v) for v in pose) and \
-                    brain.kinematics.ik(pose_from_xyzyaw(pose), q0) is None:
-                raise BadInput(f"{node.source}: xi: unreachable target pose {pose}")
 
 
 def _grounder(name: str) -> Grounder:
