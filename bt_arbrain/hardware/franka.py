@@ -1,15 +1,17 @@
 """`FrankaRobot`: the `Robot` protocol on a Franka Research 3 through pylibfranka.
 
-Threads, and why:
-- the *stream* runs libfranka's 1 kHz loop (`readOnce` -> next command -> `writeOnce`).
-  The brain's controller cannot promise a command every millisecond from Python, so it
-  sends targets at its own `control_period` and `JerkLimitedFollower` turns them into a
-  stream continuous in velocity, acceleration and jerk (libfranka aborts on anything else);
-- the Franka Hand lives in a *child process*: pylibfranka's blocking move/grasp calls
-  hold Python's interpreter lock for the whole motion (measured against franky-sim: no
-  other thread ran for 0.7-1 s), which would starve the stream. The child runs the calls,
-  reads the opening about every 10 ms in between, and shares width and "busy" with us, so
-  `gripper_open` and `gripper_grasp` start a motion and return, as the protocol says.
+Processes, and why:
+- the *stream* runs libfranka's 1 kHz loop (`readOnce` -> next command -> `writeOnce`) in a
+  child process of its own. The brain cannot promise a command every millisecond from
+  Python, so it sends targets at its own `control_period` and `JerkLimitedFollower` turns
+  them into a stream continuous in velocity, acceleration and jerk (libfranka aborts on
+  anything else). In a thread of the brain's process the loop would share the interpreter
+  lock with perception and planning: measured against franky-sim, 3-12 late commands per
+  10 000 periods that way. Target, state and the stream's record cross in shared memory;
+- the Franka Hand runs in another child: pylibfranka's blocking move/grasp calls hold the
+  interpreter lock for the whole motion (no other thread ran for 0.7-1 s). The child runs
+  the calls, reads the opening about every 10 ms in between, and shares width and "busy",
+  so `gripper_open` and `gripper_grasp` start a motion and return, as the protocol says.
 
 `command(q)` waits until `control_period` of robot time has streamed since the last call,
 so the brain's clock is the arm's. Anything the arm refuses (a reflex, a communication
@@ -18,18 +20,18 @@ one line. Needs the optional extra: `pip install bt_arbrain[franka]`.
 """
 from __future__ import annotations
 
+import gc
 import multiprocessing
 import socket
-import subprocess
-import sys
-import threading
+import time
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from . import fr3
-from .shaping import JerkLimitedFollower, StreamMonitor, hold_reference
+from .shaping import JerkLimitedFollower, StreamMonitor, StreamStats, hold_reference
+from .shared_block import SharedBlock
 
 #: libfranka's TCP ports: the arm's command server and the Franka Hand's.
 ROBOT_PORT = 1337
@@ -41,11 +43,10 @@ STREAM_STALL_S = 1.0
 GRASP_SPEED = 0.05
 GRASP_EPSILON_OUTER = 0.08
 GRIPPER_POLL_S = 0.01
-#: What starting the probe's Python and importing pylibfranka may take on top (s).
-PROBE_START_S = 1.5
-#: Interpreter thread switch interval while streaming (s; Python's default is 5 ms): the
-#: stream must get the interpreter back within its 1 ms period.
-SWITCH_INTERVAL_S = 1e-4
+#: What starting a child process and its imports may take (s), and libfranka's handshake
+#: on top of the connect timeout (s).
+CHILD_START_S = 15.0
+HANDSHAKE_S = 1.0
 
 
 class FrankaUnavailable(ValueError):
@@ -68,8 +69,8 @@ class FrankaSettings:
       reports zero force), so check it with a hand pressed down before trusting a wipe;
     realtime: require a real-time kernel (libfranka's kEnforce), as on a real set-up;
     recover: run libfranka's automatic error recovery once on connecting;
-    connect_timeout: s to wait for the arm's TCP port (and, plus PROBE_START_S, for
-      libfranka's handshake) before giving up.
+    connect_timeout: s to wait for the arm's TCP port, and (plus HANDSHAKE_S) for
+      libfranka's handshake in the stream's process, before giving up.
     """
 
     control_period: float = 0.004
@@ -97,26 +98,6 @@ def check_reachable(address: str, port: int, timeout: float) -> None:
         raise FrankaUnavailable(f"no Franka answers at {address}:{port} ({e.strerror or e})") from None
 
 
-#: What the probe runs: libfranka's own connection (its handshake), then nothing.
-_PROBE = "import sys, pylibfranka; pylibfranka.Robot(sys.argv[1], pylibfranka.RealtimeConfig.kIgnore)"
-
-
-def probe_libfranka(address: str, timeout: float) -> None:
-    """Raise FrankaUnavailable unless libfranka's handshake with `address` completes
-    within `timeout` s. It runs in a child process: pylibfranka's connect holds Python's
-    interpreter lock until libfranka gives up (a minute) when something accepts the TCP
-    connection but does not answer, as a firewall or a wrong host may."""
-    try:
-        done = subprocess.run([sys.executable, "-c", _PROBE, address], capture_output=True, text=True,
-                              timeout=timeout)
-    except subprocess.TimeoutExpired:
-        raise FrankaUnavailable(f"no Franka answers at {address}: the connection opened but libfranka's "
-                                f"handshake had no reply within {timeout:g} s") from None
-    if done.returncode != 0:
-        lines = [line for line in done.stderr.strip().splitlines() if line.strip()]
-        raise FrankaUnavailable(f"franka at {address}: {lines[-1] if lines else 'the handshake failed'}")
-
-
 def _one_line(e: BaseException) -> str:
     text = str(e).strip().splitlines()
     return text[0] if text else type(e).__name__
@@ -142,96 +123,42 @@ class FrankaRobot:
     arm_model: str = "fr3"
 
     def __init__(self, address: str, settings: FrankaSettings = FrankaSettings()) -> None:
-        lf = _libfranka()
+        _libfranka()
         check_reachable(address, ROBOT_PORT, settings.connect_timeout)
         check_reachable(address, GRIPPER_PORT, settings.connect_timeout)
-        probe_libfranka(address, settings.connect_timeout + PROBE_START_S)
         self.settings = settings
         self.control_period = settings.control_period
-        self._lf = lf
-        self._steps = int(round(settings.control_period / fr3.PERIOD))
-        try:
-            mode = lf.RealtimeConfig.kEnforce if settings.realtime else lf.RealtimeConfig.kIgnore
-            self._robot = lf.Robot(address, mode)
-            if settings.recover:
-                self._robot.automatic_error_recovery()
-            self._state = self._robot.read_once()
-        except Exception as e:  # libfranka's exceptions share no base we can name here
-            raise FrankaUnavailable(f"franka at {address}: {_one_line(e)}") from None
-        self._hand = _HandProcess(address)
-        q0 = np.array(self._state.q, float)
         self.bounds = fr3.stream_bounds(settings.speed_fraction)
-        self._follower = JerkLimitedFollower(self.bounds, fr3.PERIOD, q0)
-        self._cond = threading.Condition()
-        self._previous = q0.copy()
-        self._latest = q0.copy()
-        self._latest_cycle = 0
-        self._cycle = 0
-        self._brain_cycle = 0
+        self._steps = int(round(settings.control_period / fr3.PERIOD))
         self._fault: str | None = None
-        self._stopping = False
-        #: What was streamed: periods, missed periods, the largest fraction of each bound used.
-        self.monitor = StreamMonitor(self.bounds, fr3.PERIOD, q0)
-        self._control = self._robot.start_joint_position_control(lf.ControllerMode.JointImpedance)
-        self._switch_interval = sys.getswitchinterval()
-        sys.setswitchinterval(SWITCH_INTERVAL_S)
-        self._thread = threading.Thread(target=self._stream, name="franka-stream", daemon=True)
-        self._thread.start()
-
-    # -- the 1 kHz stream ------------------------------------------------------------
-    def _stream(self) -> None:
-        """libfranka's loop: read the state, step the follower towards the held reference,
-        write the command; ends at rest once stopping."""
-        lf = self._lf
+        self._stream = _StreamProcess(address, settings)
         try:
-            while True:
-                state, duration = self._control.readOnce()
-                periods = int(round(duration.to_sec() / fr3.PERIOD))
-                with self._cond:
-                    self._state = state
-                    self._cycle += periods
-                    if periods:
-                        # One follower step per packet, however late: the arm checks each
-                        # command against the last one it executed, 1 ms before.
-                        since = (self._cycle - self._latest_cycle) * fr3.PERIOD
-                        ref, ref_v = hold_reference(self._previous, self._latest, since, self.control_period)
-                        self._follower.step(ref, ref_v)
-                    self.monitor.add(self._follower.q, periods)
-                    finish = self._stopping and self._follower.at_rest
-                    if self._cycle >= self._brain_cycle:
-                        # Wake the brain only when its period is up: a wake-up every
-                        # millisecond makes it contend for the interpreter with this loop.
-                        self._cond.notify_all()
-                command = lf.JointPositions(self._follower.q.tolist())
-                if finish:
-                    command.motion_finished = True
-                self._control.writeOnce(command)
-                if finish:
-                    return
-        except Exception as e:
-            with self._cond:
-                self._fault = f"franka stopped the motion: {_one_line(e)}"
-                self._cond.notify_all()
-
-    def _reference_now(self) -> np.ndarray:
-        since = (self._cycle - self._latest_cycle) * fr3.PERIOD
-        return hold_reference(self._previous, self._latest, since, self.control_period)[0]
+            self._hand = _HandProcess(address)
+        except FrankaUnavailable:
+            self._stream.close()
+            raise
+        self._brain_cycle = 0
 
     def _raise_if_faulted(self) -> None:
         if self._fault is None:
-            self._fault = self._hand.fault()
+            self._fault = self._stream.fault() or self._hand.fault()
         if self._fault is not None:
             raise FrankaFault(self._fault)
+
+    @property
+    def monitor(self) -> "_MonitorView":
+        """What was streamed so far: `.stats()` is a StreamStats."""
+        return _MonitorView(self._stream)
 
     # -- Robot protocol --------------------------------------------------------------
     def urdf_path(self) -> str:
         return fr3.urdf_path()
 
     def joint_positions(self) -> np.ndarray:
-        return np.array(self._state.q, float)
+        return self._stream.read(_Q)
 
     def joint_velocities(self) -> np.ndarray:
-        return np.array(self._state.dq, float)
+        return self._stream.read(_DQ)
 
     def command(self, q_target: np.ndarray) -> None:
         """Hold `q_target` (rad, (7,)) as the stream's next target and return once
@@ -239,22 +166,17 @@ class FrankaRobot:
         q = np.asarray(q_target, float)
         if q.shape != (7,) or not np.all(np.isfinite(q)):
             raise ValueError(f"q_target must be 7 finite joint positions, got {q_target!r}")
-        with self._cond:
-            self._raise_if_faulted()
-            self._previous = self._reference_now()
-            self._latest = q.copy()
-            self._latest_cycle = self._cycle
-            # A brain slower than real time resynchronises instead of bursting to catch up.
-            self._brain_cycle = max(self._brain_cycle + self._steps, self._cycle)
-            target = self._brain_cycle
-            if not self._cond.wait_for(lambda: self._cycle >= target or self._fault is not None, STREAM_STALL_S):
-                self._fault = "franka stopped streaming: no control cycle for 1 s"
-            self._raise_if_faulted()
+        self._raise_if_faulted()
+        cycle = self._stream.set_target(q)
+        # A brain slower than real time resynchronises instead of bursting to catch up.
+        self._brain_cycle = max(self._brain_cycle + self._steps, cycle)
+        if not self._stream.wait_cycle(self._brain_cycle, STREAM_STALL_S):
+            self._fault = self._stream.fault() or "franka stopped streaming: no control cycle for 1 s"
+        self._raise_if_faulted()
 
     def commanded(self) -> np.ndarray:
         """The joint positions last streamed (rad): what the arm was told, for tests and logs."""
-        with self._cond:
-            return self._follower.q.copy()
+        return self._stream.read(_CMD)
 
     def gripper_open(self, width: float = 0.08, speed: float = 0.1) -> None:
         self._raise_if_faulted()
@@ -274,31 +196,213 @@ class FrankaRobot:
     def contact_force(self) -> np.ndarray:
         """External force on the hand (N, base frame): libfranka's O_F_ext_hat_K times
         `settings.force_sign` (sign unverified on hardware, see FrankaSettings)."""
-        return self.settings.force_sign * np.array(self._state.O_F_ext_hat_K[:3], float)
+        return self.settings.force_sign * self._stream.read(_FORCE)
 
     def time(self) -> float:
         """The arm's own clock (s since the connection), from its state."""
-        return float(self._state.time.to_sec())
+        return float(self._stream.read(_TIME)[0])
 
     # -- shutdown ----------------------------------------------------------------------
     def close(self) -> None:
-        """Bring the arm to rest at its current reference, end the motion and the threads."""
-        with self._cond:
-            self._previous = self._latest = self._reference_now()
-            self._latest_cycle = self._cycle
-            self._stopping = True
-        self._thread.join(timeout=5.0)
+        """Bring the arm to rest at its current reference, end the motion and the children."""
+        self._stream.close()
         self._hand.close()
-        sys.setswitchinterval(self._switch_interval)
-        # Dropping libfranka's objects closes the connection now rather than at garbage
-        # collection: the arm serves one client at a time.
-        self._control = self._robot = None
 
     def __enter__(self) -> "FrankaRobot":
         return self
 
     def __exit__(self, *exc: object) -> None:
         self.close()
+
+
+#: The stream's block (written by the stream process), by field: measured joints (rad),
+#: velocities (rad/s), external force (N), robot time (s), cycles streamed, the last command
+#: (rad), and the monitor's record (periods, missed, velocity/acceleration/jerk fractions,
+#: outside).
+_Q, _DQ, _FORCE, _TIME, _CYCLE, _CMD, _RECORD = (slice(0, 7), slice(7, 14), slice(14, 17), slice(17, 18),
+                                                 slice(18, 19), slice(19, 26), slice(26, 32))
+_STATE_SIZE = 32
+#: The brain's block (written by the brain): the hold's previous and latest target (rad),
+#: the cycle the latest arrived at, the cycle the brain waits for, the stop request.
+_PREVIOUS, _LATEST, _LATEST_CYCLE, _WAKE_AT, _STOP = slice(0, 7), slice(7, 14), 14, 15, 16
+_TARGET_SIZE = 17
+#: The stream publishes its record every this many cycles (and when the brain is woken):
+#: the less it does each millisecond, the less often it is late.
+RECORD_EVERY = 10
+
+
+class _MonitorView:
+    """`FrankaRobot.monitor`: the stream process's record, read from shared memory."""
+
+    def __init__(self, stream: "_StreamProcess") -> None:
+        self._stream = stream
+
+    def stats(self) -> StreamStats:
+        periods, missed, v, a, j, outside = self._stream.read(_RECORD)
+        return StreamStats(int(periods), int(missed), float(v), float(a), float(j), float(outside))
+
+
+class _StreamProcess:
+    """The 1 kHz loop in a child process (spawned). State and targets cross in two
+    lock-free `SharedBlock`s, one written by each side; the stream wakes the brain with a
+    byte down a pipe when the cycle the brain waits for has streamed. (No lock and no
+    multiprocessing Condition: the stream must never wait for the brain's process.)"""
+
+    def __init__(self, address: str, settings: FrankaSettings) -> None:
+        ctx = multiprocessing.get_context("spawn")
+        self._control_period = settings.control_period
+        self._state = SharedBlock.create(ctx, _STATE_SIZE)
+        self._target = SharedBlock.create(ctx, _TARGET_SIZE)
+        self._last = np.zeros(_STATE_SIZE)
+        self._ticks, ticks = ctx.Pipe(duplex=False)
+        self._conn, child = ctx.Pipe()
+        self._proc = ctx.Process(target=_stream_main, name="franka-stream", daemon=True,
+                                 args=(address, settings, self._state.raw, self._target.raw, ticks, child))
+        self._proc.start()
+        # The child says when it has started, then once libfranka's handshake is done (or
+        # why it failed); a host that accepts the connection and never answers makes
+        # libfranka wait a minute.
+        if not self._conn.poll(CHILD_START_S) or self._conn.recv() != "started":
+            self._proc.kill()
+            raise FrankaUnavailable("the Franka stream's process did not start")
+        wait = settings.connect_timeout + HANDSHAKE_S
+        if not self._conn.poll(wait):
+            self._proc.kill()
+            raise FrankaUnavailable(f"no Franka answers at {address}: the connection opened but libfranka's "
+                                    f"handshake had no reply within {wait:g} s")
+        ready = self._conn.recv()
+        if ready != "ready":
+            self._proc.join(timeout=2.0)
+            raise FrankaUnavailable(f"franka at {address}: {ready}")
+        self._fault: str | None = None
+        self._stopped = False
+
+    def read(self, field: slice) -> np.ndarray:
+        """A field of the stream's latest state (a consistent copy)."""
+        snap = self._state.snapshot()
+        while snap is None:  # the stream was descheduled mid-write: it will finish shortly
+            time.sleep(1e-5)
+            snap = self._state.snapshot()
+        self._last = snap
+        return np.array(snap[field], float)
+
+    def _reference(self, cycle: float) -> np.ndarray:
+        """Where the hold is at `cycle` (this side writes the targets, so reads them as is)."""
+        t = self._target.snapshot()
+        return hold_reference(t[_PREVIOUS], t[_LATEST], (cycle - t[_LATEST_CYCLE]) * fr3.PERIOD,
+                              self._control_period)[0]
+
+    def set_target(self, q: np.ndarray) -> int:
+        """Hold q next (the hold restarts from where the reference is now); returns the
+        cycle it took effect at."""
+        cycle = float(self.read(_CYCLE)[0])
+        previous = self._reference(cycle)
+        with self._target.writing() as t:
+            t[_PREVIOUS], t[_LATEST], t[_LATEST_CYCLE] = previous, q, cycle
+        return int(cycle)
+
+    def wait_cycle(self, cycle: int, timeout: float) -> bool:
+        """Block until `cycle` has streamed (True) or the stream failed or stalled (False)."""
+        with self._target.writing() as t:
+            t[_WAKE_AT] = float(cycle)
+        deadline = time.monotonic() + timeout
+        while self.read(_CYCLE)[0] < cycle:
+            if self._conn.poll() or not self._proc.is_alive():
+                return False
+            left = deadline - time.monotonic()
+            if left <= 0.0:
+                return False
+            if self._ticks.poll(min(left, 0.05)):
+                self._ticks.recv_bytes()
+        return True
+
+    def fault(self) -> str | None:
+        while self._fault is None and self._conn.poll():
+            self._fault = self._conn.recv()
+        if self._fault is None and not self._stopped and not self._proc.is_alive():
+            self._fault = "franka stopped the motion: the stream's process ended"
+        return self._fault
+
+    def close(self) -> None:
+        if self._proc.is_alive():
+            here = self._reference(float(self.read(_CYCLE)[0]))
+            with self._target.writing() as t:
+                t[_PREVIOUS], t[_LATEST], t[_LATEST_CYCLE] = here, here, float(self.read(_CYCLE)[0])
+                t[_STOP] = 1.0
+            self._stopped = True
+            self._proc.join(timeout=5.0)
+        if self._proc.is_alive():
+            self._proc.kill()
+
+
+def _stream_main(address: str, settings: FrankaSettings, state_raw: Any, target_raw: Any, ticks: Any,
+                 conn: Any) -> None:
+    """The stream's process: connect, then each millisecond read the state, step the
+    follower towards the held reference, write the command, publish; ends at rest once
+    the brain asks it to stop."""
+    lf = _libfranka()
+    conn.send("started")
+    try:
+        mode = lf.RealtimeConfig.kEnforce if settings.realtime else lf.RealtimeConfig.kIgnore
+        robot = lf.Robot(address, mode)
+        if settings.recover:
+            robot.automatic_error_recovery()
+        state = robot.read_once()
+    except Exception as e:  # libfranka's exceptions share no base we can name here
+        conn.send(_one_line(e))
+        return
+    shared, targets = SharedBlock(state_raw), SharedBlock(target_raw)
+    q0 = np.array(state.q, float)
+    bounds = fr3.stream_bounds(settings.speed_fraction)
+    follower = JerkLimitedFollower(bounds, fr3.PERIOD, q0)
+    monitor = StreamMonitor(bounds, fr3.PERIOD, q0)
+    with targets.writing() as t:  # the brain has written nothing yet: hold where the arm is
+        t[_PREVIOUS], t[_LATEST] = q0, q0
+    with shared.writing() as out:
+        out[_Q], out[_CMD], out[_TIME] = q0, q0, state.time.to_sec()
+    target = targets.snapshot()
+    cycle, woken = 0, -1.0
+    # The loop makes no reference cycles, and a collection of the interpreter's garbage
+    # takes milliseconds: measured against franky-sim, 13 late commands in 10 000 periods
+    # with the collector on (pauses up to 4.7 ms), 0-1 with it off.
+    gc.freeze()
+    gc.disable()
+    try:
+        control = robot.start_joint_position_control(lf.ControllerMode.JointImpedance)
+        conn.send("ready")
+        while True:
+            state, duration = control.readOnce()
+            periods = int(round(duration.to_sec() / fr3.PERIOD))
+            cycle += periods
+            snap = targets.snapshot(tries=3)
+            if snap is not None:  # else the brain is mid-write: go on with the last target read
+                target = snap
+            if periods:
+                # One follower step per packet, however late: the arm checks each command
+                # against the last one it executed, 1 ms before.
+                ref, ref_v = hold_reference(target[_PREVIOUS], target[_LATEST],
+                                            (cycle - target[_LATEST_CYCLE]) * fr3.PERIOD, settings.control_period)
+                follower.step(ref, ref_v)
+            finish = target[_STOP] > 0.0 and follower.at_rest
+            command = lf.JointPositions(follower.q.tolist())
+            command.motion_finished = finish
+            control.writeOnce(command)
+            monitor.add(follower.q, periods)
+            with shared.writing() as out:
+                out[_Q], out[_DQ], out[_FORCE] = state.q, state.dq, state.O_F_ext_hat_K[:3]
+                out[_TIME], out[_CYCLE], out[_CMD] = state.time.to_sec(), cycle, follower.q
+                if cycle % RECORD_EVERY == 0 or finish or target[_WAKE_AT] - cycle <= 1:
+                    stats = monitor.stats()
+                    out[_RECORD] = (stats.periods, stats.missed, stats.velocity, stats.acceleration, stats.jerk,
+                                    stats.outside)
+            if cycle >= target[_WAKE_AT] != woken:
+                # Wake the brain once per period it waits for.
+                ticks.send_bytes(b"t")
+                woken = target[_WAKE_AT]
+            if finish:
+                return
+    except Exception as e:
+        conn.send(f"franka stopped the motion: {_one_line(e)}")
 
 
 class _HandProcess:

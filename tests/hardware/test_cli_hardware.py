@@ -39,7 +39,7 @@ def test_run_on_a_franka_that_does_not_answer_fails_fast_with_one_line_and_exit_
                 "--camera", camera, "--camera-calibration", str(calibration))
     assert done.returncode == 2
     assert done.stdout == "" and len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr
-    assert time.monotonic() - t0 < 8.0
+    assert time.monotonic() - t0 < 10.0
 
 
 def test_hardware_flags_are_checked_before_anything_connects():

@@ -7,7 +7,7 @@ from typing import Iterator
 
 import numpy as np
 import pytest
-from franka_env import FRANKY_SIM_START, home
+from franka_env import FRANKA_MISSING, FRANKY_SIM_START, home, loopback_for_worker, start_franky_sim, stop
 from py_trees.common import Status
 
 from bt_arbrain.hardware.contract import drive_line, hold
@@ -73,3 +73,25 @@ def test_an_address_where_no_arm_answers_fails_within_the_connect_timeout():
     with pytest.raises(FrankaUnavailable, match="no Franka answers"):
         FrankaRobot("127.0.0.250", FrankaSettings(connect_timeout=1.0))
     assert time.monotonic() - t0 < 3.0
+
+
+@pytest.mark.skipif(FRANKA_MISSING is not None, reason=str(FRANKA_MISSING))
+def test_an_arm_that_goes_away_mid_motion_is_a_fault_on_one_line(tmp_path):
+    """The server dies while the brain streams: the next command raises FrankaFault with
+    one line (the command line prints it and exits 1), within the stall timeout."""
+    from bt_arbrain.hardware.franka import FrankaFault, FrankaRobot
+
+    server = start_franky_sim(loopback_for_worker(41), tmp_path / "server.log")
+    try:
+        arm = FrankaRobot(loopback_for_worker(41))
+        q = arm.joint_positions()
+        hold(arm, q, 0.2)
+        server.kill()
+        t0 = time.monotonic()
+        with pytest.raises(FrankaFault) as fault:
+            hold(arm, q, 3.0)
+        assert time.monotonic() - t0 < 2.5
+        assert "\n" not in str(fault.value) and str(fault.value).startswith("franka")
+        arm.close()
+    finally:
+        stop(server)
