@@ -16,6 +16,7 @@ transitions as a text log).
 from __future__ import annotations
 
 import math
+import time
 from typing import Any, Sequence
 
 import numpy as np
@@ -37,12 +38,14 @@ PATH_STEP = 0.002
 #: tick would write the path's length squared.
 PATH_PERIOD_S = 1.0
 #: The per-tick streams (hand, gripper, force, joints) are buffered and sent as columns
-#: every this many ticks (about 1 s of robot time at 8 control periods a tick): one call
-#: per stream instead of one per tick and stream keeps a recording's cost small.
-FLUSH_TICKS = 30
-#: The arm is sampled every this many ticks (15 Hz at 8 control periods of 1/240 s a
-#: tick): reading the contact force queries every contact point, the recording's main cost.
-ARM_EVERY_TICKS = 2
+#: every this many seconds of wall time: each send costs the SDK's encoder far more than its
+#: rows do. Measured on pyramid-irregular seed 2: sending every 30 ticks (about 1 s of robot
+#: time) added 2.4 s to a 9.6 s run, every 600 ticks 0.5 s. A live viewer lags by as much.
+FLUSH_EVERY_S = 2.0
+#: The arm is sampled every this many ticks (10 Hz at 8 control periods of 1/240 s a
+#: tick): reading the contact force queries every contact point, the recording's main cost
+#: after the SDK's sends.
+ARM_EVERY_TICKS = 3
 
 
 def quaternion_xyzw(R: np.ndarray) -> list[float]:
@@ -103,6 +106,7 @@ class RerunRecorder:
         self._objects: set[str] = set()
         self._buffer: dict[str, list[Any]] = {k: [] for k in ("t", "xyz", "R", "width", "force", "q")}
         self._ticks = 0
+        self._flushed = time.perf_counter()
         limits = brain.kinematics.limits
         self._lower, self._upper = np.asarray(limits.hard_lower), np.asarray(limits.hard_upper)
         self.rec.log("joints/limits", rr.TextDocument("\n".join(
@@ -211,7 +215,7 @@ class RerunRecorder:
     # ---- what the arm did --------------------------------------------------------------
     def arm(self) -> None:
         """The hand's pose and path, the gripper, the contact force, the joints: buffered,
-        sent every FLUSH_TICKS ticks (`flush_arm`)."""
+        sent every FLUSH_EVERY_S of wall time (`flush_arm`)."""
         state = self.brain.robot_state()
         T = np.asarray(state.ee_pose, dtype=float)
         now = float(self.brain.robot.time())
@@ -222,7 +226,7 @@ class RerunRecorder:
         b["width"].append(float(state.gripper_width))
         b["force"].append(float(np.asarray(state.force)[2]))
         b["q"].append(np.asarray(state.q, dtype=float).copy())
-        if len(b["t"]) >= FLUSH_TICKS // ARM_EVERY_TICKS:
+        if time.perf_counter() - self._flushed >= FLUSH_EVERY_S:
             self.flush_arm()
         if not self._path or np.linalg.norm(self._path[-1] - T[:3, 3]) >= PATH_STEP:
             self._path.append(T[:3, 3].copy())
@@ -234,6 +238,7 @@ class RerunRecorder:
     def flush_arm(self) -> None:
         """Send the buffered per-tick streams as columns on the robot_time timeline."""
         b = self._buffer
+        self._flushed = time.perf_counter()
         if not b["t"]:
             return
         rr, rec = self.rr, self.rec
