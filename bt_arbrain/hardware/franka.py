@@ -98,6 +98,22 @@ def check_reachable(address: str, port: int, timeout: float) -> None:
         raise FrankaUnavailable(f"no Franka answers at {address}:{port} ({e.strerror or e})") from None
 
 
+#: The Franka Hand's range: opening (m), speed (m/s) and continuous grasp force (N).
+HAND_MAX_WIDTH = 0.08
+HAND_MAX_SPEED = 0.1
+HAND_MAX_FORCE = 70.0
+
+
+def _check_gripper(width: float, speed: float = HAND_MAX_SPEED, force: float = 1.0) -> None:
+    """Refuse (ValueError) a gripper command outside the Franka Hand's range."""
+    if not 0.0 <= width <= HAND_MAX_WIDTH:
+        raise ValueError(f"gripper width {width} m outside [0, {HAND_MAX_WIDTH}]")
+    if not 0.0 < speed <= HAND_MAX_SPEED:
+        raise ValueError(f"gripper speed {speed} m/s outside (0, {HAND_MAX_SPEED}]")
+    if not 0.0 < force <= HAND_MAX_FORCE:
+        raise ValueError(f"grasp force {force} N outside (0, {HAND_MAX_FORCE}]")
+
+
 def _one_line(e: BaseException) -> str:
     text = str(e).strip().splitlines()
     return text[0] if text else type(e).__name__
@@ -115,7 +131,7 @@ class FrankaRobot:
     """A Franka FR3 with the Franka Hand at `address`, streamed in joint positions at 1 kHz.
 
     Use as a context manager, or call `close()`: it brings the arm to rest, ends the
-    motion and the threads.
+    motion and the child processes.
     """
 
     joint_names: tuple[str, ...] = fr3.JOINT_NAMES
@@ -179,10 +195,12 @@ class FrankaRobot:
         return self._stream.read(_CMD)
 
     def gripper_open(self, width: float = 0.08, speed: float = 0.1) -> None:
+        _check_gripper(width, speed=speed)
         self._raise_if_faulted()
         self._hand.send(("move", float(width), float(speed)))
 
     def gripper_grasp(self, width: float = 0.0, force: float = 40.0) -> None:
+        _check_gripper(width, force=force)
         self._raise_if_faulted()
         self._hand.send(("grasp", float(width), float(force)))
 
