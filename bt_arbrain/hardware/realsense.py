@@ -14,6 +14,7 @@ Needs the system library libusb-1.0 for the import (Debian: libusb-1.0-0).
 """
 from __future__ import annotations
 
+import datetime
 import json
 from pathlib import Path
 from typing import Any, Iterable, Sequence
@@ -98,7 +99,16 @@ class RealSenseCamera:
             raise CameraUnavailable(f"realsense: {str(e).strip() or 'no camera'}") from None
         device = profile.get_device()
         if recording is not None:
-            device.as_playback().set_real_time(False)
+            # The pipeline starts playing in real time; frames it delivers before playback
+            # is switched to frame by frame may be a depth frame or two ahead of colour (seen
+            # under load). Pause, switch, drop what came, and start again from the beginning.
+            playback = device.as_playback()
+            playback.pause()
+            playback.set_real_time(False)
+            while self._pipe.poll_for_frames():
+                pass
+            playback.seek(datetime.timedelta(0))
+            playback.resume()
         self.depth_scale = float(device.first_depth_sensor().get_depth_scale())
         # Depth is aligned to colour unless the two streams are registered already (same
         # intrinsics, no offset): librealsense's aligner would only punch rounding holes.
