@@ -18,8 +18,9 @@ from typing import Any, Callable, Iterable
 
 from bt_arbrain.errors import ArbrainError
 
-#: Flags that only make sense in simulation, refused with --robot franka.
-SIM_ONLY = ("fault", "record", "rerun", "rerun_connect", "gui", "expect", "goals")
+#: Flags that only make sense in simulation (with their defaults), refused with --robot franka.
+SIM_ONLY = {"fault": "none", "record": None, "rerun": None, "rerun_connect": None, "gui": False, "expect": None,
+            "goals": None, "variant": "full", "save_tree": None, "scene_opt": []}
 
 
 class HardwareCliError(ArbrainError):
@@ -56,8 +57,8 @@ def on_hardware(args: argparse.Namespace) -> bool:
 def _check_args(args: argparse.Namespace, need_camera: bool) -> None:
     if not args.robot_ip:
         raise HardwareCliError("--robot franka needs --robot-ip ADDR (the arm's control unit)")
-    given = [f"--{name.replace('_', '-')}" for name in SIM_ONLY
-             if getattr(args, name, None) not in (None, False, "none")]
+    given = [f"--{name.replace('_', '-')}" for name, default in SIM_ONLY.items()
+             if getattr(args, name, default) != default]
     if given:
         raise HardwareCliError(f"{', '.join(given)}: only in simulation, not with --robot franka")
     if need_camera and (args.camera == "sim" or not args.camera_calibration):
@@ -154,9 +155,8 @@ def session_on_hardware(args: argparse.Namespace, lines: Iterable[str]) -> int:
         camera, robot = _open_camera(args, stack), _open_robot(args, stack)
 
         def body() -> int:
-            records = run_session(robot, camera, lines, HardwareRunOptions(planner=args.planner))
-            for r in records:
-                _print(r, args.json)
+            records = run_session(robot, camera, lines, HardwareRunOptions(planner=args.planner),
+                                  on_record=lambda r: _print(r, args.json))
             return 0 if records and all(r["success"] for r in records) else 1
 
         return _guarded(body)
@@ -265,9 +265,12 @@ def _board(text: str) -> Any:
     try:
         squares, square, marker = text.split(":")
         cols, rows = (int(n) for n in squares.lower().split("x"))
-        return CharucoSpec(squares=(cols, rows), square=float(square), marker=float(marker))
+        spec = CharucoSpec(squares=(cols, rows), square=float(square), marker=float(marker))
     except ValueError:
         raise HardwareCliError(f"--board expects COLSxROWS:SQUARE:MARKER, e.g. 5x4:0.04:0.03, got {text!r}") from None
+    if cols < 3 or rows < 3 or not 0.0 < spec.marker < spec.square <= 0.2:
+        raise HardwareCliError(f"--board {text!r}: at least 3x3 squares, and 0 < marker < square <= 0.2 m")
+    return spec
 
 
 def _offset(text: str, spec: Any) -> Any:
@@ -289,6 +292,7 @@ def _nothing() -> None:
 
 
 def cmd_calibrate_camera(args: argparse.Namespace) -> int:
+    import cv2
     import numpy as np
 
     from bt_arbrain.eval.progress import terminal_bar
@@ -300,6 +304,9 @@ def cmd_calibrate_camera(args: argparse.Namespace) -> int:
         raise HardwareCliError("--poses: at least 3")
     spec = _board(args.board)
     mount = _offset(args.board_offset, spec)
+    out = Path(args.out)
+    if not out.parent.is_dir():
+        raise HardwareCliError(f"--out {args.out}: no folder {out.parent} to write the calibration into")
     settings = CalibrationSettings(poses=args.poses, method=args.method, seed=args.seed)
     bar = terminal_bar(args.poses)
     with ExitStack() as stack:
@@ -326,18 +333,22 @@ def cmd_calibrate_camera(args: argparse.Namespace) -> int:
             on_arrival = BoardOnHand(scene.world, robot, spec, mount).follow
 
         def body() -> int:
+            from bt_arbrain.control import ControlError
+
             try:
                 result = calibrate(robot, camera, spec, mount, guess, settings, on_arrival=on_arrival,
                                    progress=lambda _done, _total: bar.advance())
-            except ValueError as exc:
-                raise HardwareCliError(str(exc)) from None
+            except (ValueError, ControlError, cv2.error) as exc:
+                # The arm has moved: a failure now is the run's, not the input's (exit 1).
+                print(f"arbrain: calibrate-camera: {str(exc).strip().splitlines()[-1]}", file=sys.stderr)
+                return 1
             extra: dict[str, Any] = {"board": args.board}
             if truth is not None:
                 cos = (np.trace(result.T_base_cam[:3, :3].T @ truth[:3, :3]) - 1.0) / 2.0
                 extra["simulator_true_error_mm"] = round(float(np.linalg.norm(result.T_base_cam[:3, 3] - truth[:3, 3])
                                                                * 1000.0), 3)
                 extra["simulator_true_error_deg"] = round(float(np.degrees(np.arccos(np.clip(cos, -1, 1)))), 4)
-            write_calibration(Path(args.out), result, **extra)
+            write_calibration(out, result, **extra)
             if args.json:
                 print(json.dumps({**result.to_json(), **extra}))
             else:

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import gc
 import multiprocessing
+import signal
 import socket
 import time
 from dataclasses import dataclass
@@ -114,6 +115,23 @@ def _check_gripper(width: float, speed: float = HAND_MAX_SPEED, force: float = 1
         raise ValueError(f"grasp force {force} N outside (0, {HAND_MAX_FORCE}]")
 
 
+def _recv(conn: Any, proc: Any) -> str:
+    """The next message from a child, or why there is none: a child that died (killed,
+    crashed) closes its end, and that is a message too, not an EOFError traceback."""
+    try:
+        return str(conn.recv())
+    except (EOFError, OSError):
+        proc.join(timeout=1.0)
+        return f"its process ended (exit code {proc.exitcode})"
+
+
+def _ignore_interrupts() -> None:
+    """In a child: Ctrl-C reaches the whole process group, but only the brain's process may
+    act on it (its close() brings the arm to rest); a child dying of it would stop the arm
+    by reflex instead."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
 def _one_line(e: BaseException) -> str:
     text = str(e).strip().splitlines()
     return text[0] if text else type(e).__name__
@@ -150,7 +168,7 @@ class FrankaRobot:
         self._stream = _StreamProcess(address, settings)
         try:
             self._hand = _HandProcess(address)
-        except FrankaUnavailable:
+        except BaseException:
             self._stream.close()
             raise
         self._brain_cycle = 0
@@ -280,7 +298,7 @@ class _StreamProcess:
         # The child says when it has started, then once libfranka's handshake is done (or
         # why it failed); a host that accepts the connection and never answers makes
         # libfranka wait a minute.
-        if not self._conn.poll(CHILD_START_S) or self._conn.recv() != "started":
+        if not self._conn.poll(CHILD_START_S) or _recv(self._conn, self._proc) != "started":
             self._proc.kill()
             raise FrankaUnavailable("the Franka stream's process did not start")
         wait = settings.connect_timeout + HANDSHAKE_S
@@ -288,7 +306,7 @@ class _StreamProcess:
             self._proc.kill()
             raise FrankaUnavailable(f"no Franka answers at {address}: the connection opened but libfranka's "
                                     f"handshake had no reply within {wait:g} s")
-        ready = self._conn.recv()
+        ready = _recv(self._conn, self._proc)
         if ready != "ready":
             self._proc.join(timeout=2.0)
             raise FrankaUnavailable(f"franka at {address}: {ready}")
@@ -299,6 +317,9 @@ class _StreamProcess:
         """A field of the stream's latest state (a consistent copy)."""
         snap = self._state.snapshot()
         while snap is None:  # the stream was descheduled mid-write: it will finish shortly
+            if not self._proc.is_alive():  # ... unless it died there: its last whole state
+                snap = self._last
+                break
             time.sleep(1e-5)
             snap = self._state.snapshot()
         self._last = snap
@@ -321,6 +342,8 @@ class _StreamProcess:
 
     def wait_cycle(self, cycle: int, timeout: float) -> bool:
         """Block until `cycle` has streamed (True) or the stream failed or stalled (False)."""
+        while self._ticks.poll():  # wake-ups of periods already past, unread
+            self._ticks.recv_bytes()
         with self._target.writing() as t:
             t[_WAKE_AT] = float(cycle)
         deadline = time.monotonic() + timeout
@@ -336,7 +359,8 @@ class _StreamProcess:
 
     def fault(self) -> str | None:
         while self._fault is None and self._conn.poll():
-            self._fault = self._conn.recv()
+            message = _recv(self._conn, self._proc)
+            self._fault = message if message.startswith("franka") else f"franka stream: {message}"
         if self._fault is None and not self._stopped and not self._proc.is_alive():
             self._fault = "franka stopped the motion: the stream's process ended"
         return self._fault
@@ -358,6 +382,7 @@ def _stream_main(address: str, settings: FrankaSettings, state_raw: Any, target_
     """The stream's process: connect, then each millisecond read the state, step the
     follower towards the held reference, write the command, publish; ends at rest once
     the brain asks it to stop."""
+    _ignore_interrupts()
     lf = _libfranka()
     conn.send("started")
     try:
@@ -409,11 +434,12 @@ def _stream_main(address: str, settings: FrankaSettings, state_raw: Any, target_
             with shared.writing() as out:
                 out[_Q], out[_DQ], out[_FORCE] = state.q, state.dq, state.O_F_ext_hat_K[:3]
                 out[_TIME], out[_CYCLE], out[_CMD] = state.time.to_sec(), cycle, follower.q
-                if cycle % RECORD_EVERY == 0 or finish or target[_WAKE_AT] - cycle <= 1:
+                waking = cycle >= target[_WAKE_AT] != woken
+                if cycle % RECORD_EVERY == 0 or finish or waking:
                     stats = monitor.stats()
                     out[_RECORD] = (stats.periods, stats.missed, stats.velocity, stats.acceleration, stats.jerk,
                                     stats.outside)
-            if cycle >= target[_WAKE_AT] != woken:
+            if waking:
                 # Wake the brain once per period it waits for.
                 ticks.send_bytes(b"t")
                 woken = target[_WAKE_AT]
@@ -440,7 +466,7 @@ class _HandProcess:
         if not self._conn.poll(15.0):
             self._proc.kill()
             raise FrankaUnavailable(f"franka hand at {address}: no answer")
-        ready = self._conn.recv()
+        ready = _recv(self._conn, self._proc)
         if ready != "ready":
             self._proc.join(timeout=2.0)
             raise FrankaUnavailable(f"franka hand at {address}: {ready}")
@@ -459,7 +485,7 @@ class _HandProcess:
 
     def fault(self) -> str | None:
         while self._fault is None and self._conn.poll():
-            self._fault = f"franka gripper: {self._conn.recv()}"
+            self._fault = f"franka gripper: {_recv(self._conn, self._proc)}"
         if self._fault is None and not self._proc.is_alive():
             self._fault = "franka gripper: its process ended"
         return self._fault
@@ -474,6 +500,7 @@ class _HandProcess:
 
 def _hand_main(address: str, conn: Any, width: Any, busy: Any) -> None:
     """Child process: own the Franka Hand's connection, run commands, poll the opening."""
+    _ignore_interrupts()
     try:
         gripper = _libfranka().Gripper(address)
         width.value = float(gripper.read_once().width)

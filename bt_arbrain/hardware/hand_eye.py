@@ -4,9 +4,11 @@ ChArUco board carried by the hand through N arm poses.
 At each pose the board's pose in the camera comes from its corners (OpenCV's ChArUco
 detector and a PnP fit), the hand's from the arm's kinematics. OpenCV's
 `calibrateHandEye`, given the base in the hand frame (its eye-to-hand form), returns the
-camera in the base frame; the board's fixed pose on the hand follows. The residual is
-what a user can check: every corner placed in the base frame twice, through the camera
-(T_base_cam T_cam_board) and through the arm (T_base_ee T_ee_board), their RMS distance.
+camera in the base frame; the board's fixed pose on the hand follows; both are then
+refined together on every corner's reprojection. The residual is what a user can check:
+each corner's pixel ray cut with the board's plane where the arm says the board is, against
+that corner where the arm says it is, RMS in mm (`backprojection_mm`). It measures the
+disagreement in the board's plane, on the poses used for the fit.
 
 Poses are planned for spread (positions over a box in front of the camera, the board
 tilted up to `tilt` about two axes and turned about its normal), each checked for IK, for

@@ -97,8 +97,16 @@ class RealSenseCamera:
             profile = self._pipe.start(config)
         except RuntimeError as e:
             raise CameraUnavailable(f"realsense: {str(e).strip() or 'no camera'}") from None
+        try:
+            self._configure(profile, recording is not None, rs)
+        except (RuntimeError, CameraUnavailable) as e:
+            self._pipe.stop()
+            raise CameraUnavailable(f"realsense: {str(e).strip()}") from None
+
+    def _configure(self, profile: Any, playing: bool, rs: Any) -> None:
+        """Depth scale, alignment, and (for a recording) frame-by-frame playback from its start."""
         device = profile.get_device()
-        if recording is not None:
+        if playing:
             # The pipeline starts playing in real time; frames it delivers before playback
             # is switched to frame by frame may be a depth frame or two ahead of colour (seen
             # under load). Pause, switch, drop what came, and start again from the beginning.
@@ -109,9 +117,14 @@ class RealSenseCamera:
                 pass
             playback.seek(datetime.timedelta(0))
             playback.resume()
+        color = profile.get_stream(rs.stream.color).as_video_stream_profile()
+        if color.format() != rs.format.rgb8:
+            raise CameraUnavailable(f"the colour stream is {color.format()}, not rgb8")
         self.depth_scale = float(device.first_depth_sensor().get_depth_scale())
         # Depth is aligned to colour unless the two streams are registered already (same
         # intrinsics, no offset): librealsense's aligner would only punch rounding holes.
+        # Lens distortion is not applied: K is the colour stream's pinhole, so a camera
+        # whose colour intrinsics report non-zero `coeffs` needs its frames undistorted first.
         self._align = None if _registered(profile, rs) else rs.align(rs.stream.color)
 
     def capture(self) -> RGBD:

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import IO, Any, Iterable
+from typing import IO, Any, Callable, Iterable
 
 from ..bt import Brain, BrainConfig, PlanningFailed, Runner, TransitionLog, TreeError, TreeView
 from ..bt.tree_file import prepare_tree_file
@@ -44,6 +44,10 @@ def run_command(robot: Robot, camera: Camera, command: str, options: HardwareRun
     """Perceive, ground `command`, plan, and execute with verification on robot + camera.
     Returns the run's record (the simulator's fields that need a referee are absent)."""
     try:
+        log = open(options.log_path, "w") if options.log_path else None
+    except OSError as exc:
+        raise RefusedOnHardware(f"{options.log_path}: cannot write the log ({exc.strerror})") from None
+    try:
         config = BrainConfig(planner=options.planner, cost_model=cost_model(options.cost))
         brain = Brain(robot, camera, command, config, make_grounder(options.planner))
         brain.perceive_scene()
@@ -51,13 +55,14 @@ def run_command(robot: Robot, camera: Camera, command: str, options: HardwareRun
         root_file, plan_spec = prepare_tree_file(options.tree_file, brain) if options.tree_file else (None, None)
         runner = Runner(brain, first, root_file=root_file, plan_spec=plan_spec)
     except (PlanningFailed, TreeError, ValueError) as exc:
+        if log is not None:
+            log.close()
         raise RefusedOnHardware(str(exc)) from None
     wall0, t0 = time.perf_counter(), robot.time()
     margins = MarginWatch(brain.kinematics.limits)
     runner.observe(lambda _tree: margins.add(robot.joint_positions()))
     if options.show_tree and options.tree_stream is not None:
         runner.observe(TreeView(options.tree_stream, status_line=runner.status_line))
-    log = open(options.log_path, "w") if options.log_path else None
     try:
         if log is not None:
             runner.observe(TransitionLog(log, clock=robot.time))
@@ -82,11 +87,12 @@ def run_command(robot: Robot, camera: Camera, command: str, options: HardwareRun
     }
 
 
-def run_session(robot: Robot, camera: Camera, lines: Iterable[str], options: HardwareRunOptions = HardwareRunOptions()
-                ) -> list[dict[str, Any]]:
+def run_session(robot: Robot, camera: Camera, lines: Iterable[str], options: HardwareRunOptions = HardwareRunOptions(),
+                on_record: Callable[[dict[str, Any]], None] = lambda record: None) -> list[dict[str, Any]]:
     """Commands one after another on the same arm and camera (blank lines and # comments
-    skipped); a refused command is recorded with its reason and the session goes on."""
-    records = []
+    skipped); a refused command is recorded with its reason and the session goes on.
+    `on_record` sees each record as its command ends."""
+    records: list[dict[str, Any]] = []
     for line in lines:
         command = line.strip()
         if not command or command.startswith("#"):
@@ -95,4 +101,5 @@ def run_session(robot: Robot, camera: Camera, lines: Iterable[str], options: Har
             records.append(run_command(robot, camera, command, options))
         except RefusedOnHardware as exc:
             records.append({"command": command, "success": False, "refused": str(exc), "judged_against": "none"})
+        on_record(records[-1])
     return records

@@ -76,11 +76,17 @@ class JerkLimitedFollower:
         """Next command (rad, (7,)) towards `reference` (rad) moving at `reference_velocity`
         (rad/s, feed-forward; None = still)."""
         b, dt = self.bounds, self.dt
-        r = np.clip(np.asarray(reference, float), b.lower, b.upper)
+        raw = np.asarray(reference, float)
+        r = np.clip(raw, b.lower, b.upper)
         rv = np.zeros_like(r) if reference_velocity is None else np.asarray(reference_velocity, float)
+        rv = np.where(r != raw, 0.0, rv)  # a reference held at a bound does not move on
         e = r - self.q
         brake = np.sqrt(2.0 * 0.5 * b.acceleration * np.abs(e))
         v_ref = np.clip(rv + np.sign(e) * np.minimum(self.gains.position * np.abs(e), brake), -b.velocity, b.velocity)
+        # Never faster towards a position bound than the arm can stop before it, whatever
+        # the reference's feed-forward says (it may stop short of a bound all at once).
+        v_ref = np.minimum(v_ref, np.sqrt(2.0 * 0.5 * b.acceleration * np.maximum(b.upper - self.q, 0.0)))
+        v_ref = np.maximum(v_ref, -np.sqrt(2.0 * 0.5 * b.acceleration * np.maximum(self.q - b.lower, 0.0)))
         # The acceleration must be rampable to zero (at the jerk bound) before the velocity
         # bound is reached: |a| <= sqrt(2 j (v_max - |v|)) on the side moving outwards.
         head_up = np.sqrt(2.0 * b.jerk * np.maximum(b.velocity - self.v, 0.0))

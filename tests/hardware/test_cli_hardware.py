@@ -47,6 +47,12 @@ def test_hardware_flags_are_checked_before_anything_connects():
     assert done.returncode == 2 and "--robot-ip" in done.stderr
     done = _run("run", "x", "--robot", "franka", "--robot-ip", "127.0.0.250", "--fault", "lighting")
     assert done.returncode == 2 and "only in simulation" in done.stderr
+    done = _run("run", "x", "--robot", "franka", "--robot-ip", "127.0.0.250", "--scene-opt", "blocks=3")
+    assert done.returncode == 2 and "--scene-opt: only in simulation" in done.stderr
+    done = _run("calibrate-camera", "--out", "/no/such/folder/cam.json")
+    assert done.returncode == 2 and "no folder" in done.stderr
+    done = _run("calibrate-camera", "--out", "cam.json", "--board", "5x4:0.03:0.04")
+    assert done.returncode == 2 and "marker < square" in done.stderr
 
 
 @pytest.mark.skipif(FRANKA_MISSING is not None, reason=str(FRANKA_MISSING))

@@ -69,3 +69,16 @@ def test_the_fr3_model_is_the_published_arm():
     assert JointLimits.of("fer").hard_upper[5] != JointLimits.of("fr3").hard_upper[5]
     with pytest.raises(ValueError, match="unknown arm model"):
         JointLimits.of("ur5")
+
+
+def test_a_reference_driven_into_a_bound_at_speed_stops_at_it():
+    """The feed-forward says 0.5 rad/s to the end: the stream brakes to the bound, not past it."""
+    bounds = fr3.stream_bounds(0.5)
+    follower = JerkLimitedFollower(bounds, fr3.PERIOD, Q0)
+    monitor = StreamMonitor(bounds, fr3.PERIOD, Q0)
+    step = np.array([0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0])
+    for k in range(1, 12001):
+        monitor.add(follower.step(Q0 + step * k * fr3.PERIOD, step))
+    stats = monitor.stats()
+    assert stats.outside == 0.0 and stats.acceleration <= AT_BOUND and stats.jerk <= AT_BOUND
+    assert follower.q[0] == pytest.approx(bounds.upper[0], abs=1e-4)
