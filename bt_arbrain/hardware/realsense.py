@@ -16,6 +16,8 @@ from __future__ import annotations
 
 import datetime
 import json
+import queue
+import threading
 from pathlib import Path
 from typing import Any, Iterable, Sequence
 
@@ -59,8 +61,12 @@ def load_calibration(path: str | Path) -> np.ndarray:
 def _registered(profile: Any, rs: Any) -> bool:
     """Whether a pipeline profile's depth stream already matches its colour stream pixel for
     pixel: equal intrinsics and identity extrinsics between them."""
-    depth = profile.get_stream(rs.stream.depth).as_video_stream_profile()
-    color = profile.get_stream(rs.stream.color).as_video_stream_profile()
+    return _streams_registered(profile.get_stream(rs.stream.depth), profile.get_stream(rs.stream.color))
+
+
+def _streams_registered(depth_profile: Any, color_profile: Any) -> bool:
+    depth = depth_profile.as_video_stream_profile()
+    color = color_profile.as_video_stream_profile()
     a, b = depth.get_intrinsics(), color.get_intrinsics()
     if (a.width, a.height) != (b.width, b.height) or not np.allclose(_intrinsics_matrix(a), _intrinsics_matrix(b)):
         return False
@@ -70,6 +76,72 @@ def _registered(profile: Any, rs: Any) -> bool:
 
 def _intrinsics_matrix(intr: Any) -> np.ndarray:
     return np.array([[intr.fx, 0.0, intr.ppx], [0.0, intr.fy, intr.ppy], [0.0, 0.0, 1.0]])
+
+
+#: Frames a recording's player may run ahead of the reader, per stream (it then waits).
+PLAYBACK_QUEUE = 8
+
+
+class _SensorPlayback:
+    """A registered recording played stream by stream, frame by frame. Playback is taken off
+    real time before anything streams, and each sensor's frames wait in a bounded queue that
+    the player blocks on: no frame is dropped, and neither stream runs ahead of the other.
+    (Through a pipeline, playback starts in real time, and under load a depth frame came
+    paired with the wrong colour frame, or none came.)"""
+
+    def __init__(self, rs: Any, path: Path) -> None:
+        self._device = rs.context().load_device(str(path))
+        self._device.as_playback().set_real_time(False)
+        self._closing = threading.Event()
+        self.profiles: dict[Any, Any] = {}
+        self._queues: dict[Any, queue.Queue] = {}
+        self._sensors = []
+        for sensor in self._device.query_sensors():
+            for profile in sensor.get_stream_profiles():
+                if profile.stream_type() in (rs.stream.depth, rs.stream.color):
+                    self.profiles[profile.stream_type()] = profile
+                    self._sensors.append((sensor, profile))
+        if set(self.profiles) != {rs.stream.depth, rs.stream.color}:
+            raise CameraUnavailable(f"{path}: the recording needs a depth and a colour stream")
+        self.depth_scale = float(self._device.first_depth_sensor().get_depth_scale())
+
+    def start(self) -> None:
+        """Start every stream, then play: a stream started after playback began would miss
+        the frames played before it."""
+        playback = self._device.as_playback()
+        playback.pause()
+        for sensor, profile in self._sensors:
+            frames: queue.Queue = queue.Queue(maxsize=PLAYBACK_QUEUE)
+            self._queues[profile.stream_type()] = frames
+            sensor.open(profile)
+            sensor.start(lambda frame, frames=frames: self._keep(frame, frames))
+        playback.resume()
+
+    def _keep(self, frame: Any, frames: queue.Queue) -> None:
+        frame.keep()  # frames are pooled by librealsense; this one must outlive the callback
+        while not self._closing.is_set():
+            try:
+                frames.put(frame, timeout=0.05)
+                return
+            except queue.Full:
+                continue
+
+    def next(self, rs: Any, timeout: float) -> tuple[Any, Any] | None:
+        """The next (depth, colour) pair, or None when the recording has ended."""
+        try:
+            depth = self._queues[rs.stream.depth].get(timeout=timeout)
+            color = self._queues[rs.stream.color].get(timeout=timeout)
+        except queue.Empty:
+            return None
+        return depth.as_depth_frame(), color.as_video_frame()
+
+    def close(self) -> None:
+        self._closing.set()
+        for sensor, _ in self._sensors:
+            if self._queues:
+                sensor.stop()
+                sensor.close()
+        self._queues.clear()
 
 
 class RealSenseCamera:
@@ -84,10 +156,24 @@ class RealSenseCamera:
         rs = _librealsense()
         self.T_base_cam = np.array(T_base_cam, float)
         self._rs = rs
-        config = rs.config()
+        self._player: _SensorPlayback | None = None
+        self._pipe: Any = None
         if recording is not None:
             if not Path(recording).is_file():
                 raise CameraUnavailable(f"{recording}: no such recording")
+            try:
+                player = _SensorPlayback(rs, Path(recording))
+            except RuntimeError as e:
+                raise CameraUnavailable(f"{recording}: {str(e).strip()}") from None
+            color = player.profiles[rs.stream.color].as_video_stream_profile()
+            if color.format() != rs.format.rgb8:
+                raise CameraUnavailable(f"{recording}: the colour stream is {color.format()}, not rgb8")
+            if _streams_registered(player.profiles[rs.stream.depth], player.profiles[rs.stream.color]):
+                player.start()
+                self._player, self.depth_scale, self._align = player, player.depth_scale, None
+                return
+        config = rs.config()
+        if recording is not None:
             config.enable_device_from_file(str(recording), repeat_playback=False)
         else:
             config.enable_stream(rs.stream.depth, width, height, rs.format.z16, fps)
@@ -130,12 +216,18 @@ class RealSenseCamera:
     def capture(self) -> RGBD:
         """The next frame: RGB (H, W, 3) uint8, depth (H, W) float32 m aligned to it (0 where
         unknown), K of the colour stream, the calibrated pose, stamp in s."""
-        ok, frames = self._pipe.try_wait_for_frames(FRAME_TIMEOUT_MS)
-        if not ok:
-            raise CameraUnavailable("realsense: no frame (the recording has ended or the camera stopped)")
-        if self._align is not None:
-            frames = self._align.process(frames)
-        depth, color = frames.get_depth_frame(), frames.get_color_frame()
+        if self._player is not None:
+            pair = self._player.next(self._rs, FRAME_TIMEOUT_MS / 1000.0)
+            if pair is None:
+                raise CameraUnavailable("realsense: no frame (the recording has ended)")
+            depth, color = pair
+        else:
+            ok, frames = self._pipe.try_wait_for_frames(FRAME_TIMEOUT_MS)
+            if not ok:
+                raise CameraUnavailable("realsense: no frame (the recording has ended or the camera stopped)")
+            if self._align is not None:
+                frames = self._align.process(frames)
+            depth, color = frames.get_depth_frame(), frames.get_color_frame()
         if not depth or not color:
             raise CameraUnavailable("realsense: a frame came without depth or colour")
         rgb = np.array(np.asanyarray(color.get_data()), np.uint8)
@@ -144,7 +236,10 @@ class RealSenseCamera:
         return RGBD(rgb=rgb, depth=z, K=K, T_base_cam=self.T_base_cam.copy(), stamp=color.get_timestamp() / 1000.0)
 
     def close(self) -> None:
-        self._pipe.stop()
+        if self._player is not None:
+            self._player.close()
+        if self._pipe is not None:
+            self._pipe.stop()
 
     def __enter__(self) -> "RealSenseCamera":
         return self
