@@ -19,13 +19,14 @@ import numpy as np
 from bt_arbrain.hardware.contract import drive_line, hold, static_error
 from bt_arbrain.hardware.franka import FrankaRobot
 
-#: The arm's posture the bench starts from and returns to between moves (rad).
-START = np.array([0.0, 0.0, 0.0, -1.57, 0.0, 1.57, 0.785])
+#: franky-sim's arm at power-on (rad): elbow bent 90 degrees, hand down; the bench (and the
+#: tests against franky-sim) start from here.
+FRANKY_SIM_START = np.array([0.0, 0.0, 0.0, -1.57, 0.0, 1.57, 0.785])
 
 
 def run(address: str, periods: int = 10_000) -> dict[str, Any]:
     with FrankaRobot(address) as arm:
-        hold(arm, START, 3.0)
+        arm.go_to(FRANKY_SIM_START)
         base = static_error(arm)
         line = drive_line(arm, (0.0, 0.20, 0.0))
         moves = [(0.0, -0.20, 0.0), (0.10, 0.0, -0.10), (-0.10, 0.0, 0.10)]
@@ -33,8 +34,8 @@ def run(address: str, periods: int = 10_000) -> dict[str, Any]:
         while arm.monitor.stats().periods < periods:
             drive_line(arm, moves[k % len(moves)], v_max=0.25, stop_after=0.4 if k % 4 == 3 else None)
             if k % 5 == 4:
-                hold(arm, START + np.array([0.2, 0.0, 0.0, 0.0, 0.0, 0.0, -0.2]), 1.0)
-                hold(arm, START, 1.5)
+                hold(arm, FRANKY_SIM_START + np.array([0.2, 0.0, 0.0, 0.0, 0.0, 0.0, -0.2]), 1.0)
+                hold(arm, FRANKY_SIM_START, 1.5)
             k += 1
         stats = arm.monitor.stats()
     return {

@@ -208,6 +208,16 @@ class FrankaRobot:
             self._fault = self._stream.fault() or "franka stopped streaming: no control cycle for 1 s"
         self._raise_if_faulted()
 
+    def go_to(self, q: np.ndarray, seconds: float = 3.0) -> None:
+        """A joint-space move to q (rad) through the stream's shaping: q commanded until the
+        streamed command is there (at most `seconds` of robot time), then held 0.2 s."""
+        for _ in range(int(seconds / self.control_period)):
+            self.command(q)
+            if np.max(np.abs(self.commanded() - q)) < 1e-6:
+                break
+        for _ in range(int(round(0.2 / self.control_period))):
+            self.command(q)
+
     def commanded(self) -> np.ndarray:
         """The joint positions last streamed (rad): what the arm was told, for tests and logs."""
         return self._stream.read(_CMD)
@@ -367,10 +377,10 @@ class _StreamProcess:
 
     def close(self) -> None:
         if self._proc.is_alive():
-            here = self._reference(float(self.read(_CYCLE)[0]))
-            with self._target.writing() as t:
-                t[_PREVIOUS], t[_LATEST], t[_LATEST_CYCLE] = here, here, float(self.read(_CYCLE)[0])
-                t[_STOP] = 1.0
+            cycle = float(self.read(_CYCLE)[0])
+            here = self._reference(cycle)
+            with self._target.writing() as t:  # hold where the reference is, then stop at rest
+                t[_PREVIOUS], t[_LATEST], t[_LATEST_CYCLE], t[_STOP] = here, here, cycle, 1.0
             self._stopped = True
             self._proc.join(timeout=5.0)
         if self._proc.is_alive():

@@ -10,7 +10,7 @@ from typing import Iterator
 
 import numpy as np
 import pytest
-from franka_env import FRANKY_SIM_START, home
+from franka_env import home
 
 from bt_arbrain.hardware.contract import drive_line, hold, static_error
 from bt_arbrain.robot import Robot
@@ -36,7 +36,6 @@ def robot(request: pytest.FixtureRequest) -> Iterator[Robot]:
             # The server outlives the test: start from its posture at power-on, streamed
             # there smoothly (a joint-space move through the same shaping).
             home(arm)
-            hold(arm, FRANKY_SIM_START, 0.2)
             yield arm
 
 
