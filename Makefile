@@ -10,6 +10,9 @@ $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -e '.[dev]'
+	@# Byte-compile the checkout as a non-editable `pip install .` does, so that no run
+	@# compiles it again (where PYTHONDONTWRITEBYTECODE is set, every run would).
+	$(BIN)/python -m compileall -q bt_arbrain sim skills
 	touch $(STAMP)
 
 install: $(STAMP)

@@ -1,7 +1,7 @@
 """Tree YAML: load (with file:line for every error), include, and save.
 
-The file is parsed by PyYAML's SafeLoader (`yaml.compose`, the node graph behind
-`yaml.safe_load`) so that every mapping keeps its line number; scalars are built by the
+The file is parsed by a safe loader (`safe_yaml.compose`, the node graph behind
+`yaml.safe_load`, libyaml's where PyYAML has it) so that every mapping keeps its line number; scalars are built by the
 safe constructor only. A SubTree stays a node of the spec, the included file's root its
 child. Format: docs/trees.md.
 """
@@ -13,6 +13,7 @@ from typing import Any
 
 import yaml
 
+from .. import safe_yaml
 from . import nodes  # noqa: F401  (registers the node types the files name)
 from .manifest import node_type
 from .spec import NodeSpec, TreeError
@@ -40,7 +41,7 @@ def _load_file(path: Path, depth: int) -> NodeSpec:
     except OSError as exc:
         raise TreeError(f"{path}: cannot read tree file ({exc.strerror})") from None
     try:
-        doc = yaml.compose(text, Loader=yaml.SafeLoader)
+        doc = safe_yaml.compose(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         line = f":{mark.line + 1}" if mark else ""
@@ -156,7 +157,7 @@ def save_tree(spec: NodeSpec, path: str | Path, command: str = "") -> None:
 
 def read_command(path: str | Path) -> str:
     """The `command` a saved tree was compiled for ("" when it names none)."""
-    data = yaml.safe_load(Path(path).read_text())
+    data = safe_yaml.load(Path(path).read_text())
     command = data.get("command", "") if isinstance(data, dict) else ""
     return command if isinstance(command, str) else ""
 

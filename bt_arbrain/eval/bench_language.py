@@ -34,8 +34,8 @@ from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
-import yaml
 
+from bt_arbrain import safe_yaml
 from bt_arbrain.catalog import BOWL
 from bt_arbrain.eval.progress import terminal_bar
 from bt_arbrain.geometry import object_pose, pose_from_xyzyaw
@@ -230,7 +230,7 @@ def load_corpus(path: Path | str = CORPUS) -> list[Entry]:
     """The corpus's entries. The file is a list of groups, each a scene, `expect` (goals)
     or `refuse` (a reason), and `say` (the phrasings), optionally `recorded`
     ({backend: [reply files]}): an LLM's recorded replies to the group's first phrasing."""
-    data = yaml.safe_load(Path(path).read_text())
+    data = safe_yaml.load(Path(path).read_text())
     out: list[Entry] = []
     for k, group in enumerate(data["groups"]):
         where = f"{Path(path).name}: group {k + 1} ({group.get('scene')})"

@@ -5,7 +5,9 @@ split into the simulator's own share -- time inside pybullet's `stepSimulation` 
 `getCameraImage` only (`sim.timing`) -- and the brain's share, everything else (control,
 skills, ticking, perception, planning, logging, the harness); the real-time factor
 (simulated seconds per wall second); and how many physics steps and frames it took.
-Process start-up is measured apart: a fresh interpreter importing what `arbrain run` needs.
+Process start-up is measured apart: a fresh interpreter importing what `arbrain run` needs;
+and so is the time to first motion, from starting a fresh `arbrain run` to the arm's first
+command, per scene (`first_motion`, issue 16's 1.0 s target).
 """
 from __future__ import annotations
 
@@ -16,6 +18,7 @@ from typing import Any
 
 from bt_arbrain.sim.timing import ENGINE
 
+from . import first_motion
 from .protocol import PAPER_SCENES
 from .trial import TrialSpec, run_trial
 
@@ -34,9 +37,9 @@ def startup_s(repeats: int = 3) -> float:
 
 
 def run(seed: int = 0) -> dict[str, Any]:
-    """{"startup_s", "scenes": [{"scene", "wall_s", "sim_share_s" (physics_s + render_s),
-    "physics_s", "render_s", "brain_share_s", "brain_over_sim", "sim_s", "rtf", "steps",
-    "renders", "success", "task_progress"}]}; rtf: simulated seconds per wall second."""
+    """{"startup_s", "first_motion" (`first_motion.run`), "scenes": [{"scene", "wall_s",
+    "sim_share_s" (physics_s + render_s), "physics_s", "render_s", "brain_share_s", "brain_over_sim",
+    "sim_s", "rtf", "steps", "renders", "success", "task_progress"}]}; rtf: simulated seconds per wall second."""
     rows = []
     for scene in PAPER_SCENES:
         ENGINE.reset()
@@ -49,4 +52,4 @@ def run(seed: int = 0) -> dict[str, Any]:
                      "brain_share_s": round(brain, 3), "brain_over_sim": round(brain / engine, 2) if engine else None,
                      "sim_s": sim_s, "rtf": round(sim_s / wall, 2) if wall else None, "steps": ENGINE.steps,
                      "renders": ENGINE.renders, "success": rec["success"], "task_progress": rec["task_progress"]})
-    return {"startup_s": round(startup_s(), 3), "scenes": rows}
+    return {"startup_s": round(startup_s(), 3), "first_motion": first_motion.run(), "scenes": rows}

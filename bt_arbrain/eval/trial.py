@@ -19,6 +19,7 @@ import py_trees
 from bt_arbrain import sim
 from bt_arbrain.bt import Brain, BrainConfig, NodeSpec, PlanningFailed, Runner, TransitionLog, TreeError, TreeView
 from bt_arbrain.bt.nodes.skill import SkillNode
+from bt_arbrain.bt.runner import Observer
 from bt_arbrain.bt.tree_file import prepare_tree_file
 from bt_arbrain.bt.yaml_io import save_tree
 from bt_arbrain.control.margin import MarginWatch
@@ -94,6 +95,7 @@ class RunOptions:
     tree_file: str | None = None  # exec: run this tree instead of compiling a plan
     rerun_path: str | None = None  # write a Rerun recording (.rrd) of the run
     rerun_connect: str | None = None  # stream the recording to a Rerun viewer at this address
+    observers: tuple[Observer, ...] = ()  # more observers of the run, called with the tree after every tick
     extra: dict[str, Any] = field(default_factory=dict)
 
 
@@ -170,6 +172,8 @@ def run_trial(spec: TrialSpec, options: RunOptions | None = None) -> dict[str, A
             if options.rerun_path or options.rerun_connect:
                 rerun = RerunRecorder(brain, runner, open_recording(options.rerun_path, options.rerun_connect))
                 runner.observe(rerun)
+            for observer in options.observers:
+                runner.observe(observer)
             if options.save_tree:
                 save_tree(runner.plan_spec, options.save_tree, command=command)
             outcome = runner.run()

@@ -7,9 +7,8 @@ from pathlib import Path
 from typing import Any, Iterable
 
 import numpy as np
-import yaml
 
-from .. import catalog
+from .. import catalog, safe_yaml
 from .errors import PerceptionError
 
 CONCEPTS_FILE = Path(__file__).with_name("concepts.yaml")
@@ -92,7 +91,7 @@ def _concept(name: str, raw: dict[str, Any], palette: dict[str, np.ndarray]) -> 
 @lru_cache(maxsize=4)
 def load_config(path: str | Path = CONCEPTS_FILE) -> PerceptionConfig:
     """Parse a concept file (safe YAML, data only); cached per path."""
-    raw = yaml.safe_load(Path(path).read_text())
+    raw = safe_yaml.load(Path(path).read_text())
     palette = {c: _ranges(r) for c, r in (raw.get("palette") or {}).items()}
     concepts = {name: _concept(name, c, palette) for name, c in raw["concepts"].items()}
     balance = raw.get("white_balance")
