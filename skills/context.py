@@ -46,6 +46,7 @@ class SkillContext:
     hand: HandState
     steps_per_tick: int = 8
     perceive: Callable[[], SceneState | None] = lambda: None
+    scene: Callable[[], SceneState | None] = lambda: None
     contact: ContactParams = field(default_factory=ContactParams)
     v_max: float = 0.25
     w_max: float = 1.0

@@ -81,7 +81,7 @@ class Brain:
         self.kinematics = PandaKinematics.for_robot(robot)
         self.feasibility = Feasibility(ik_reachable(self.kinematics))  # caches IK across replans
         self.skill_ctx = SkillContext.create(robot, self.kinematics, steps_per_tick=config.steps_per_tick,
-                                             perceive=self.perceive_scene)
+                                             perceive=self.perceive_scene, scene=lambda: self.state.scene)
         self.state = RunState()
         self.last_frame: RGBD | None = None  # the frame S_t was perceived from
         self._last_failure = ""

@@ -6,6 +6,7 @@ Poses are [x, y, z, yaw] of the grasp frame in the base frame (m, rad), top-down
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from typing import Any, Iterable, Sequence
 
 import numpy as np
@@ -16,6 +17,7 @@ from bt_arbrain.control.kinematics import WRIST_MAX, wrist_angle
 from bt_arbrain.errors import ArbrainError
 from bt_arbrain.geometry import wrap_angle
 from bt_arbrain.hand import HandState
+from bt_arbrain.skills.descend import LAND_WITHIN
 from bt_arbrain.types import AtomicAction, Condition, ObjectDescriptor
 
 Pose = tuple[float, float, float, float]
@@ -138,14 +140,32 @@ def release_opening(width: float) -> float:
     return min(GRIPPER_MAX_WIDTH, width + PREGRASP_MARGIN)
 
 
+@dataclass(frozen=True)
+class Landing:
+    """A precise place among neighbours: the held object's centre height where it lands
+    (z, m), the clearance (m) kept to the objects beside it, and how far (m) above its
+    height the descent may stop before it counts as landed on something."""
+
+    z: float
+    clearance: float = 0.005
+    within: float = LAND_WITHIN
+
+
 def place_body(obj_id: str, above: Pose, z_release: float, goal: str, release_xi: dict[str, Any],
-               extra: Sequence[Condition] = (), opening: float | None = None) -> list[AtomicAction]:
+               extra: Sequence[Condition] = (), opening: float | None = None,
+               landing: Landing | None = None) -> list[AtomicAction]:
     """Move (above the target, rotating to its yaw) -> Descend (stops on contact) -> Release
     (opening the fingers to `opening` m, fully by default), whose verification includes
-    `extra` (the goal's condition)."""
+    `extra` (the goal's condition). With a `landing`, the descent drifts clear of the
+    neighbours seen when it starts and must end near its height (else it landed on one)."""
+    xi: dict[str, Any] = {"z": z_release}
+    landed: list[Condition] = []
+    if landing is not None:
+        xi.update(clearance=landing.clearance, landing_z=landing.z)
+        landed = [Condition("landed_near", {"z": z_release, "within": landing.within})]
     return [
         act("move", obj_id, {"pose": list(above)}, goal=goal),
-        act("descend", obj_id, {"z": z_release}, goal=goal),
+        act("descend", obj_id, xi, goal=goal, extra=landed),
         act("release", obj_id, release_xi, {"width": opening} if opening is not None else None, goal=goal,
             extra=extra),
     ]

@@ -37,6 +37,7 @@ from .common import (
     PALM_Z,
     RELEASE_GAP,
     CompositionError,
+    Landing,
     act,
     approach,
     chain,
@@ -324,7 +325,7 @@ def _unit(goal: GroundedGoal, slot: SlotSpec, brick: str, pickup: Pickup) -> Opt
     if goal.verify is not None:
         checks.append(Condition(goal.verify.name, {**goal.verify.args, "object": brick}))
     body = pickup.actions + tuple(place_body(brick, (x, y, safe_z, place_yaw), z + RELEASE_GAP, goal.id,
-                                             {"place": [x, y, z]}, checks))
+                                             {"place": [x, y, z]}, checks, landing=Landing(z)))
     return Option(slot.name, brick, f"{pickup.label} -> {slot.name}", pickup.entry_state, body,
                   chain(pickup.entry_state, body), goal.id, pickup)
 

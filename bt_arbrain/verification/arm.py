@@ -70,6 +70,18 @@ def depth_reached_or_contact(
     return False, f"hand at z = {ez:.3f} m, above the target {z:.3f} m and not in contact"
 
 
+@predicate("landed_near")
+def landed_near(ctx: ConditionContext, z: float, within: float = 0.01) -> Result:
+    """The descent ended no more than `within` (m) above its target height z (m): a placed
+    object stopped higher has landed on something else (a neighbour's end), and opening
+    the hand there drops it askew."""
+    ez = float(ee_xyz(ctx)[2])
+    if ez <= z + within:
+        return True, f"landed at z = {ez:.3f} m"
+    return False, (f"blocked {1000 * (ez - z):.0f} mm above the landing height: what the hand holds "
+                   f"rests on something")
+
+
 @predicate("in_contact")
 def in_contact(ctx: ConditionContext, min_force: float = 2.0) -> Result:
     """An upward contact force of at least min_force N on the end effector (e.g. wiping):
