@@ -36,7 +36,8 @@ SUPPORT_MARGIN = 0.004
 @dataclass(frozen=True)
 class Drift:
     """A sideways drift (m, base frame) and the smallest gap (m) it leaves to the objects
-    beside the landing spot (inf when there are none)."""
+    beside the landing spot (inf when there are none; negative: still overlapping by that
+    much)."""
 
     dx: float
     dy: float
@@ -61,6 +62,21 @@ def beside(objects: Iterable[ObjectDescriptor], bottom: float, top: float) -> li
     return out
 
 
+def signed_gap(P: np.ndarray, Q: np.ndarray) -> float:
+    """Distance (m) between two convex outlines (K, 2) when apart; when they overlap, minus
+    how deep (the shortest push along an edge normal that separates them), so that less
+    overlap ranks as a wider gap."""
+    gap = footprint_gap(P, Q)
+    if gap > 0.0:
+        return gap
+    edges = np.vstack([np.roll(P, -1, axis=0) - P, np.roll(Q, -1, axis=0) - Q])
+    normals = np.stack([-edges[:, 1], edges[:, 0]], axis=1)
+    normals = normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+    p, q = P @ normals.T, Q @ normals.T
+    depth = np.minimum(p.max(0) - q.min(0), q.max(0) - p.min(0))
+    return -float(depth.min())
+
+
 def clear_drift(xy: np.ndarray, yaw: float, z: float, extent: np.ndarray, outlines: list[np.ndarray],
                 clearance: float, max_shift: float = MAX_SHIFT) -> Drift:
     """The smallest drift of an upright box (centre xy at height z, yaw, extent; m, rad)
@@ -68,14 +84,14 @@ def clear_drift(xy: np.ndarray, yaw: float, z: float, extent: np.ndarray, outlin
 
     def gap_at(dx: float, dy: float) -> float:
         own = footprint(object_pose((xy[0] + dx, xy[1] + dy, z), yaw), extent)
-        return min(footprint_gap(own, o) for o in outlines)
+        return min(signed_gap(own, o) for o in outlines)
 
     if not outlines:
         return Drift(0.0, 0.0, float("inf"))
     steps = np.arange(-max_shift, max_shift + STEP / 2, STEP)
     drifts = sorted(((float(np.hypot(dx, dy)), float(dx), float(dy)) for dx in steps for dy in steps
                      if np.hypot(dx, dy) <= max_shift + 1e-9))
-    widest = (-1.0, 0.0, 0.0)
+    widest = (-np.inf, 0.0, 0.0)
     for _, dx, dy in drifts:  # nearest first: the first that clears is the smallest
         gap = gap_at(dx, dy)
         if gap >= clearance:

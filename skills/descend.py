@@ -24,7 +24,10 @@ from .registry import get, register
 
 DEFAULT_CONTACT_FORCE = 5.0  # N: well above sensor noise, far below what damages a brick
 #: A placing descent that stops on contact more than this (m) above its height landed on
-#: something (the `landed_near` guard judges the same).
+#: something (the `landed_near` guard judges the same). It must exceed how far a brick
+#: slides down between the fingers while carried (up to 8 mm measured in the skill tests):
+#: such a brick meets the table before the hand reaches its height. At 5 mm every slid
+#: brick counted as blocked.
 LAND_WITHIN = 0.01
 #: A blocked landing rises this far (m) before it tries again, at most RETRIES times.
 RETRY_RISE = 0.015

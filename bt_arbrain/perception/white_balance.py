@@ -34,20 +34,30 @@ def table_gains(rgb: np.ndarray, height: np.ndarray, reference: np.ndarray, max_
 
 
 def balanced(rgb: np.ndarray, gains: np.ndarray, tolerance: float = 0.02) -> np.ndarray:
-    """`rgb` with each channel scaled by `gains`, saturating at 255 (255 staying 255);
-    the same array when every gain is within `tolerance` of 1 (nothing to correct)."""
+    """`rgb` with each channel scaled by `gains`, saturating at 255 (an over-exposed white
+    staying white); the same array when every gain is within `tolerance` of 1."""
     if np.all(np.abs(gains - 1.0) <= tolerance):
         return rgb
     v = np.arange(256, dtype=float)[:, None]
-    scaled = v * gains[None, :]
-    # A clipped channel (255, or near it once sensor noise is added) only says "at least
-    # this bright": above HIGHLIGHT_KNEE the darkening rolls off to leave 255 at 255, or a
-    # brighter light would turn an over-exposed white board grey.
-    knee = HIGHLIGHT_KNEE * gains[None, :]
-    rolled = knee + (v - HIGHLIGHT_KNEE) / (255.0 - HIGHLIGHT_KNEE) * (255.0 - knee)
-    scaled = np.where((v > HIGHLIGHT_KNEE) & (gains[None, :] < 1.0), rolled, scaled)
-    lut = np.clip(np.rint(scaled), 0, 255).astype(np.uint8)
+    linear = np.clip(np.rint(v * gains[None, :]), 0, 255).astype(np.uint8)
     out = np.empty_like(rgb)
     for c in range(3):
-        out[..., c] = lut[rgb[..., c], c]
+        out[..., c] = linear[rgb[..., c], c]
+    if np.all(gains >= 1.0):
+        return out
+    # A pixel bright in two channels or three (255, or near it once sensor noise is added)
+    # is over-exposed: a white board, or the light-blue area at (204, 255, 255) under a
+    # strong light. Its bright channels only say "at least this bright", so above
+    # HIGHLIGHT_KNEE their darkening rolls off to leave 255 at 255, or a brighter light
+    # would turn the white grey and the light blue dark blue. A pixel with one bright
+    # channel (a tan brick's red under a strong light) is scaled like everything else:
+    # rolling that channel off alone would shift its hue and saturation out of its range.
+    overexposed = np.count_nonzero(rgb > HIGHLIGHT_KNEE, axis=2) >= 2
+    if np.any(overexposed):
+        knee = HIGHLIGHT_KNEE * gains[None, :]
+        rolled = knee + (v - HIGHLIGHT_KNEE) / (255.0 - HIGHLIGHT_KNEE) * (255.0 - knee)
+        lut = np.where((v > HIGHLIGHT_KNEE) & (gains[None, :] < 1.0), rolled, v * gains[None, :])
+        lut = np.clip(np.rint(lut), 0, 255).astype(np.uint8)
+        for c in range(3):
+            out[..., c][overexposed] = lut[rgb[..., c][overexposed], c]
     return out

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 
+import cv2
 import numpy as np
 import pytest
 
@@ -101,3 +102,16 @@ def test_fresh_frame_waits_out_the_cameras_latency():
     frame = fresh_frame(scene.camera, scene.robot, scene.robot.joint_positions())
     assert frame.stamp >= asked - 1e-9 and scene.robot.time() == pytest.approx(asked + 0.15, abs=0.01)
     scene.close()
+
+
+def test_one_bright_channel_is_scaled_not_rolled_off():
+    """A tan brick under a strong light, (252, 170, 83) as rendered: darkened by the table's
+    gains it keeps a tan hue and saturation; an over-exposed light-blue area pixel keeps its
+    clipped channels."""
+    gains = np.array([0.71, 0.71, 0.71])
+    brick = balanced(np.array([[[252, 170, 83]]], np.uint8), gains)
+    h, s, _ = cv2.cvtColor(brick, cv2.COLOR_RGB2HSV)[0, 0]
+    (lo, hi), = [(r[:3], r[3:]) for r in load_config().concepts["brick"].colors["tan"]]
+    assert lo[0] <= h <= hi[0] and lo[1] <= s <= hi[1], (h, s)
+    area = balanced(np.array([[[204, 255, 255]]], np.uint8), gains)
+    assert area[0, 0, 1] == 255 and area[0, 0, 2] == 255
