@@ -7,9 +7,10 @@ The plan cannot know where the neighbours ended up (they were placed after it wa
 the latest perceived scene does. So a placing Descend (`clearance` set) keeps the held
 object's outline at its landing height at least `clearance` from the outline of every
 object beside it (its vertical extent overlapping the held object's), by the smallest
-sideways drift of at most MAX_SHIFT; when no drift clears them all, the one leaving the
-widest gap. A landing that stops on something anyway was held off-centre towards it by
-more than the outlines show: the next try widens the clearance by ESCALATION.
+sideways drift of at most FIRST_SHIFT; when no drift clears them all, the one leaving the
+least overlap. A landing that stops on something anyway was held off-centre towards it
+by more than the outlines show: the next try widens the clearance by ESCALATION and may
+drift up to MAX_SHIFT.
 """
 from __future__ import annotations
 
@@ -21,8 +22,12 @@ import numpy as np
 from bt_arbrain.geometry import footprint, footprint_gap, object_pose
 from bt_arbrain.types import ObjectDescriptor, SceneState
 
-#: The largest sideways drift (m): inside the pyramid referee's 10 mm slot tolerance with
-#: room for the rest of the placing error.
+#: The largest sideways drift (m) of a first landing, judged from perceived outlines alone:
+#: under camera miscalibration and perception noise a neighbour's outline can be 5-7 mm
+#: off, and a drift it does not need moves the brick off its slot (the referee allows
+#: 10 mm). After a landing that stopped on something (physical evidence) it may drift up to
+#: MAX_SHIFT, inside that tolerance with room for the rest of the placing error.
+FIRST_SHIFT = 0.003
 MAX_SHIFT = 0.008
 #: Grid step of the drifts tried (m).
 STEP = 0.001
@@ -94,7 +99,7 @@ def clear_drift(xy: np.ndarray, yaw: float, z: float, extent: np.ndarray, outlin
     widest = (-np.inf, 0.0, 0.0)
     for _, dx, dy in drifts:  # nearest first: the first that clears is the smallest
         gap = gap_at(dx, dy)
-        if gap >= clearance:
+        if gap >= clearance - 1e-6:  # (a drift on the grid lands exactly on it up to rounding)
             return Drift(dx, dy, gap)
         if gap > widest[0] + 1e-9:
             widest = (gap, dx, dy)
@@ -102,7 +107,7 @@ def clear_drift(xy: np.ndarray, yaw: float, z: float, extent: np.ndarray, outlin
 
 
 def landing_drift(scene: SceneState | None, held_id: str, hand_xy: np.ndarray, hand_yaw: float, landing_z: float,
-                  clearance: float) -> Drift:
+                  clearance: float, max_shift: float = MAX_SHIFT) -> Drift:
     """The drift for landing the held object (its perceived extent, lying as the hand
     holds it: its x axis along the hand's yaw) at height landing_z (its centre, m), from
     the scene last perceived; no drift without a scene or a perceived held object."""
@@ -112,4 +117,5 @@ def landing_drift(scene: SceneState | None, held_id: str, hand_xy: np.ndarray, h
     half_h = float(extent[2]) / 2.0
     outlines = beside((o for o in scene.objects.values() if o.id != held_id), landing_z - half_h,
                       landing_z + half_h)
-    return clear_drift(np.asarray(hand_xy, dtype=float), hand_yaw, landing_z, extent, outlines, clearance)
+    return clear_drift(np.asarray(hand_xy, dtype=float), hand_yaw, landing_z, extent, outlines, clearance,
+                       max_shift)

@@ -17,7 +17,7 @@ from bt_arbrain.params import Param
 from bt_arbrain.types import AtomicAction, Condition
 
 from .base import VerticalSkill
-from .clearance import ESCALATION, landing_drift
+from .clearance import ESCALATION, FIRST_SHIFT, MAX_SHIFT, landing_drift
 from .context import SkillContext
 from .execution import ArmMotion, MotionSpec, SkillBehaviour
 from .registry import get, register
@@ -108,7 +108,8 @@ class GuardedLanding(SkillBehaviour):
     def _lower(self) -> float:
         xi = self.action.xi
         drift = landing_drift(self.ctx.scene(), self.ctx.hand.holding, self.origin, self.yaw, float(xi["landing_z"]),
-                              float(xi["clearance"]) + ESCALATION * self.tries)
+                              float(xi["clearance"]) + ESCALATION * self.tries,
+                              FIRST_SHIFT if self.tries == 0 else MAX_SHIFT)
         offset = self.origin + np.array([drift.dx, drift.dy]) - self.ctx.ee_pose()[:2, 3]
         shift = [round(float(offset[0]), 4), round(float(offset[1]), 4)]
         self.ctx.outcome.pop("contact", None)

@@ -11,7 +11,7 @@ from skill_helpers import act, ctx_of, pick
 from bt_arbrain import verification
 from bt_arbrain.catalog import BRICK
 from bt_arbrain.geometry import footprint, footprint_gap, object_pose, yaw_of
-from bt_arbrain.skills.clearance import MAX_SHIFT, beside, clear_drift, landing_drift, signed_gap
+from bt_arbrain.skills.clearance import FIRST_SHIFT, MAX_SHIFT, beside, clear_drift, landing_drift, signed_gap
 from bt_arbrain.skills.descend import LAND_WITHIN
 from bt_arbrain.types import Condition, ObjectDescriptor, SceneState
 
@@ -72,6 +72,14 @@ def test_what_it_lands_on_is_not_beside_it():
     assert len(found) == 1 and np.allclose(found[0], outline(level))
 
 
+def test_a_first_landing_drifts_less_than_a_retry():
+    right = brick("right", LENGTH - 0.002)  # 2 mm into the landing spot: 7 mm short of the clearance
+    first = clear_drift(np.zeros(2), 0.0, 0.015, EXTENT, [outline(right)], 0.005, FIRST_SHIFT)
+    retry = clear_drift(np.zeros(2), 0.0, 0.015, EXTENT, [outline(right)], 0.005, MAX_SHIFT)
+    assert first.dx == pytest.approx(-FIRST_SHIFT) and first.gap == pytest.approx(0.001)
+    assert retry.dx == pytest.approx(-0.007) and retry.gap >= 0.005 - 1e-9
+
+
 def test_without_a_perceived_held_object_no_drift():
     scene = SceneState({"right": brick("right", LENGTH)})
     assert landing_drift(None, "held", np.zeros(2), 0.0, 0.015, 0.005).gap == float("inf")
@@ -129,11 +137,11 @@ PLACE = {"z": 0.018, "clearance": 0.005, "landing_z": 0.015}
 
 def test_a_placing_descent_drifts_clear_of_the_neighbour(skill_bench):
     bench = skill_bench("pyramid-flat", seed=0)
-    held, near, start, axis = _held_over(bench, overlap=0.002)
+    held, near, start, axis = _held_over(bench, overlap=-0.003)  # ends 3 mm apart: 2 mm short
     run = bench.run(act("descend", held, xi=dict(PLACE)))
     assert run.status == Status.SUCCESS, run.message
     assert run.state.ee_pose[2, 3] <= PLACE["z"] + LAND_WITHIN  # landed on the table
-    assert float(np.dot(run.outcome["shift"], axis)) == pytest.approx(-0.007, abs=0.0015)  # away from brick_1
+    assert float(np.dot(run.outcome["shift"], axis)) == pytest.approx(-0.002, abs=0.0011)  # away from it
     assert "blocked_landings" not in run.outcome
     assert np.linalg.norm(bench.position(near) - start) < 0.002  # the neighbour untouched
 
