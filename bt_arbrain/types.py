@@ -215,6 +215,7 @@ class ActionResult:
     sim_time_s: float = 0.0  # simulated (robot clock) seconds the action took
     terms: dict[str, float] = field(default_factory=dict)  # its predicted d, theta, g
     message: str = ""
+    xi: dict[str, Any] = field(default_factory=dict)  # its geometric parameters as it ran
 
 
 @dataclass

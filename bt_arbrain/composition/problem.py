@@ -106,6 +106,9 @@ class PlanProblem:
     obstacles: list[ObjectDescriptor] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     initial: HandState | None = None
+    #: Preference: selection takes a feasible problem of the lowest rank, the cheapest
+    #: within it (rank 1: one that repeats a way that already failed on an object).
+    rank: int = 0
 
     @property
     def resources(self) -> list[str]:

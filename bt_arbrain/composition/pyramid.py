@@ -82,12 +82,23 @@ def compose_pyramid(task: GroundedTask, scene: SceneState, record: ExecutionReco
     safe_z = safe_height(scene.objects.values(), BRICK.size[2], also=BRICK.size[2] * len(PYRAMID.levels))
     tops = [b for b in bricks if b.state == "stacked"]
     separations = [()] + [c for k in range(1, len(tops) + 1) for c in itertools.combinations(tops, k)]
+    # Bricks still to be tipped that a push has been tried on: the problems that tip them
+    # another way come first (rank 0), those free to repeat the push as a fallback (rank 1).
+    pushed = {k: v for k, v in pushes_tried(record).items()
+              if k in scene.objects and scene.objects[k].state in REORIENTATIONS}
+    variants = ((pushed, 0), ({}, 1)) if pushed else (({}, 0),)
     problems, skipped = [], []
     for separated in separations[:MAX_SEPARATIONS]:
-        try:
-            problems.append(_problem(scene, goals, slots, bricks, list(separated), start, safe_z))
-        except CompositionError as exc:  # e.g. no free spot to set a separated brick down
-            skipped.append(str(exc))
+        for avoid, rank in variants:
+            try:
+                problem = _problem(scene, goals, slots, bricks, list(separated), start, safe_z, avoid)
+            except CompositionError as exc:  # e.g. no free spot to set a separated brick down
+                skipped.append(str(exc))
+                continue
+            problem.rank = rank
+            if rank:
+                problem.label += ", repeating a push"
+            problems.append(problem)
     if not problems:
         raise CompositionError("; ".join(skipped))
     for p in problems:
@@ -98,7 +109,7 @@ def compose_pyramid(task: GroundedTask, scene: SceneState, record: ExecutionReco
 
 def _problem(scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str, SlotSpec],
              bricks: list[ObjectDescriptor], separated: list[ObjectDescriptor], start: HandState,
-             safe_z: float) -> PlanProblem:
+             safe_z: float, pushed: dict[str, list[np.ndarray]] | None = None) -> PlanProblem:
     objects = dict(scene.objects)
     prefix = []
     hand = start
@@ -111,7 +122,9 @@ def _problem(scene: SceneState, goals: dict[str, GroundedGoal], slots: dict[str,
     base_row = [footprint(object_pose(s.pose[:3], s.pose[3]), BRICK.extent) for s in slots.values() if not s.supports]
     outlines = outlines_of(list(objects.values()), base_row)
     boxes = {name: object_pose(s.pose[:3], s.pose[3]) for name, s in slots.items() if name in goals}
-    pickups = {b.id: brick_pickups(b, safe_z, list(objects.values()), outlines, boxes) for b in usable}
+    pushed = pushed or {}
+    pickups = {b.id: brick_pickups(b, safe_z, list(objects.values()), outlines, boxes, pushed.get(b.id, []))
+               for b in usable}
     plan_slots = [Slot(name, frozenset(s for s in slots[name].supports if s in goals)) for name in goals]
     # A pickup the slots in_the_way_of would block serves only a slot built on them all:
     # selection fills that slot, and so the pickup runs, before them.
@@ -219,8 +232,38 @@ def hand_hits(brick: ObjectDescriptor, yaw: float, boxes: dict[str, np.ndarray])
     return frozenset(out)
 
 
+#: Two pushes count as the same way when their directions are within about 25 degrees.
+SAME_PUSH = 0.9
+
+
+def push_direction(kind: str, xi: dict) -> np.ndarray | None:
+    """A push's horizontal unit direction (base frame, first waypoint to last), or None."""
+    path = xi.get("path") if kind == "push" else None
+    if not path or len(path) < 2:
+        return None
+    d = np.asarray(path[-1][:2], dtype=float) - np.asarray(path[0][:2], dtype=float)
+    n = float(np.linalg.norm(d))
+    return d / n if n > 1e-6 else None
+
+
+def pushes_tried(record: ExecutionRecord | None) -> dict[str, list[np.ndarray]]:
+    """Per object, the directions of the pushes already run on it in this run, whatever
+    their outcome."""
+    out: dict[str, list[np.ndarray]] = {}
+    for a in record.actions if record is not None else ():
+        d = push_direction(a.kind, a.xi)
+        if d is not None:
+            out.setdefault(a.target, []).append(d)
+    return out
+
+
+def _pushes(pickup: Pickup) -> list[np.ndarray]:
+    return [d for a in pickup.actions if (d := push_direction(a.kind, a.xi)) is not None]
+
+
 def brick_pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor],
-                  outlines: Outlines, slots: dict[str, np.ndarray] | None = None) -> list[Pickup]:
+                  outlines: Outlines, slots: dict[str, np.ndarray] | None = None,
+                  pushed: list[np.ndarray] | None = None) -> list[Pickup]:
     """Every way to get `brick` into the hand, lying flat: grasp it (two yaws), slide it
     away from a close neighbour first, or tip it over first (strategies x two directions
     x two hand yaws) and grasp it where it lands. A tip or slide records what its landing
@@ -228,9 +271,19 @@ def brick_pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDes
     pickup also records which pyramid slots (`slots`: name -> 4x4 brick pose) the hand
     would hit at its grasp were they built (`Pickup.in_the_way_of`): the brick lies there
     until it is picked (pyramid-irregular seed 109: a brick tipped beside the base row,
-    picked once the row stood, met it with a finger)."""
-    return [replace(p, in_the_way_of=hand_hits(at, p.yaw, slots)) if slots else p
-            for p, at in _pickups(brick, safe_z, others, outlines)]
+    picked once the row stood, met it with a finger). With `pushed` (the directions pushes
+    were tried in on this brick, which still needs tipping) only the ways to tip it in
+    another direction are offered, when there are any: the same push from the same
+    perceived pose tends to fail the same way again (pyramid-irregular under actuation
+    noise: closed fingers sliding across the top of a brick on its side, six times in one
+    direction). compose_pyramid offers that as a preferred problem, with the unrestricted
+    one behind it."""
+    found = _pickups(brick, safe_z, others, outlines)
+    if pushed and brick.state in REORIENTATIONS:
+        untried = [(p, at) for p, at in found
+                   if all(float(np.dot(mine, d)) < SAME_PUSH for mine in _pushes(p) for d in pushed)]
+        found = untried or found
+    return [replace(p, in_the_way_of=hand_hits(at, p.yaw, slots)) if slots else p for p, at in found]
 
 
 def _pickups(brick: ObjectDescriptor, safe_z: float, others: list[ObjectDescriptor],

@@ -134,7 +134,9 @@ def _rank_problems(problems: list[PlanProblem], model: CostModel, feasibility: F
     rng = random.Random(seed)
     chosen: _ProblemSearch | None = None
     for _ in range(MAX_IK_ROUNDS):
-        chosen = _choose([v for v in searches if not v.rejected], lambda v: v.cost, mode, rng)
+        open_ = [v for v in searches if not v.rejected]
+        best_rank = min((v.ev.problem.rank for v in open_), default=0)
+        chosen = _choose([v for v in open_ if v.ev.problem.rank == best_rank], lambda v: v.cost, mode, rng)
         if chosen is None or _ik_ok(chosen):
             break
         if not chosen.rejected:

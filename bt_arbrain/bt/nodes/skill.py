@@ -152,7 +152,7 @@ class SkillNode(TreeNode, py_trees.decorators.Decorator):
             action = self.started or self.action
             self.brain.record.actions.append(
                 ActionResult(action.kind, action.target, status.name, sim_time_s=self.brain.robot.time() - self._t0,
-                             terms=self._terms, message=self.feedback_message))
+                             terms=self._terms, message=self.feedback_message, xi=dict(action.xi)))
             if status == Status.SUCCESS and self.ports is not None:
                 self.ports.write("held", self.brain.skill_ctx.hand.holding)
         return status
