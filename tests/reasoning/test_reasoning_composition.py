@@ -12,6 +12,7 @@ from bt_arbrain.composition.pick_place import OCCUPIED_GAP, SPOT_GAP, drop_spots
 from bt_arbrain.grounding import RulesGrounder
 from bt_arbrain.selection import PAPER_COST, Feasibility, plan
 from bt_arbrain.selection.evaluate import EvaluatedProblem
+from bt_arbrain.types import ActionResult, ExecutionRecord
 
 G = RulesGrounder()
 
@@ -250,3 +251,35 @@ def test_a_tip_that_lands_where_the_hand_would_hit_the_pyramid_serves_only_the_s
     assert towards and all(o.pickup.in_the_way_of >= {"L0_1", "L1_0", "L1_1"} for o in towards)
     assert {o.slot for o in towards} == {"L0_1"}
     assert "L2_0" in {o.slot for o in away} and not any(o.pickup.in_the_way_of for o in away)
+
+
+def _push_dir(option):
+    return _push_dir_of(next(x for x in option.body if x.kind == "push"))
+
+
+def test_a_brick_pushed_one_way_is_tipped_another_way_first():
+    """After a push on brick_1 (on its side) that left it still to tip, the preferred plan
+    problems tip it in the other direction only; the unrestricted ones rank behind, and
+    selection takes a preferred one."""
+    scene = scenes.pyramid("irregular")
+    task = G.ground("build a pyramid", scene)
+    plain = compose(task, scene)
+    tried = next(o for o in _units(plain[0], "brick_1") if o.pickup.label.startswith("roll brick_1 +thin"))
+    push = next(a for a in tried.body if a.kind == "push")
+    record = ExecutionRecord(actions=[ActionResult("push", "brick_1", "FAILURE", xi=dict(push.xi))])
+    ranked = compose(task, scene, record)
+    preferred, fallback = [p for p in ranked if p.rank == 0], [p for p in ranked if p.rank == 1]
+    assert len(preferred) == len(fallback) == len(plain)
+    for problem in preferred:
+        assert all(np.dot(_push_dir(o), _push_dir(tried)) < -0.9 for o in _units(problem, "brick_1"))
+    for problem in fallback:
+        assert {round(float(np.dot(_push_dir(o), _push_dir(tried)))) for o in _units(problem, "brick_1")} == {-1, 1}
+    result = plan("build a pyramid", scene, record, G)
+    pushes = [a for a in result.sequence.actions if a.kind == "push" and a.target == "brick_1"]
+    assert pushes and all(np.dot(_push_dir_of(a), _push_dir(tried)) < -0.9 for a in pushes)
+
+
+def _push_dir_of(action):
+    a, b = action.xi["path"]
+    d = np.subtract(b[:2], a[:2])
+    return d / np.linalg.norm(d)
