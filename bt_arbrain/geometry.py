@@ -115,13 +115,31 @@ def _vertex_edge_distance(X: np.ndarray, Y: np.ndarray) -> float:
     return float(np.linalg.norm(X[:, None, :] - (a[None] + t[..., None] * ab[None]), axis=2).min())
 
 
+def _edge_normals(P: np.ndarray, Q: np.ndarray) -> np.ndarray:
+    """The edge normals (K, 2, not unit) of two polygons: the candidate separating axes."""
+    return np.vstack([_edges(P)[1], _edges(Q)[1]]) @ np.array([[0.0, -1.0], [1.0, 0.0]])
+
+
 def footprint_gap(P: np.ndarray, Q: np.ndarray) -> float:
     """Distance (m) between two convex outlines (K, 2); 0 when they touch or overlap."""
-    normals = np.vstack([_edges(P)[1], _edges(Q)[1]]) @ np.array([[0.0, -1.0], [1.0, 0.0]])
+    normals = _edge_normals(P, Q)
     p, q = P @ normals.T, Q @ normals.T
     if not np.any((p.max(0) < q.min(0)) | (q.max(0) < p.min(0))):  # no separating axis
         return 0.0
     return min(_vertex_edge_distance(P, Q), _vertex_edge_distance(Q, P))
+
+
+def signed_gap(P: np.ndarray, Q: np.ndarray) -> float:
+    """footprint_gap when the outlines are apart; when they overlap, minus how deep (the
+    shortest push along an edge normal that separates them), so less overlap ranks as a
+    wider gap (m)."""
+    gap = footprint_gap(P, Q)
+    if gap > 0.0:
+        return gap
+    normals = _edge_normals(P, Q)
+    normals = normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
+    p, q = P @ normals.T, Q @ normals.T
+    return -float(np.minimum(p.max(0) - q.min(0), q.max(0) - p.min(0)).min())
 
 
 def half_extent_along(pose: np.ndarray, extent: Sequence[float], direction_xy: Sequence[float]) -> float:

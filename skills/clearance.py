@@ -19,7 +19,7 @@ from typing import Iterable
 
 import numpy as np
 
-from bt_arbrain.geometry import footprint, footprint_gap, object_pose
+from bt_arbrain.geometry import bottom_z, footprint, object_pose, signed_gap, top_z
 from bt_arbrain.types import ObjectDescriptor, SceneState
 
 #: The largest sideways drift (m) of a first landing, judged from perceived outlines alone:
@@ -49,37 +49,10 @@ class Drift:
     gap: float
 
 
-def vertical_span(obj: ObjectDescriptor) -> tuple[float, float]:
-    """(bottom, top) height (m) of an object's box."""
-    R = np.asarray(obj.pose)[:3, :3]
-    half = float(np.abs(R[2]) @ (np.asarray(obj.extent, dtype=float) / 2.0))
-    z = float(obj.pose[2, 3])
-    return z - half, z + half
-
-
 def beside(objects: Iterable[ObjectDescriptor], bottom: float, top: float) -> list[np.ndarray]:
     """Outlines of the objects whose vertical extent overlaps [bottom + SUPPORT_MARGIN, top]."""
-    out = []
-    for obj in objects:
-        lo, hi = vertical_span(obj)
-        if hi > bottom + SUPPORT_MARGIN and lo < top:
-            out.append(footprint(obj.pose, obj.extent))
-    return out
-
-
-def signed_gap(P: np.ndarray, Q: np.ndarray) -> float:
-    """Distance (m) between two convex outlines (K, 2) when apart; when they overlap, minus
-    how deep (the shortest push along an edge normal that separates them), so that less
-    overlap ranks as a wider gap."""
-    gap = footprint_gap(P, Q)
-    if gap > 0.0:
-        return gap
-    edges = np.vstack([np.roll(P, -1, axis=0) - P, np.roll(Q, -1, axis=0) - Q])
-    normals = np.stack([-edges[:, 1], edges[:, 0]], axis=1)
-    normals = normals / np.maximum(np.linalg.norm(normals, axis=1, keepdims=True), 1e-12)
-    p, q = P @ normals.T, Q @ normals.T
-    depth = np.minimum(p.max(0) - q.min(0), q.max(0) - p.min(0))
-    return -float(depth.min())
+    return [footprint(o.pose, o.extent) for o in objects
+            if top_z(o.pose, o.extent) > bottom + SUPPORT_MARGIN and bottom_z(o.pose, o.extent) < top]
 
 
 def clear_drift(xy: np.ndarray, yaw: float, z: float, extent: np.ndarray, outlines: list[np.ndarray],

@@ -1,7 +1,7 @@
 """Descend: lower the end effector straight down (the approach direction) to a height,
 stopping early when the hand touches something; a place may drift sideways by a small
 `shift` on the way down, chosen when it starts to keep what it lowers clear of the
-neighbours perceived beside its landing spot (`bt_arbrain.bt.clearance`)."""
+neighbours perceived beside its landing spot (`skills/clearance.py`)."""
 from __future__ import annotations
 
 from dataclasses import replace

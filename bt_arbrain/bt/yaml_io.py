@@ -1,8 +1,8 @@
 """Tree YAML: load (with file:line for every error), include, and save.
 
 The file is parsed by a safe loader (`safe_yaml.compose`, the node graph behind
-`yaml.safe_load`, libyaml's where PyYAML has it) so that every mapping keeps its line number; scalars are built by the
-safe constructor only. A SubTree stays a node of the spec, the included file's root its
+`yaml.safe_load`, libyaml's where PyYAML has it) so that every mapping keeps its line
+number; scalars are built by the safe constructor only. A SubTree stays a node of the spec, the included file's root its
 child. Format: docs/trees.md.
 """
 from __future__ import annotations

@@ -39,7 +39,8 @@ def balanced(rgb: np.ndarray, gains: np.ndarray, tolerance: float = 0.02) -> np.
     if np.all(np.abs(gains - 1.0) <= tolerance):
         return rgb
     v = np.arange(256, dtype=float)[:, None]
-    linear = np.clip(np.rint(v * gains[None, :]), 0, 255).astype(np.uint8)
+    scaled = v * gains[None, :]
+    linear = np.clip(np.rint(scaled), 0, 255).astype(np.uint8)
     out = np.empty_like(rgb)
     for c in range(3):
         out[..., c] = linear[rgb[..., c], c]
@@ -56,7 +57,7 @@ def balanced(rgb: np.ndarray, gains: np.ndarray, tolerance: float = 0.02) -> np.
     if np.any(overexposed):
         knee = HIGHLIGHT_KNEE * gains[None, :]
         rolled = knee + (v - HIGHLIGHT_KNEE) / (255.0 - HIGHLIGHT_KNEE) * (255.0 - knee)
-        lut = np.where((v > HIGHLIGHT_KNEE) & (gains[None, :] < 1.0), rolled, v * gains[None, :])
+        lut = np.where((v > HIGHLIGHT_KNEE) & (gains[None, :] < 1.0), rolled, scaled)
         lut = np.clip(np.rint(lut), 0, 255).astype(np.uint8)
         for c in range(3):
             out[..., c][overexposed] = lut[rgb[..., c][overexposed], c]

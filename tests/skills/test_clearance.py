@@ -10,8 +10,8 @@ from skill_helpers import act, ctx_of, pick
 
 from bt_arbrain import verification
 from bt_arbrain.catalog import BRICK
-from bt_arbrain.geometry import footprint, footprint_gap, object_pose, yaw_of
-from bt_arbrain.skills.clearance import FIRST_SHIFT, MAX_SHIFT, beside, clear_drift, landing_drift, signed_gap
+from bt_arbrain.geometry import footprint, footprint_gap, object_pose, signed_gap, yaw_of
+from bt_arbrain.skills.clearance import FIRST_SHIFT, MAX_SHIFT, beside, clear_drift, landing_drift
 from bt_arbrain.skills.descend import LAND_WITHIN
 from bt_arbrain.types import Condition, ObjectDescriptor, SceneState
 
