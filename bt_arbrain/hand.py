@@ -27,6 +27,18 @@ _PALM_X, _PALM_Y, _PALM_Z = (-0.036, -0.012, 0.012, 0.036), tuple(np.linspace(-0
 HAND_POINTS = np.array(
     [(0.0, y, z) for y in _FINGER_Y for z in (-0.008, 0.02)] + [(x, y, _PALM_Z) for x in _PALM_X for y in _PALM_Y]
 )
+#: The shut fingers in the same axes, from the finger collision mesh (finger.obj: 9 mm
+#: either side along x, 14 mm either side of the closing plane at the tips and 20 mm a few
+#: centimetres up): shut, they fill the space the open fingers straddle. A push, a roll or
+#: a slide lowers them so, and a shut finger beside a neighbour a centimetre off the grasp
+#: point lands on it (pyramid-irregular under actuation noise: a slide's descent onto the
+#: pyramid, 51 N). SHUT_HAND_POINTS adds them to HAND_POINTS (the palm is the same).
+_SHUT_X = (-0.009, 0.009)
+SHUT_FINGER_POINTS = np.array(
+    [(x, y, -0.008) for x in _SHUT_X for y in (-0.014, 0.0, 0.014)]
+    + [(x, y, 0.02) for x in _SHUT_X for y in (-0.02, 0.0, 0.02)]
+)
+SHUT_HAND_POINTS = np.vstack([HAND_POINTS, SHUT_FINGER_POINTS])
 #: Assumed hand pose (m, rad) when a scene carries no robot state (hand-built test scenes).
 HOME_POSE: Pose = (0.4, 0.0, 0.35, 0.0)
 

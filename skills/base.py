@@ -119,6 +119,13 @@ class Skill(ABC):
         return 0
 
     @classmethod
+    def fingers_shut(cls, start: HandState, action: AtomicAction) -> bool:
+        """Whether the fingers are shut on nothing while this action moves the hand (they
+        then fill the space open fingers straddle); by default, when the hand starts closed
+        holding nothing."""
+        return start.gripper == "closed" and not start.holding
+
+    @classmethod
     def path_length(cls, start: HandState, action: AtomicAction) -> float:
         """d: translational end-effector displacement (m), summed along the waypoints."""
         return segment_costs(start.pose, cls.waypoints(start, action))[0]

@@ -23,6 +23,8 @@ from .execution import ArmMotion, MotionSpec, SkillBehaviour
 from .registry import get, register
 
 DEFAULT_CONTACT_FORCE = 5.0  # N: well above sensor noise, far below what damages a brick
+#: A pre-grasp opening (m) below this descends with the fingers shut (as a push does).
+SHUT_WIDTH = 0.01
 #: A placing descent that stops on contact more than this (m) above its height landed on
 #: something (the `landed_near` guard judges the same). It must exceed how far a brick
 #: slides down between the fingers while carried (up to 8 mm measured in the skill tests):
@@ -62,6 +64,12 @@ class Descend(VerticalSkill):
     def default_conditions(cls, action: AtomicAction) -> list[Condition]:
         return [Condition("depth_reached_or_contact",
                           {"z": float(action.xi["z"]), "contact_force": float(cls.param(action, "contact_force"))})]
+
+    @classmethod
+    def fingers_shut(cls, start: HandState, action: AtomicAction) -> bool:
+        width = cls.param(action, "pregrasp_width")
+        return super().fingers_shut(start, action) or (
+            not start.holding and width is not None and float(width) < SHUT_WIDTH)
 
     @classmethod
     def predict(cls, start: HandState, action: AtomicAction) -> HandState:

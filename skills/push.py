@@ -66,6 +66,10 @@ class Push(Skill):
         return replace(start.moved_to(cls.waypoints(start, action)[-1]), gripper="closed")
 
     @classmethod
+    def fingers_shut(cls, start: HandState, action: AtomicAction) -> bool:
+        return not start.holding  # it closes the gripper before following the path
+
+    @classmethod
     def gripper_operations(cls, start: HandState, action: AtomicAction) -> int:
         return 1 if start.gripper == "open" else 0
 

@@ -5,11 +5,12 @@
 - reachability: an injected `reachable([x, y, z, yaw]) -> bool` (default none: workspace
   only; `ik_reachable(PandaKinematics(...))` uses the arm's IK), checked lazily on the plans
   selection is about to return, with results cached;
-- collisions: the grasp point, the fingertips, the fingers (open or shut), the palm's
-  underside and the bottom of what the hand holds are swept along each straight segment
-  of a unit and tested against the other objects' boxes (shrunk by a few mm, so resting on
-  a support is not a collision). Hitting a movable resource only means "after that one
-  has been moved" (e.g. the lower brick of a stack); hitting anything else rejects the unit.
+- collisions: the grasp point, the fingertips, the fingers (open, or shut where the
+  skill says so: `Skill.fingers_shut`), the palm's underside and the bottom of what the
+  hand holds are swept along each straight segment of a unit and tested against the
+  other objects' boxes (shrunk by a few mm, so resting on a support is not a collision).
+  Hitting a movable resource only means "after that one has been moved" (e.g. the lower
+  brick of a stack); hitting anything else rejects the unit.
 """
 from __future__ import annotations
 
@@ -22,7 +23,7 @@ import numpy as np
 from bt_arbrain import skills
 from bt_arbrain.catalog import NOT_GRASPABLE
 from bt_arbrain.geometry import pose_from_xyzyaw
-from bt_arbrain.hand import HAND_POINTS, HandState
+from bt_arbrain.hand import HAND_POINTS, SHUT_HAND_POINTS, HandState
 from bt_arbrain.skills import CostTerms
 from bt_arbrain.types import AtomicAction, ObjectDescriptor
 
@@ -102,12 +103,13 @@ class Feasibility:
 @dataclass(frozen=True)
 class Segment:
     """A straight hand motion from a to b (xyz, m) holding `holding` ("" for none), the
-    hand turned to `yaw` (rad) at b."""
+    hand turned to `yaw` (rad) at b, its fingers shut on nothing when `shut`."""
 
     a: tuple[float, float, float]
     b: tuple[float, float, float]
     holding: str
     yaw: float = 0.0
+    shut: bool = False
 
 
 @dataclass
@@ -136,10 +138,11 @@ def trace(start: HandState, actions: Sequence[AtomicAction]) -> Trace:
         steps.append((a.kind, step))
         terms = terms + step
         prev = state.pose
+        shut = skill.fingers_shut(state, a)
         for wp in skill.waypoints(state, a):
             poses.append(wp)
             if math.dist(prev[:3], wp[:3]) > 1e-6:
-                segments.append(Segment(tuple(prev[:3]), tuple(wp[:3]), state.holding, float(wp[3])))  # type: ignore[arg-type]
+                segments.append(Segment(tuple(prev[:3]), tuple(wp[:3]), state.holding, float(wp[3]), shut))  # type: ignore[arg-type]
             prev = wp
         state = skill.predict(state, a)
     return Trace(terms, poses, segments, state, steps)
@@ -184,7 +187,8 @@ class Obstacles:
         n = max(2, int(math.ceil(np.linalg.norm(ab) / STEP)) + 1)
         line = a + np.linspace(0.0, 1.0, n)[:, None] * ab
         c, s_ = math.cos(segment.yaw), math.sin(segment.yaw)
-        hand = HAND_POINTS @ np.array([[c, s_, 0.0], [-s_, c, 0.0], [0.0, 0.0, 1.0]])
+        hand = (SHUT_HAND_POINTS if segment.shut else HAND_POINTS) @ np.array([[c, s_, 0.0], [-s_, c, 0.0],
+                                                                             [0.0, 0.0, 1.0]])
         offsets = np.vstack([[[0.0, 0.0, 0.0], [0.0, 0.0, -min(FINGER_DEPTH, below)], [0.0, 0.0, -below]], hand])
         points = (line[:, None, :] + offsets[None]).reshape(-1, 3)
         points = points[points[:, 2] < self.top]
