@@ -53,6 +53,12 @@ def box(cid: int, size: Vec3, mass: float, rgba: Sequence[float], pos: Vec3, qua
     col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=cid)
     vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=list(rgba), physicsClientId=cid)
     uid = p.createMultiBody(mass, col, vis, list(pos), list(quat), physicsClientId=cid)
+    if mass > 0.0:
+        # A friction anchor holds a resting contact where it is: without it, boxes at rest in
+        # contact with each other creep (two bricks end to end on the table with a third
+        # across them: 1-5 mm a minute on their own, up to 20 mm in 40 s beside a moving arm,
+        # sliding a placed pyramid brick out of its slot; 0-1.5 mm a minute with it).
+        p.changeDynamics(uid, -1, frictionAnchor=1, physicsClientId=cid)
     return _finish(cid, uid, friction)
 
 
