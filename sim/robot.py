@@ -76,6 +76,9 @@ class SimRobot:
                                   [0, 0, 0], [0, 0, 0], physicsClientId=self.cid)
         p.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=50, physicsClientId=self.cid)
         self._attach: int | None = None  # sticky constraint id
+        # (world generation, attachment) -> value: contact queries cached per physics step.
+        self._force_cache: tuple[tuple | None, np.ndarray] = (None, np.zeros(3))
+        self._held_cache: tuple[tuple | None, int | None] = (None, None)
         self._closing = False
         self.reset(q0)
 
@@ -149,7 +152,15 @@ class SimRobot:
 
     def contact_force(self) -> np.ndarray:
         """External force (N, base frame) on hand + fingers + a held object from other bodies:
-        the sum of contact normal forces (no gravity, no self-contact); +z pushes the hand up."""
+        the sum of contact normal forces (no gravity, no self-contact); +z pushes the hand up.
+        Contacts change only with a physics step, so it is computed once per step (the
+        controller and the running skill both ask every step)."""
+        key = self._contacts_key()
+        if self._force_cache[0] != key:
+            self._force_cache = (key, self._contact_force())
+        return self._force_cache[1].copy()
+
+    def _contact_force(self) -> np.ndarray:
         held = self.held_body()
         f = np.zeros(3)
         for c in p.getContactPoints(bodyA=self.uid, physicsClientId=self.cid):
@@ -192,7 +203,17 @@ class SimRobot:
         return matrix_from_pose(s[4], s[5], self.cid)
 
     def held_body(self) -> int | None:
-        """The body between the fingers: sticky-attached, or touched by both fingers."""
+        """The body between the fingers: sticky-attached, or touched by both fingers (once
+        per physics step and attachment, as contact_force)."""
+        key = self._contacts_key()
+        if self._held_cache[0] != key:
+            self._held_cache = (key, self._held_body())
+        return self._held_cache[1]
+
+    def _contacts_key(self) -> tuple[int, int | None]:
+        return self.world.generation, self._attach
+
+    def _held_body(self) -> int | None:
         if self._attach is not None:
             return p.getConstraintInfo(self._attach, physicsClientId=self.cid)[2]
         left, right = self._pad_normals(FINGERS[0]), self._pad_normals(FINGERS[1])

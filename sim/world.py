@@ -91,6 +91,9 @@ class SimWorld:
         #: Called before every camera render (e.g. to upload a changed board texture).
         self.before_render: list[Callable[[], None]] = []
         self.steps = 0
+        #: Every stepSimulation (what-if steps included) advances it and nothing resets it:
+        #: what a cache of per-step physics queries (contacts) is keyed on.
+        self.generation = 0
         self._hooks: list[tuple[int, Callable[[], None]]] = []
 
     # -- time -------------------------------------------------------------------------
@@ -114,6 +117,7 @@ class SimWorld:
             p.stepSimulation(physicsClientId=self.cid)
             ENGINE.physics_s += clock() - t0
             ENGINE.steps += 1
+            self.generation += 1
             self.steps += 1
             for every, fn in self._hooks:
                 if self.steps % every == 0:
@@ -184,6 +188,7 @@ class SimWorld:
                 p.stepSimulation(physicsClientId=self.cid)
                 ENGINE.physics_s += clock() - t0
                 ENGINE.steps += 1
+                self.generation += 1
             return {i: self.pose(i)[:3, 3].copy() for i in obj_ids}
         finally:
             p.restoreState(stateId=state, physicsClientId=self.cid)
