@@ -79,6 +79,7 @@ class SimRobot:
         # (world generation, attachment) -> value: contact queries cached per physics step.
         self._force_cache: tuple[tuple | None, np.ndarray] = (None, np.zeros(3))
         self._held_cache: tuple[tuple | None, int | None] = (None, None)
+        self._hand_cache: tuple[tuple | None, tuple] = (None, ())
         self._closing = False
         self.reset(q0)
 
@@ -162,16 +163,28 @@ class SimRobot:
 
     def _contact_force(self) -> np.ndarray:
         held = self.held_body()
-        f = np.zeros(3)
-        for c in p.getContactPoints(bodyA=self.uid, physicsClientId=self.cid):
+        # Plain floats: a handful of contacts per step, where numpy's per-call overhead
+        # would cost more than the sums (the same additions in the same order).
+        fx = fy = fz = 0.0
+        for c in self._hand_contacts():
             if c[3] in HAND_LINKS and c[2] != self.uid and c[2] != held:
                 # contactNormalOnB points from B towards A: the force B exerts on A.
-                f += c[9] * np.asarray(c[7])
+                n, f = c[7], c[9]
+                fx, fy, fz = fx + f * n[0], fy + f * n[1], fz + f * n[2]
         if held is not None:
             for c in p.getContactPoints(bodyA=held, physicsClientId=self.cid):
                 if c[2] != self.uid:
-                    f += c[9] * np.asarray(c[7])
-        return f
+                    n, f = c[7], c[9]
+                    fx, fy, fz = fx + f * n[0], fy + f * n[1], fz + f * n[2]
+        return np.array([fx, fy, fz])
+
+    def _hand_contacts(self) -> tuple:
+        """The arm's contact points of the last physics step (pybullet's tuples), fetched
+        once per step for the force and the pinch test."""
+        key = self._contacts_key()
+        if self._hand_cache[0] != key:
+            self._hand_cache = (key, tuple(p.getContactPoints(bodyA=self.uid, physicsClientId=self.cid)))
+        return self._hand_cache[1]
 
     def time(self) -> float:
         return self.world.time
@@ -218,19 +231,22 @@ class SimRobot:
             return p.getConstraintInfo(self._attach, physicsClientId=self.cid)[2]
         left, right = self._pad_normals(FINGERS[0]), self._pad_normals(FINGERS[1])
         pinched = sorted(b for b in set(left) & set(right) - {self.uid, self.world.table_uid}
-                         if float(np.dot(left[b], right[b])) < -0.5)
+                         if _mean_normals_oppose(left[b], right[b]))
         return pinched[0] if pinched else None
 
-    def _pad_normals(self, finger: int) -> dict[int, np.ndarray]:
-        """Mean contact normal per body touching a finger's pad sideways. A grasp presses
+    def _pad_normals(self, finger: int) -> dict[int, tuple[float, float, float, int]]:
+        """Per body touching a finger's pad sideways, the sum of the contact normals and
+        their number. A grasp presses
         the two fingers from opposite sides (opposite normals); closed fingers pushing a
         brick touch it from the same side, and a fingertip pressing down touches with a
         near-vertical normal - neither is a grasp."""
-        normals: dict[int, list[np.ndarray]] = {}
-        for c in p.getContactPoints(bodyA=self.uid, linkIndexA=finger, physicsClientId=self.cid):
-            if abs(c[7][2]) < PINCH_MAX_NORMAL_Z:
-                normals.setdefault(c[2], []).append(np.asarray(c[7]))
-        return {b: np.mean(ns, axis=0) for b, ns in normals.items()}
+        sums: dict[int, tuple[float, float, float, int]] = {}
+        for c in self._hand_contacts():
+            n = c[7]
+            if c[3] == finger and abs(n[2]) < PINCH_MAX_NORMAL_Z:
+                x, y, z, k = sums.get(c[2], (0.0, 0.0, 0.0, 0))
+                sums[c[2]] = (x + n[0], y + n[1], z + n[2], k + 1)
+        return sums
 
     def _drive_fingers(self, width: float, force: float, speed: float) -> None:
         half = float(np.clip(width, 0.0, GRIPPER_MAX_WIDTH)) / 2.0
@@ -255,3 +271,10 @@ class SimRobot:
         if self._attach is not None:
             p.removeConstraint(self._attach, physicsClientId=self.cid)
             self._attach = None
+
+
+
+def _mean_normals_oppose(a: tuple[float, float, float, int], b: tuple[float, float, float, int]) -> bool:
+    """Whether two pads' mean contact normals (each given as the sum of its normals and
+    their count) point at each other: their dot product is below -0.5."""
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2] < -0.5 * a[3] * b[3]

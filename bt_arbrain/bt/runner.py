@@ -19,6 +19,7 @@ from .compiler import compile_plan, trees_dir, without_verification
 from .context import BuildContext
 from .nodes import PlanSlot, Replan
 from .ports import Ports
+from .run_tree import RunTree
 from .spec import NodeSpec, TreeError
 from .validation import check_flow, validate
 from .yaml_io import load_tree
@@ -61,7 +62,7 @@ class Runner:
             raise TreeError(f"{root_spec.where}: PlanSlot: a root tree has exactly one PlanSlot, found {len(slots)}")
         self.slot: py_trees.behaviour.Behaviour = slots[0]
         self.guarded = self.slot.parent
-        self.tree = py_trees.trees.BehaviourTree(self.root)
+        self.tree = RunTree(self.root)
         self.tree.add_post_tick_handler(self._swap_pending)
         for observer in observers:
             self.observe(observer)
