@@ -47,17 +47,20 @@ def _finish(cid: int, uid: int, friction: float) -> int:
 
 
 def box(cid: int, size: Vec3, mass: float, rgba: Sequence[float], pos: Vec3, quat: Quat = IDENTITY,
-        friction: float = 1.0) -> int:
-    """A box of full side lengths `size` (m); mass 0 makes it static."""
+        friction: float = 1.0, anchored: bool = False) -> int:
+    """A box of full side lengths `size` (m); mass 0 makes it static. `anchored`: its
+    resting contacts hold where they are (a friction anchor), for objects built into rows
+    and stacks that must not creep; an object meant to slide in use (the eraser) is not."""
     half = [s / 2.0 for s in size]
     col = p.createCollisionShape(p.GEOM_BOX, halfExtents=half, physicsClientId=cid)
     vis = p.createVisualShape(p.GEOM_BOX, halfExtents=half, rgbaColor=list(rgba), physicsClientId=cid)
     uid = p.createMultiBody(mass, col, vis, list(pos), list(quat), physicsClientId=cid)
-    if mass > 0.0:
-        # A friction anchor holds a resting contact where it is: without it, boxes at rest in
-        # contact with each other creep (two bricks end to end on the table with a third
-        # across them: 1-5 mm a minute on their own, up to 20 mm in 40 s beside a moving arm,
-        # sliding a placed pyramid brick out of its slot; 0-1.5 mm a minute with it).
+    if anchored:
+        # Without an anchor, boxes at rest in contact with each other creep: two bricks end
+        # to end on the table with a third across them move 1-5 mm a minute on their own,
+        # and a touching pair in a pyramid's base row slid 15 mm in 40 s beside a moving arm,
+        # out of its slot (0-1.5 mm a minute with the anchor). While sliding, an anchored
+        # contact sticks and slips: the eraser's wiping force swung 1-17 N with one.
         p.changeDynamics(uid, -1, frictionAnchor=1, physicsClientId=cid)
     return _finish(cid, uid, friction)
 

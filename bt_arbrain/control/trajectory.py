@@ -11,6 +11,7 @@ from __future__ import annotations
 import bisect
 import math
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Sequence
 
 import numpy as np
@@ -25,16 +26,17 @@ class TrapezoidProfile:
     rate: float
     accel: float
 
-    @property
+    # Cached: the controller samples a profile every control step (240 Hz).
+    @cached_property
     def t_accel(self) -> float:
         """Duration (s) of the acceleration (and of the deceleration) phase."""
         return min(self.rate / self.accel, math.sqrt(1.0 / self.accel))
 
-    @property
+    @cached_property
     def peak(self) -> float:
         return self.accel * self.t_accel
 
-    @property
+    @cached_property
     def duration(self) -> float:
         ta, peak = self.t_accel, self.peak
         return 2.0 * ta + (1.0 - peak * ta) / peak

@@ -91,6 +91,7 @@ def build(world: SimWorld, robot: SimRobot, rng: np.random.Generator, opts: dict
         poses[k] = T
     for k in range(N_BRICKS):
         T = poses[k]
-        uid = bodies.box(cid, BRICK.size, BRICK.mass, bodies.COLORS[BRICK_COLOR], T[:3, 3], quat_from_matrix(T[:3, :3]))
+        uid = bodies.box(cid, BRICK.size, BRICK.mass, bodies.COLORS[BRICK_COLOR], T[:3, 3], quat_from_matrix(T[:3, :3]),
+                         anchored=True)
         world.add(SimObject(f"brick_{k}", uid, "brick", BRICK.extent, BRICK_COLOR, {"initial_state": states[k]}))
     return PyramidReferee(world, robot, area)

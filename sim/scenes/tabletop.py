@@ -249,7 +249,7 @@ def build(world: SimWorld, robot: SimRobot, rng: np.random.Generator, opts: dict
         T = object_pose((f.x, f.y, z + DROP), f.yaw)
         T[:3, :3] = T[:3, :3] @ R
         uid = bodies.box(cid, BRICK.size, BRICK.mass, bodies.COLORS[pyramid.BRICK_COLOR], T[:3, 3],
-                         quat_from_matrix(T[:3, :3]))
+                         quat_from_matrix(T[:3, :3]), anchored=True)
         world.add(SimObject(f"brick_{k}", uid, "brick", BRICK.extent, pyramid.BRICK_COLOR, {"initial_state": state}))
 
     # Where each tower (a loose block is a tower of one) stands: (x, y, z of its base, yaw).

@@ -2,31 +2,36 @@
 from __future__ import annotations
 
 import numpy as np
-import pybullet as p
 
 from bt_arbrain.catalog import BRICK
-from bt_arbrain.sim import bodies, ik, make_scene
+from bt_arbrain.sim import ik, make_scene
 from bt_arbrain.sim.robot import HOME_Q
 from bt_arbrain.sim.world import SimWorld
 
 
+def _drift_mm(world: SimWorld, ids: list[str], seconds: float) -> list[float]:
+    start = [world.pose(i)[:3, 3].copy() for i in ids]
+    world.step(int(round(seconds * 240)))
+    return [float(np.linalg.norm(world.pose(i)[:3, 3] - a)) * 1000.0 for i, a in zip(ids, start)]
+
+
 def test_bricks_touching_end_to_end_under_a_third_do_not_creep():
     """Two bricks end to end with a third across them: a pyramid's base row and a brick
-    on it. Without friction anchors pybullet lets the pair creep about 1 mm a minute."""
-    world = SimWorld()
+    on it, as a pyramid scene's bricks (anchored). Unanchored, pybullet lets the pair
+    creep about 1 mm a minute."""
+    scene = make_scene("pyramid-flat", 0)
     try:
-        h = BRICK.size[2]
-        uids = [bodies.box(world.cid, BRICK.size, BRICK.mass, bodies.COLORS["tan"], pos)
-                for pos in ((0.5, 0.0, h / 2), (0.5 + BRICK.size[0], 0.0, h / 2),
-                            (0.5 + BRICK.size[0] / 2, 0.0, 1.5 * h + 0.0001))]
+        world, h, length = scene.world, BRICK.size[2], BRICK.size[0]
+        for name, xyz in (("brick_0", (0.5, 0.0, h / 2)), ("brick_1", (0.5 + length, 0.0, h / 2)),
+                          ("brick_2", (0.5 + length / 2, 0.0, 1.5 * h + 0.0001)),
+                          ("brick_3", (0.35, 0.3, h / 2)), ("brick_4", (0.45, 0.3, h / 2)),
+                          ("brick_5", (0.55, 0.3, h / 2))):  # the others out of the way
+            world.set_xyzyaw(name, (*xyz, 0.0))
         world.step(1)
-        start = [np.asarray(p.getBasePositionAndOrientation(u, physicsClientId=world.cid)[0]) for u in uids]
-        world.step(240 * 60)
-        end = [np.asarray(p.getBasePositionAndOrientation(u, physicsClientId=world.cid)[0]) for u in uids]
-        drift_mm = [float(np.linalg.norm(b - a)) * 1000.0 for a, b in zip(start, end)]
-        assert max(drift_mm) < 0.3, drift_mm
+        drift = _drift_mm(world, ["brick_0", "brick_1", "brick_2"], 60.0)
+        assert max(drift) < 0.3, drift
     finally:
-        world.close()
+        scene.close()
 
 
 def test_cached_contact_queries_follow_every_step():
