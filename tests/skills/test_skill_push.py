@@ -9,6 +9,7 @@ from py_trees.common import Status
 from skill_helpers import HOME, act
 
 from bt_arbrain import skills
+from bt_arbrain.composition.pyramid import ROLL_CONTACT_ABOVE, ROLL_FORCE, ROLL_OFFSET, ROLL_SPEED, ROLL_TRAVEL
 from bt_arbrain.hand import HandState
 from bt_arbrain.skills.push import TIP_HEIGHT
 
@@ -48,17 +49,44 @@ def push_path(truth: dict, brick_id: str, height: float) -> list[list[float]]:
     return [[start[0], start[1], height, yaw], [end[0], end[1], height, yaw]]
 
 
-@pytest.mark.parametrize("brick_id, state", [("brick_4", "vertical"), ("brick_3", "side")])
-def test_push_tips_a_standing_brick_flat(skill_bench, brick_id, state):
+def test_push_tips_a_vertical_brick_flat(skill_bench):
+    """The shove: a push across the brick at its tipping height."""
     bench = skill_bench("pyramid-irregular", seed=0, irregular="3")
     truth = bench.truth()
-    assert truth[brick_id]["state"] == state
-    path = push_path(truth, brick_id, TIP_HEIGHT[state])
-    push = act("push", brick_id, xi={"path": path})
-    (tipped,) = Push.verification(push)
-    assert not bench.check(tipped)[0]  # standing before
+    assert truth["brick_4"]["state"] == "vertical"
+    path = push_path(truth, "brick_4", TIP_HEIGHT["vertical"])
     x, y, _, yaw = path[0]
     approach = [act("move", xi={"pose": [x, y, 0.12, yaw]}), act("descend", xi={"z": path[0][2]})]
+    _tips_flat(bench, "brick_4", approach, act("push", "brick_4", xi={"path": path}))
+
+
+def test_a_pressing_push_rolls_a_brick_on_its_side_flat(skill_bench):
+    """The roll, the way the pyramid composer tips a brick lying on its side: the shut
+    fingers land on its top face and drag it, pressing, over its far edge (a shove at the
+    face tips side bricks about one time in four, docs/reasoning.md)."""
+    bench = skill_bench("pyramid-irregular", seed=0, irregular="3")
+    truth = bench.truth()
+    assert truth["brick_3"]["state"] == "side"
+    start, end = push_path(truth, "brick_3", 0.0)  # its direction: the clearer side
+    d = np.asarray(end[:2]) - np.asarray(start[:2])
+    d /= np.linalg.norm(d)
+    T = truth["brick_3"]["pose"]
+    top = float(T[2, 3] + (np.abs(T[:3, :3]) @ np.asarray(truth["brick_3"]["extent"]))[2] / 2.0)
+    a = T[:2, 3] + ROLL_OFFSET * d
+    b = a + ROLL_TRAVEL["side"] * d
+    yaw = math.atan2(d[1], d[0])
+    z = top + ROLL_CONTACT_ABOVE
+    approach = [act("move", xi={"pose": [a[0], a[1], 0.12, yaw]}),
+                act("descend", "brick_3", xi={"z": top - 0.005},
+                    kappa={"stop_on_contact": True, "pregrasp_width": 0.0})]
+    roll = act("push", "brick_3", xi={"path": [[a[0], a[1], z, yaw], [b[0], b[1], z, yaw]], "speed": ROLL_SPEED},
+               kappa={"press_force": ROLL_FORCE})
+    _tips_flat(bench, "brick_3", approach, roll)
+
+
+def _tips_flat(bench, brick_id: str, approach: list, push) -> None:
+    (tipped,) = Push.verification(push)
+    assert not bench.check(tipped)[0]  # standing before
     assert [r.status for r in bench.run_all(approach)] == [Status.SUCCESS] * 2
     run = bench.run(push)
     assert run.status == Status.SUCCESS, run.message
