@@ -57,10 +57,11 @@ def box(cid: int, size: Vec3, mass: float, rgba: Sequence[float], pos: Vec3, qua
     uid = p.createMultiBody(mass, col, vis, list(pos), list(quat), physicsClientId=cid)
     if anchored:
         # Without an anchor, boxes at rest in contact with each other creep: two bricks end
-        # to end on the table with a third across them move 1-5 mm a minute on their own,
-        # and a touching pair in a pyramid's base row slid 15 mm in 40 s beside a moving arm,
-        # out of its slot (0-1.5 mm a minute with the anchor). While sliding, an anchored
-        # contact sticks and slips: the eraser's wiping force swung 1-17 N with one.
+        # to end with a third across them moved 10-22 mm in a minute in a pyramid scene, and
+        # a touching pair of a pyramid's base row slid 15 mm out of its slot in 40 s of a
+        # trial (under 0.3 mm a minute anchored; tests/sim/test_resting_contacts.py). While
+        # sliding, an anchored contact sticks and slips: an anchored eraser's wiping force
+        # swung 1-17 N about its 10 N.
         p.changeDynamics(uid, -1, frictionAnchor=1, physicsClientId=cid)
     return _finish(cid, uid, friction)
 
