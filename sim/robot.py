@@ -9,6 +9,7 @@ object, for experiments that want to take grasp physics out of the picture.
 from __future__ import annotations
 
 import os
+from typing import Any, Callable
 
 import numpy as np
 import pybullet as p
@@ -76,10 +77,9 @@ class SimRobot:
                                   [0, 0, 0], [0, 0, 0], physicsClientId=self.cid)
         p.changeConstraint(gear, gearRatio=-1, erp=0.1, maxForce=50, physicsClientId=self.cid)
         self._attach: int | None = None  # sticky constraint id
-        # (world generation, attachment) -> value: contact queries cached per physics step.
-        self._force_cache: tuple[tuple | None, np.ndarray] = (None, np.zeros(3))
-        self._held_cache: tuple[tuple | None, int | None] = (None, None)
-        self._hand_cache: tuple[tuple | None, tuple] = (None, ())
+        # Contact queries of this physics step and attachment (`_this_step`).
+        self._step_key: tuple[int, int | None] | None = None
+        self._step_values: dict[str, Any] = {}
         self._closing = False
         self.reset(q0)
 
@@ -156,10 +156,7 @@ class SimRobot:
         the sum of contact normal forces (no gravity, no self-contact); +z pushes the hand up.
         Contacts change only with a physics step, so it is computed once per step (the
         controller and the running skill both ask every step)."""
-        key = self._contacts_key()
-        if self._force_cache[0] != key:
-            self._force_cache = (key, self._contact_force())
-        return self._force_cache[1].copy()
+        return self._this_step("force", self._contact_force).copy()
 
     def _contact_force(self) -> np.ndarray:
         held = self.held_body()
@@ -181,10 +178,7 @@ class SimRobot:
     def _hand_contacts(self) -> tuple:
         """The arm's contact points of the last physics step (pybullet's tuples), fetched
         once per step for the force and the pinch test."""
-        key = self._contacts_key()
-        if self._hand_cache[0] != key:
-            self._hand_cache = (key, tuple(p.getContactPoints(bodyA=self.uid, physicsClientId=self.cid)))
-        return self._hand_cache[1]
+        return self._this_step("hand", lambda: tuple(p.getContactPoints(bodyA=self.uid, physicsClientId=self.cid)))
 
     def time(self) -> float:
         return self.world.time
@@ -218,13 +212,17 @@ class SimRobot:
     def held_body(self) -> int | None:
         """The body between the fingers: sticky-attached, or touched by both fingers (once
         per physics step and attachment, as contact_force)."""
-        key = self._contacts_key()
-        if self._held_cache[0] != key:
-            self._held_cache = (key, self._held_body())
-        return self._held_cache[1]
+        return self._this_step("held", self._held_body)
 
-    def _contacts_key(self) -> tuple[int, int | None]:
-        return self.world.generation, self._attach
+    def _this_step(self, name: str, compute: Callable[[], Any]) -> Any:
+        """compute()'s value, computed once per physics step (`SimWorld.generation`) and
+        sticky attachment: contacts change only when the world steps."""
+        key = (self.world.generation, self._attach)
+        if key != self._step_key:
+            self._step_key, self._step_values = key, {}
+        if name not in self._step_values:
+            self._step_values[name] = compute()
+        return self._step_values[name]
 
     def _held_body(self) -> int | None:
         if self._attach is not None:
@@ -236,10 +234,9 @@ class SimRobot:
 
     def _pad_normals(self, finger: int) -> dict[int, tuple[float, float, float, int]]:
         """Per body touching a finger's pad sideways, the sum of the contact normals and
-        their number. A grasp presses
-        the two fingers from opposite sides (opposite normals); closed fingers pushing a
-        brick touch it from the same side, and a fingertip pressing down touches with a
-        near-vertical normal - neither is a grasp."""
+        their number. A grasp presses the two fingers from opposite sides (opposite
+        normals); closed fingers pushing a brick touch it from the same side, and a
+        fingertip pressing down touches with a near-vertical normal - neither is a grasp."""
         sums: dict[int, tuple[float, float, float, int]] = {}
         for c in self._hand_contacts():
             n = c[7]

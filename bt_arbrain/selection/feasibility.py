@@ -187,8 +187,8 @@ class Obstacles:
         n = max(2, int(math.ceil(np.linalg.norm(ab) / STEP)) + 1)
         line = a + np.linspace(0.0, 1.0, n)[:, None] * ab
         c, s_ = math.cos(segment.yaw), math.sin(segment.yaw)
-        hand = (SHUT_HAND_POINTS if segment.shut else HAND_POINTS) @ np.array([[c, s_, 0.0], [-s_, c, 0.0],
-                                                                             [0.0, 0.0, 1.0]])
+        turn = np.array([[c, s_, 0.0], [-s_, c, 0.0], [0.0, 0.0, 1.0]])
+        hand = (SHUT_HAND_POINTS if segment.shut else HAND_POINTS) @ turn
         offsets = np.vstack([[[0.0, 0.0, 0.0], [0.0, 0.0, -min(FINGER_DEPTH, below)], [0.0, 0.0, -below]], hand])
         points = (line[:, None, :] + offsets[None]).reshape(-1, 3)
         points = points[points[:, 2] < self.top]
