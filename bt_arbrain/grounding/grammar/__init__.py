@@ -22,10 +22,7 @@ Speed (a command is grounded again on every replan, and a session waits for it):
 from __future__ import annotations
 
 import hashlib
-import os
-import pickle
 import sys
-import tempfile
 from collections import OrderedDict, deque
 from functools import lru_cache
 from importlib import resources
@@ -36,12 +33,12 @@ import lark as lark_package
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedEOF, UnexpectedInput, UnexpectedToken
 from lark.lexer import Lexer
-from lark.load_grammar import Grammar, load_grammar
 from lark.parsers.earley import Parser as EarleyParser
 from lark.parsers.earley_common import Item
 
 from ..base import GroundingError
 from ..lexicon import Word
+from . import kept
 
 #: Readings kept at most: the simplest ones (`_kbest`).
 MAX_READINGS = 24
@@ -178,12 +175,16 @@ class _WordLexer(Lexer):
     """Hands the lexicon's Words to the parser as tokens (type = the word class; positions
     = word indices in the whole command), and tells the predictor which class comes next."""
 
+    #: lark's newest lexer interface: lark uses this class as it is, where older ones are
+    #: wrapped in a class local to a lark function, which pickle cannot name.
+    __future_interface__ = 2
     lookahead: _Lookahead | None = None
 
     def __init__(self, lexer_conf: Any) -> None:  # lark's interface
         pass
 
-    def lex(self, data: Sequence[tuple[int, Word]]) -> Iterator[Token]:  # type: ignore[override]
+    def lex(self, lexer_state: Any, parser_state: Any) -> Iterator[Token]:  # type: ignore[override]
+        data: Sequence[tuple[int, Word]] = lexer_state.text  # the (offset, Word) pairs given to parse
         for i, word in data:
             if self.lookahead is not None:
                 self.lookahead.next_type = word.terminal
@@ -197,51 +198,32 @@ def _token(word: Word, i: int) -> Token:
                  end_column=i + 1)
 
 
-def cache_dir() -> Path:
-    """Where the read grammar is kept between runs: $XDG_CACHE_HOME/bt_arbrain, else
-    ~/.cache/bt_arbrain."""
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return Path(base) / "bt_arbrain"
-
-
-def read_grammar(text: str) -> Grammar:
-    """commands.lark as lark's `Grammar`, kept on disk between runs.
-
-    Reading the grammar text (lark parses it with a grammar of its own) is a third of
-    building the parser, about 50 ms of every run's time to its first motion, and it only
-    changes with the text or with lark; unpickling the result takes 5 ms. The cache file
-    is named by a hash of the text, lark's version and Python's, written atomically, and
-    anything wrong with it (missing, unreadable, another version's) means reading the text
-    again. The Earley analysis that follows is still done on every run.
-    """
-    key = hashlib.sha256(f"{text}\0{lark_package.__version__}\0{sys.version_info[:2]}".encode()).hexdigest()[:16]
-    path = cache_dir() / f"commands-{key}.grammar.pickle"
-    try:
-        grammar = pickle.loads(path.read_bytes())
-        if isinstance(grammar, Grammar):
-            return grammar
-    except Exception:  # noqa: BLE001 - any unreadable cache is read again from the text
-        pass
-    grammar, _ = load_grammar(text, "commands.lark", [], False)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.NamedTemporaryFile(dir=path.parent, delete=False, suffix=".tmp") as tmp:
-            tmp.write(pickle.dumps(grammar, protocol=pickle.HIGHEST_PROTOCOL))
-        os.replace(tmp.name, path)
-    except OSError:  # a read-only home: the next run reads the text again
-        pass
-    return grammar
+#: What the built parser depends on besides the grammar text: lark's and Python's versions
+#: and this module (its classes are pickled with the parser).
+_BUILT_FROM = (lark_package.__version__, ".".join(map(str, sys.version_info[:2])),
+               hashlib.sha256(Path(__file__).read_bytes()).hexdigest())
 
 
 @lru_cache(maxsize=1)
 def parser() -> Lark:
-    """The Earley parser of commands.lark (built once), with the speed-ups above."""
+    """The Earley parser of commands.lark with the speed-ups above: built once and kept on
+    disk (`kept.load_or_build`), so that a run only unpickles it."""
     text = resources.files(__package__).joinpath("commands.lark").read_text()
-    lark = Lark(read_grammar(text), parser="earley", lexer=_WordLexer, ambiguity="explicit", propagate_positions=True,
+    lark = kept.load_or_build("commands-parser", (text, *_BUILT_FROM), lambda: build_parser(text), Lark)
+    _WordLexer.lookahead = lark.parser.parser.predictions  # a class attribute: not pickled
+    return lark
+
+
+def build_parser(text: str) -> Lark:
+    """The Earley parser of grammar `text`, built from the text."""
+    lark = Lark(text, parser="earley", lexer=_WordLexer, ambiguity="explicit", propagate_positions=True,
                 start=["start", "continuation"])
     earley = lark.parser.parser
     earley.__class__ = _IndexedEarley
-    earley.predictions = _WordLexer.lookahead = _Lookahead(earley.predictions, earley.FIRST, earley.NULLABLE)
+    earley.predictions = _Lookahead(earley.predictions, earley.FIRST, earley.NULLABLE)
+    # What only building needed: half of what would be kept, and of its load time.
+    for name in ("grammar", "source_grammar", "_parse_tree_builder"):
+        delattr(lark, name)
     return lark
 
 
