@@ -71,7 +71,7 @@ NOT_THINGS = ("bowl", "board", "table", "eraser")
 #: Verbs by the construction they head (the terminal); every form listed is an imperative.
 VERBS: dict[str, tuple[str, ...]] = {
     "PUT": ("put", "place", "move", "set", "drop", "bring", "carry", "transfer", "relocate", "shift", "slide",
-            "push", "get", "throw", "toss", "deposit", "insert", "stick", "position", "lay", "return", "deliver",
+            "push", "get", "throw", "toss", "pop", "deposit", "insert", "stick", "position", "lay", "return", "deliver",
             "send"),
     "TAKE": ("take", "pick", "grab", "lift", "fetch", "grasp", "hold", "collect"),
     "STACK": ("stack", "pile", "heap"),

@@ -536,8 +536,7 @@ class Reader(Transformer):
         return Item("pronoun", pronoun=tok.value, plural=tok.type == "THEM", words=self._text(c))
 
     def item_part(self, c: list) -> Item:
-        toks = _tokens(c)
-        det = toks[0]
+        det = next(t for t in _tokens(c) if t.type != "THEM")  # "all of them" or "them all"
         item = Item("part", pronoun="them", words=self._text(c))
         if det.type in ("ALL", "EACH"):
             item.det = "all"
@@ -1074,8 +1073,14 @@ class Interpreter:
 
     def _inherit(self, step: Step) -> Step:
         """A step without a verb takes the previous step's verb, and its destination when it
-        names none ("put the red block in the bowl and then the blue one")."""
+        names none ("put the red block in the bowl and then the blue one"). After "stack X
+        on Y" it is a put when it says where its object goes ("... and the blue block on
+        the yellow one": two stacks); without a destination it stays unread, for a tower
+        spelled out ("stack X on Y and Z") means something else."""
         prev = self.last
+        if prev is not None and prev.kind == "tower" and prev.tower is not None and prev.tower.base is not None \
+                and step.dest is not None:
+            return replace(step, kind="put", verb="put")
         if prev is None or prev.kind not in ("put",):
             raise Incomplete(f"what should happen to '{step.np.words() if step.np else 'it'}'? "
                              f"start the step with a verb")

@@ -325,6 +325,16 @@ def _tower_at_place(rng: np.random.Generator, seed: int) -> Made:
     return _scene(_shuffled(rng, blocks), free=_free(place)), command, goals
 
 
+@_category("two_stacks", "two named blocks each on another named one (two stacks of two), 4 blocks", target=False)
+def _two_stacks(rng: np.random.Generator, seed: int) -> Made:
+    a, b, c, d = _colors(rng, 4)
+    command = _pick(rng, ("stack the {a} block on the {b} block and the {c} block on the {d} block",
+                          "put the {a} block on top of the {b} one, and the {c} one on top of the {d} one",
+                          "stack the {a} block on the {b} block, then the {c} block on the {d} block"))
+    scene = _scene(_shuffled(rng, [a, b, c, d]), _colors(rng, int(rng.integers(0, 2))))
+    return scene, command.format(a=a, b=b, c=c, d=d), [_on(_block(a), _block(b)), _on(_block(c), _block(d))]
+
+
 #: The categories issue 13 sets success targets for (the default set of a campaign).
 TARGET_CATEGORIES: tuple[str, ...] = tuple(name for name, c in CATEGORIES.items() if c.target)
 

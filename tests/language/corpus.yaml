@@ -322,6 +322,12 @@ groups:
   - put everything in the bowl
   - put the red, green and blue blocks in the yellow bowl
   - fill the yellow bowl with the blocks
+  - pop all three cubes in the bowl
+- scene: three
+  expect: [[in, red_block, yellow_bowl], [in, green_block, yellow_bowl]]
+  say:
+  - take the red and green blocks and put them all in the bowl
+  - grab the red block and the green block and put them both in the bowl
 - scene: three
   expect: [[in, {one_of: *rgb_pick, distinct: p}, yellow_bowl], [in, {one_of: *rgb_pick, distinct: p}, yellow_bowl]]
   say:
@@ -553,6 +559,11 @@ groups:
   - stack every block, blue on top
   - make one tower out of all 4 blocks and put the blue one on top
 - scene: four
+  expect: [[on, blue_block, red_block], [on, yellow_block, blue_block]]
+  say:
+  - stack the blue block on the red block and the yellow block on the blue block
+  - stack the blue block on the red block, then the yellow block on the blue block
+- scene: four
   expect: [[on, {one_of: *rgby, var: x, distinct: t}, {one_of: *rgby, var: y, distinct: t}], [on, {one_of: *rgby, var: y, distinct: t}, {one_of: *rgby, var: z, distinct: t}]]
   say:
   - build a tower of three blocks
@@ -779,6 +790,12 @@ groups:
   expect: [[at, red_block, top left corner], [at, green_block, top right corner], [at, blue_block, bottom left corner], [at, yellow_block, bottom right corner]]
   say:
   - put the red block in the top left corner, the green block in the top right corner, the blue block in the bottom left corner and the yellow block in the bottom right corner
+- scene: no-bowls
+  expect: [[on, red_block, green_block], [on, blue_block, yellow_block]]
+  say:
+  - stack the red block on the green block and the blue block on the yellow block
+  - stack the red one on the green one, and the blue one on the yellow one
+  - put the red block on the green block and the blue block on the yellow block
 
 # ======================================================================================
 # Tabletop: blocks already in bowls ("in-bowls")
