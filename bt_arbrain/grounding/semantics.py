@@ -428,9 +428,13 @@ class Reader(Transformer):
         numbers = [int(float(t.value)) for t in toks if t.type == "NUMBER"]
         where = tuple(x for x in c if isinstance(x, str) and not isinstance(x, Token))
         own = "OWN" in types
+        order = _first(c, Order)
+        ref = next((x for x in c if isinstance(x, Ref)), None)  # "the nearest corner to the bowl"
+        if order is not None and ref is not None:
+            order = replace(order, ref=ref)
         return Places(kind, det or ("its" if own else ""), plural, numbers[0] if numbers else None,
                       empty="EMPTY" in types, other="OTHER" in types or "REMAINING" in types, same="SAME" in types,
-                      where=where, order=_first(c, Order))
+                      where=where, order=order)
 
     def r_left(self, c: list) -> _Rel:
         return _Rel("left", _first(c, NP))
@@ -666,6 +670,12 @@ class Reader(Transformer):
 
     def onit_on(self, c: list) -> "_OnIt":
         return _OnIt()
+
+    def place_superl(self, c: list) -> Order:
+        return Order(_tokens(c, "SUPERL")[0].value)
+
+    def place_ref(self, c: list) -> Ref | None:
+        return _first(c, Ref) or _ref_of(c)
 
     def superl_tail(self, c: list) -> Order:
         tok = _tokens(c, "SUPERL")[0]
@@ -1044,21 +1054,32 @@ class Interpreter:
                  if s.kind != "leave" and not (s.kind == "put" and s.verb == "take" and s.dest is None)}
         if len(tasks) > 1:
             raise GroundingError("one task per command, please (found " + " and ".join(sorted(tasks)) + ")")
+        # What is left alone is known before anything moves, except "leave the others",
+        # which means the others than what the command moves (read after those steps).
+        leave_rest = [s for s in steps if s.kind == "leave" and self._refers_to_rest(s)]
         for step in steps:
-            if step.kind == "leave":
-                pick = self._pick(step.np, role="leave")
-                self.excluded |= set(pick.ids())
-                self._mention(pick)
+            if step.kind == "leave" and step not in leave_rest:
+                self._leave(step)
         for step, after in zip(steps, steps[1:]):  # "put the red block and then the green one in the bowl"
             if step.kind == "put" and step.dest is None and step.each is None and step.verb != "take" \
                     and after.kind == "elided" and after.dest is not None and after.after_then:
                 step.dest = after.dest
         later = [s for s in steps if s.kind != "leave" and self._refers_to_rest(s)]
-        for step in [s for s in steps if s.kind != "leave" and s not in later] + later:
+        for step in [s for s in steps if s.kind != "leave" and s not in later]:
+            self._step(step)
+            self.progress += 1
+        for step in leave_rest:
+            self._leave(step)
+        for step in later:
             self._step(step)
             self.progress += 1
         self._finish_towers()
         return self._finish()
+
+    def _leave(self, step: Step) -> None:
+        pick = self._pick(step.np, role="leave")
+        self.excluded |= set(pick.ids())
+        self._mention(pick)
 
     def _refers_to_rest(self, step: Step) -> bool:
         return step.np is not None and any(i.kind == "rest" or i.other for i in step.np.items)
@@ -1507,7 +1528,11 @@ class Interpreter:
             names = [n for n in names if n not in used]
         kind = places.kind
         if places.order is not None:  # "the corner nearest to it": the one place that is
-            names = [self._nearest_place(names, places.order)]
+            origin = None
+            if places.order.ref is None and len(movers.fixed) == 1 and not movers.open:
+                # "move the red block to the nearest corner": nearest to what moves
+                origin = tuple(float(v) for v in self.scene.objects[movers.fixed[0]].position[:2])
+            names = [self._nearest_place(names, places.order, origin)]
             places = replace(places, det="a", order=None)
         if places.same:
             raise GroundingError(f"{len(terms)} objects cannot stand in the same {kind}: one place holds one object")
@@ -1540,12 +1565,15 @@ class Interpreter:
             self._add({"relation": "at", "object": term, "place": {"one_of": list(names), "distinct": "places"}},
                       mover)
 
-    def _nearest_place(self, names: list[str], order: Order) -> str:
+    def _nearest_place(self, names: list[str], order: Order, origin: tuple[float, float] | None = None) -> str:
+        """The place of `names` nearest to (farthest from) the order's reference, or from
+        `origin` (xy, m, base frame) when given."""
         if order.kind not in ("near", "far"):
             raise GroundingError(f"which {order.kind} corner? name it")
         if not names:
             raise GroundingError("no such place is free")
-        origin = self.res.origin(order.ref)
+        if origin is None:
+            origin = self.res.origin(order.ref)
         ranked = sorted((math.dist(WORKSPACE.named()[n], origin), n) for n in names)
         if order.kind == "far":
             ranked = ranked[::-1]

@@ -70,6 +70,7 @@ groups:
   - can you place every single block inside the white bowl
   - put the red block, the green block and the blue block in the bowl
   - first put the red block in the bowl, then the green one, then the blue one
+  - put the red block in the bowl first, then the green one, then the blue one
   - put the red block in the bowl and then the others
 - scene: pick-place
   expect: [[in, red_block, bowl]]
@@ -324,10 +325,17 @@ groups:
   - fill the yellow bowl with the blocks
   - pop all three cubes in the bowl
 - scene: three
+  expect: [[in, red_block, yellow_bowl]]
+  say:
+  - put the red block in the bowl and leave the others
+  - put the red block in the yellow bowl and leave the rest where they are
+  - leave the other blocks alone and put the red one in the bowl
+- scene: three
   expect: [[in, red_block, yellow_bowl], [in, green_block, yellow_bowl]]
   say:
   - take the red and green blocks and put them all in the bowl
   - grab the red block and the green block and put them both in the bowl
+  - put the red block in the bowl first and then the green block
 - scene: three
   expect: [[in, {one_of: *rgb_pick, distinct: p}, yellow_bowl], [in, {one_of: *rgb_pick, distinct: p}, yellow_bowl]]
   say:
@@ -790,6 +798,18 @@ groups:
   expect: [[at, red_block, top left corner], [at, green_block, top right corner], [at, blue_block, bottom left corner], [at, yellow_block, bottom right corner]]
   say:
   - put the red block in the top left corner, the green block in the top right corner, the blue block in the bottom left corner and the yellow block in the bottom right corner
+- scene: no-bowls
+  expect: [[at, red_block, bottom right corner]]
+  say:
+  - put the red block in the nearest corner
+  - move the red block to the closest corner
+  - put the red block in the corner closest to it
+  - put the red block in the closest corner to it
+- scene: no-bowls
+  expect: [[at, red_block, top left corner]]
+  say:
+  - put the red block in the farthest corner
+  - put the red block in the nearest corner to the green block
 - scene: no-bowls
   expect: [[on, red_block, green_block], [on, blue_block, yellow_block]]
   say:
