@@ -29,11 +29,13 @@ class UnknownWord(GroundingError):
     """A word the lexicon cannot place (`word`, as written); `first`: no other word came
     before it (the command starts with it, so it has no action verb I know)."""
 
-    def __init__(self, word: str, first: bool) -> None:
-        hint = " (no action verb I know, e.g. put, stack, build, line up, sort, clean)" if first else ""
+    def __init__(self, word: str, first: bool, like: str = "") -> None:
+        hint = f" (did you mean {like!r}?)" if like else \
+            " (no action verb I know, e.g. put, stack, build, line up, sort, clean)" if first else ""
         super().__init__(f"unknown word {word!r}{hint}")
         self.word = word
         self.first = first
+        self.like = like
 
 
 @dataclass(frozen=True)
@@ -61,7 +63,7 @@ COLOR_SYNONYMS = {"grey": "gray", "violet": "purple", "lilac": "purple", "lavend
 CONCEPT_COLORS = {"bowl": "white", "board": "white", "brick": "tan"}
 
 #: Nouns (singular) -> concept. "thing" is any object that can be carried.
-NOUNS = {"block": "block", "cube": "block", "brick": "brick", "bowl": "bowl", "container": "bowl",
+NOUNS = {"block": "block", "cube": "block", "brick": "brick", "bowl": "bowl", "container": "bowl", "dish": "bowl",
          "board": "board", "whiteboard": "board", "eraser": "eraser", "cylinder": "cylinder", "sphere": "sphere",
          "ball": "sphere", "object": "thing", "thing": "thing", "item": "thing", "piece": "thing", "toy": "thing"}
 #: Concepts that are places or fixtures, never "things" to carry (catalog.NOT_GRASPABLE and
@@ -421,7 +423,7 @@ def tokenize(command: str, scene_nouns: Iterable[str] = ()) -> list[Word]:
             continue
         word = _word(words[i], nouns)
         if word is None:
-            raise UnknownWord(pairs[i][1], first=not out)
+            raise UnknownWord(pairs[i][1], first=not out, like=_known_like(words[i], nouns))
         if word.terminal:
             out.append(word)
         i += 1
@@ -429,6 +431,32 @@ def tokenize(command: str, scene_nouns: Iterable[str] = ()) -> list[Word]:
 
 
 _LONGEST = max(len(k) for k in PHRASES)
+
+
+def _known_like(w: str, nouns: dict[str, str]) -> str:
+    """The one known word a misspelt `w` (3 letters or more) is one edit away from (a letter
+    added, dropped or changed, or two neighbours swapped), for the refusal to suggest; ""
+    when none or several are. Never acted on: a guess is not what was said."""
+    if len(w) < 3:
+        return ""
+    close = {k for k in (*WORDS, *nouns) if abs(len(k) - len(w)) <= 1 and _one_edit(w, k)}
+    return close.pop() if len(close) == 1 else ""
+
+
+def _one_edit(a: str, b: str) -> bool:
+    """Whether a and b differ by exactly one insertion, deletion, substitution or swap of
+    two adjacent letters (the optimal string alignment distance is 1)."""
+    if a == b:
+        return False
+    if len(a) > len(b):
+        a, b = b, a
+    i = 0
+    while i < len(a) and a[i] == b[i]:
+        i += 1
+    if len(a) < len(b):
+        return a[i:] == b[i + 1:]
+    return a[i + 1:] == b[i + 1:] or (i + 1 < len(a) and a[i] == b[i + 1] and a[i + 1] == b[i] and
+                                      a[i + 2:] == b[i + 2:])
 
 
 def _word(w: str, nouns: dict[str, str]) -> Word | None:

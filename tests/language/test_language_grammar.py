@@ -51,6 +51,25 @@ def test_an_unknown_word_is_refused_by_name(command, word):
         lx.tokenize(command)
 
 
+@pytest.mark.parametrize("command, suggested", [("put the red blok in the bowl", "block"),
+                                                ("put the rde block in the bowl", "red"),
+                                                ("puut the red block in the bowl", "put"),
+                                                ("stak the blocks", "stack"),
+                                                ("put the red block in the bwol", "bowl")])
+def test_a_misspelt_word_is_refused_with_the_word_it_is_one_edit_from(command, suggested):
+    with pytest.raises(lx.UnknownWord) as info:
+        lx.tokenize(command)
+    assert info.value.like == suggested and f"did you mean '{suggested}'?" in str(info.value)
+
+
+@pytest.mark.parametrize("command", ["put the red block in the basket", "gather the blocks",
+                                     "put the gren block in the bowl"])  # gren: green or grey
+def test_no_suggestion_when_no_one_word_is_one_edit_away(command):
+    with pytest.raises(lx.UnknownWord) as info:
+        lx.tokenize(command)
+    assert info.value.like == "" and "did you mean" not in str(info.value)
+
+
 def test_filler_and_contractions():
     assert [w.text for w in lx.tokenize("hey robot, go ahead and put it down, thanks") if w.text != ","] == \
         ["put", "it"]
