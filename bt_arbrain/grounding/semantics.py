@@ -840,6 +840,13 @@ class Reader(Transformer):
         dest = Dest("in", container)
         return self._with_mods(Step("put", movers, dest), c)
 
+    def empty(self, c: list) -> Step:
+        """"empty the bowl": every object in it goes out of it (or where the step says)."""
+        container = _first(c, NP)
+        inside = Item("everything", det="all", plural=True, concept="thing", filters=[Filter("in", container)],
+                      words=f"everything in {container.words()}")
+        return self._with_mods(Step("put", NP([inside]), _first(c, Dest) or Dest("out", container)), c)
+
     # ---- cleaning ----------------------------------------------------------------------------------------
     def _clean(self, surface: NP | None, c: list) -> Step:
         ink = _first(c, _Ink)
@@ -1030,13 +1037,14 @@ class Interpreter:
         self.scene = scene
         self.discourse = discourse or Discourse()
         self.res = Resolver(scene, self.discourse.objects, self.discourse.noun)
-        self.res.nested = lambda np_: self._pick(np_, "reference")
+        self.res.nested = self._reference
         self.goals: list[_Goal] = []
         self.mentioned: list[str] = []
         self.excluded: set[str] = set()
         self.antecedent: Pick | None = None
         self.current: Pick | None = None  # the objects of the step being read ("itself")
         self.recent: list[Pick] = []  # every phrase grounded so far, in order (for "it" as a bowl)
+        self.referenced: list[Pick] = []  # phrases inside phrases ("the bowl" in "the block nearest the bowl")
         self.noun: str | None = None
         self.last: Step | None = None
         self.towers: list[tuple[Tower, Pick, str | None]] = []  # a tower, its members, what it stands on
@@ -1214,11 +1222,20 @@ class Interpreter:
             pick.var = f"o{next(self._names)}"
         return pick
 
+    def _reference(self, np_: NP) -> Pick:
+        """What a phrase inside a phrase picks, kept for a later "it"."""
+        pick = self._pick(np_, "reference")
+        self.referenced.append(pick)
+        return pick
+
     def _pronoun(self, item: Item, role: str = "mover") -> Pick:
         """"it" / "them": the objects of the latest step; as a container, the latest bowl
-        named ("put the red block in the bowl, then put the green one in it")."""
+        named ("put the red block in the bowl, then put the green one in it"), else the
+        latest one a phrase referred to ("put the block nearest the red bowl into it")."""
         if role == "container" and item.pronoun in ("it", "them"):
-            bowls = [p for p in self.recent if all(self.scene.objects[i].concept == "bowl" for i in p.fixed)]
+            def is_bowl(p: Pick) -> bool:
+                return bool(p.fixed) and all(self.scene.objects[i].concept == "bowl" for i in p.fixed)
+            bowls = [p for p in self.recent if is_bowl(p)] or [p for p in self.referenced if is_bowl(p)]
             if bowls:
                 return bowls[-1]
         if item.pronoun in ("itself", "themselves"):

@@ -731,6 +731,11 @@ groups:
   - put the red block in the red bowl, the green one in the green bowl and the blue one in the blue bowl
   - sort the red, green and blue blocks into the bowls by colour
 - scene: six
+  expect: [[in, red_block, red_bowl]]
+  say:
+  - put the block closest to the red bowl into it
+  - put the red block in the red bowl
+- scene: six
   expect: [[in, yellow_block, blue_bowl], [in, orange_block, blue_bowl], [in, purple_block, blue_bowl]]
   say:
   - put the yellow, orange and purple blocks in the blue bowl
@@ -827,16 +832,21 @@ groups:
   - remove the red block from the red bowl
   - take the red block out of its bowl
   - put the red block on the table
+  - empty the red bowl
+  - empty the red bowl onto the table
 - scene: in-bowls
   expect: [[at, red_block, {one_of: *free_inbowls, distinct: p}], [at, blue_block, {one_of: *free_inbowls, distinct: p}]]
   say:
   - take the blocks out of the bowls
   - take all the blocks out of the bowls
+  - empty the bowls
+  - empty all the bowls
 - scene: in-bowls
   expect: [[in, blue_block, red_bowl]]
   say:
   - put the block that is in the green bowl into the red bowl
   - move the block in the green bowl to the red bowl
+  - empty the green bowl into the red bowl
   - put the blue block in the red bowl
   - put the block from the green bowl into the red bowl
 - scene: in-bowls
@@ -925,6 +935,12 @@ groups:
 - scene: pick-place
   refuse: "unknown word 'box'"
   say: [put the red block in the box]
+- scene: pick-place
+  refuse: "unknown word 'blok' \\(did you mean 'block'\\?\\)"
+  say: [put the red blok in the bowl]
+- scene: six
+  refuse: "no object is in 'the red bowl'"
+  say: [empty the red bowl]
 - scene: pick-place
   refuse: "unknown word 'sing'"
   say: [sing a song]
