@@ -439,7 +439,10 @@ def _known_like(w: str, nouns: dict[str, str]) -> str:
     when none or several are. Never acted on: a guess is not what was said."""
     if len(w) < 3:
         return ""
-    close = {k for k in (*WORDS, *nouns) if abs(len(k) - len(w)) <= 1 and _one_edit(w, k)}
+    # A typo seldom changes the first letter (unless it swaps the first two): without
+    # that rule "warm" would be "arm".
+    close = {k for k in (*WORDS, *nouns) if abs(len(k) - len(w)) <= 1 and _one_edit(w, k)
+             and (k[0] == w[0] or (k[:2] == w[1::-1] and k[2:] == w[2:]))}
     return close.pop() if len(close) == 1 else ""
 
 

@@ -1149,6 +1149,10 @@ class Interpreter:
             for item in excluded.items:
                 ex_item = replace(item, det="all") if item.det in ("", "the") and item.kind == "noun" else item
                 drop |= set(self._item_pick(ex_item, role, mover).ids())
+            if not drop & set(out.ids()):
+                # "the bowl except the green block": an exception names some of its phrase's
+                # objects, so this is not how the command is read
+                raise GroundingError(f"'{excluded.words()}' is not among '{np_.words()}'")
         if role == "mover":
             named = [i for i in out.fixed if i in self.excluded]
             for item in items:

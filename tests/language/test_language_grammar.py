@@ -63,7 +63,8 @@ def test_a_misspelt_word_is_refused_with_the_word_it_is_one_edit_from(command, s
 
 
 @pytest.mark.parametrize("command", ["put the red block in the basket", "gather the blocks",
-                                     "put the gren block in the bowl"])  # gren: green or grey
+                                     "put the gren block in the bowl",  # gren: green or grey
+                                     "put the warm blocks in the bowl"])  # not "arm": a first letter kept
 def test_no_suggestion_when_no_one_word_is_one_edit_away(command):
     with pytest.raises(lx.UnknownWord) as info:
         lx.tokenize(command)
