@@ -119,6 +119,8 @@ groups:
   - move every block except the green one into the bowl
   - put all blocks but the green one in the bowl
   - put the blocks in the bowl except the green one
+  - put the blocks in the bowl except for the green block
+  - put all of the blocks into the bowl except the green block
   - put every block other than the green one in the bowl
   - put all the blocks apart from the green block into the bowl
   - put everything except the green block in the bowl
