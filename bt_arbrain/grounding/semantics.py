@@ -525,6 +525,18 @@ class Reader(Transformer):
         return c[0]
 
     @v_args(meta=True)
+    def item_same_as(self, meta: Any, c: list) -> Item:
+        """"the same bowl as the green block": the bowl the green block is in; "the same
+        block as ...": the one it stands on."""
+        head = _tokens(c, "NOUN", "ONE", "ONES")[0]
+        item = Item("noun", det="the", words=self._span(meta))
+        if head.type == "NOUN":
+            item.concept = head.value
+        kind = "has_in" if item.concept == "bowl" else "has_on"
+        item.filters.append(Filter(kind, _first(c, NP)))
+        return item
+
+    @v_args(meta=True)
     def item_elided(self, meta: Any, c: list) -> Item:
         item = self._item("elided", c, meta=meta)
         if not (item.colors or item.not_colors or item.different or item.det and item.other):

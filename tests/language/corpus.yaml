@@ -869,6 +869,8 @@ groups:
   say:
   - put the yellow block in the bowl with the blue block
   - put the yellow block in the bowl containing the blue block
+  - put the yellow block in the same bowl as the blue block
+  - put the yellow block into the same bowl as the blue one
   - put the yellow block in the green bowl
 
 # ======================================================================================
@@ -943,6 +945,9 @@ groups:
 - scene: six
   refuse: "no object is in 'the red bowl'"
   say: [empty the red bowl]
+- scene: six
+  refuse: "no bowl is holding 'the green block'"
+  say: [put the red block in the same bowl as the green block]
 - scene: pick-place
   refuse: "unknown word 'sing'"
   say: [sing a song]
