@@ -37,7 +37,7 @@ from bt_arbrain.control.margin import MarginWatch
 from bt_arbrain.goal_language import GoalLanguageError, parse_task
 from bt_arbrain.grounding import GroundingError, RulesGrounder, make_grounder, task_to_json
 from bt_arbrain.grounding.equivalence import describe, same_task
-from bt_arbrain.grounding.semantics import Answer, Discourse
+from bt_arbrain.grounding.semantics import Answer, Discourse, last_put
 from bt_arbrain.sim.goal_referee import GoalReferee, default_goals
 from bt_arbrain.sim.truth import placements
 
@@ -201,7 +201,8 @@ class Session:
 
     def _remember(self, brain: Brain) -> None:
         """What the next command's "it" / "them" / "the others" refer to: the objects this
-        one moved (open roles as selection decided them)."""
+        one moved (open roles as selection decided them); and the command itself, which "now
+        the blue one" and "do the same with the green block" repeat."""
         task = brain.task
         if task is None:
             return
@@ -212,7 +213,11 @@ class Session:
                 moved.append(target)
         if moved:
             concept = self.scene.world.objects[moved[0]].concept if moved[0] in self.scene.world.objects else None
-            self.discourse = Discourse(tuple(moved), concept)
+            # A follow-up that names no destination ("now the blue one") repeats the command
+            # before it, and so will the next one.
+            repeated = brain.command if brain.state.scene is None or \
+                last_put(brain.command, brain.state.scene) is not None else self.discourse.command
+            self.discourse = Discourse(tuple(moved), concept, repeated)
 
 
 def _answer(brain: Brain, command: str) -> str:

@@ -161,6 +161,7 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "_FROM": ("from", "than"),
     "_OF": ("of",),
     "_WITH": ("with",),
+    "_FOR": ("for",),
     "_USING": ("using",),
     "_OFF": ("off",),
     "_AS": ("as",),
@@ -274,6 +275,7 @@ _phrases("REMOVE", "remove", "get rid of", "take away", "take off", "do away wit
 _phrases("UNSTACK", "unstack", "take apart", "break up", "pull apart", "tear down")
 _phrases("LINE", "line", "line up")
 _phrases("TAKE", "take", "pick up", "take hold of", "get hold of")
+_phrases("DOSAME", "same", "do the same", "do the same thing", "do that", "do the same again")
 _phrases("BUILD", "build", "build me", "make me", "build us", "make us")
 _phrases("HOWMANY", "how many", "how many", "how much")
 _phrases("ABIT", "a bit", "a bit", "a little", "a little bit", "a tiny bit", "a touch", "a few centimeters",

@@ -40,6 +40,7 @@ from bt_arbrain.goal_language import DIRECTIONS, PLACE_NAMES
 from bt_arbrain.places import WORKSPACE
 from bt_arbrain.types import SceneState
 
+from . import lexicon as lx
 from .base import GroundingError
 from .goals import pyramid_slots
 from .lexicon import UNITS, Word
@@ -299,7 +300,11 @@ class Reader(Transformer):
         return self._with_mods(Step("elided", _first(c, NP), _first(c, Dest)), c)
 
     def first_elided(self, c: list) -> Step:
-        return self._with_mods(Step("put", _first(c, NP), _first(c, Dest)), c)
+        dest = _first(c, Dest)
+        return self._with_mods(Step("put" if dest is not None else "elided", _first(c, NP), dest), c)
+
+    def again(self, c: list) -> Step:
+        return Step("again", _first(c, NP))
 
     def want(self, c: list) -> Step:
         return self._with_mods(Step("put", _first(c, NP), _first(c, Dest)), c)
@@ -964,6 +969,39 @@ def _distance(d: Any) -> float | str | None:
     return d.word if isinstance(d, _Distance) else float(d)
 
 
+def last_put(command: str, scene: SceneState) -> Step | None:
+    """The command's last step that puts objects somewhere it names, as read on its own
+    (the first reading that reads); None when it has none or does not read ("now the blue
+    one" names no destination: a session keeps the command before it for the next)."""
+    from . import grammar  # the parser: only a session's follow-up reads a command again
+
+    try:
+        words = lx.tokenize(command, {o.concept for o in scene.objects.values()})
+        readings = grammar.readings(words)
+    except GroundingError:
+        return None
+    for _, tree in readings:
+        try:
+            read = Reader(words).transform(tree)
+        except Exception:  # noqa: BLE001 - a reading that does not read; the next may
+            continue
+        if not isinstance(read, Command):
+            return None
+        steps = [put for put in map(_as_put, read.steps) if put is not None and put.dest is not None]
+        return steps[-1] if steps else None
+    return None
+
+
+def _as_put(step: Step) -> Step | None:
+    """A step as the put it amounts to ("stack X on Y" puts X on Y), or None."""
+    if step.kind == "put":
+        return step
+    tower = step.tower
+    if step.kind == "tower" and tower is not None and tower.base is not None and tower.bases == 1:
+        return Step("put", tower.np, Dest("on", tower.base))
+    return None
+
+
 def _ref_of(c: list) -> Ref | None:
     """The reference of "closest to X": an object phrase or a named place."""
     np_ = _first(c, NP)
@@ -1029,6 +1067,8 @@ class Discourse:
 
     objects: tuple[str, ...] = ()
     noun: str | None = None
+    #: The command itself, for a follow-up that repeats its step ("now the blue one").
+    command: str = ""
 
 
 @dataclass
@@ -1105,7 +1145,7 @@ class Interpreter:
         return step.np is not None and any(i.kind == "rest" or i.other for i in step.np.items)
 
     def _step(self, step: Step) -> None:
-        if step.kind == "elided":
+        if step.kind in ("elided", "again"):
             step = self._inherit(step)
         handler = getattr(self, f"_{step.kind}")
         handler(step)
@@ -1118,15 +1158,23 @@ class Interpreter:
         on Y" it is a put when it says where its object goes ("... and the blue block on
         the yellow one": two stacks); without a destination it stays unread, for a tower
         spelled out ("stack X on Y and Z") means something else."""
-        prev = self.last
+        prev = self.last or self._previous_step()
         if prev is not None and prev.kind == "tower" and prev.tower is not None and prev.tower.base is not None \
                 and step.dest is not None:
             return replace(step, kind="put", verb="put")
+        if step.kind == "again" and (prev is None or prev.kind != "put" or prev.dest is None):
+            raise Incomplete("do what? the same as which command? say it in full")
         if prev is None or prev.kind not in ("put",):
             raise Incomplete(f"what should happen to '{step.np.words() if step.np else 'it'}'? "
                              f"start the step with a verb")
         dest = step.dest or prev.dest
         return replace(step, kind="put", dest=dest, verb=prev.verb if step.dest is None else "put")
+
+    def _previous_step(self) -> Step | None:
+        """The last step with a destination of the command before this one (a session's
+        `Discourse.command`), read again: what "and the green one too" or "do the same with
+        the blue block" repeats."""
+        return last_put(self.discourse.command, self.scene) if self.discourse.command else None
 
     # ---- objects ---------------------------------------------------------------------------------------
     def _mention(self, pick: Pick) -> None:

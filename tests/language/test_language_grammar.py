@@ -301,3 +301,21 @@ def test_same_task_up_to_order_and_names():
         {"relation": "on", "object": {"one_of": ["r", "g"], "distinct": "t"},
          "support": {"one_of": ["r", "g"], "distinct": "t"}}]})
     assert not same_task(a, c)  # without the shared var the middle level is not one block
+
+
+@pytest.mark.parametrize("previous, follow_up, expected", [
+    ("put the red block in the bowl", "and the green one too", [("in", "green_block", "yellow_bowl")]),
+    ("put the red block in the bowl", "do the same with the blue block", [("in", "blue_block", "yellow_bowl")]),
+    ("put the red block in the bowl", "same for the green block", [("in", "green_block", "yellow_bowl")]),
+    ("stack the red block on the green block", "now the blue one", [("on", "blue_block", "green_block")]),
+])
+def test_a_follow_up_repeats_the_previous_commands_step(previous, follow_up, expected):
+    grounder = RulesGrounder(Discourse(("red_block",), "block", previous))
+    got = task_to_json(normal_form(grounder.to_spec(follow_up, THREE)))["goals"]
+    assert [(g["relation"], g["object"], g.get("container") or g.get("support")) for g in got] == expected
+
+
+@pytest.mark.parametrize("command, reason", [("the green one", "what should happen to 'the green one'"),
+                                             ("do the same with the blue block", "the same as which command")])
+def test_a_follow_up_with_nothing_before_it_is_refused(command, reason):
+    assert reason in refused(command, THREE)

@@ -57,3 +57,23 @@ def test_the_session_command_reads_stdin_and_prints_verdicts():
     assert run.returncode == 0, run.stderr
     assert "[1] put the red block on the green block" in run.stdout and "SUCCESS (referee" in run.stdout
     assert "refused: there is no pink block in the scene (nothing moved)" in run.stdout
+
+
+def _expect_in(obj: str, bowl: str) -> str:
+    return json.dumps({"goals": [{"relation": "in", "object": obj, "container": bowl}]})
+
+
+@pytest.mark.slow
+def test_a_follow_up_without_a_verb_repeats_the_step_before_on_another_object():
+    """"now the green one" and "do the same with the blue block" repeat the last command
+    that named a destination; the referee judges each against its own expectation (not the
+    brain's grounding), on the one world."""
+    script = ["put the red block in the pink bowl",
+              f'{{"command": "now the green one", "expect": {_expect_in("green_block", "pink_bowl")}}}',
+              f'{{"command": "do the same with the blue block", "expect": {_expect_in("blue_block", "pink_bowl")}}}']
+    records = run_session("tabletop", 4, [("blocks", "red,green,blue"), ("bowls", "pink")], script, out=io.StringIO())
+    first, now, same = records
+    assert first["success"]
+    for record, block in ((now, "green_block"), (same, "blue_block")):
+        assert record["grounded"] == {"goals": [{"relation": "in", "object": block, "container": "pink_bowl"}]}
+        assert record["success"] and record["judged_against"] == "expectation"
