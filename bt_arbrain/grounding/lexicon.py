@@ -74,7 +74,7 @@ NOT_THINGS = ("bowl", "board", "table", "eraser")
 VERBS: dict[str, tuple[str, ...]] = {
     "PUT": ("put", "place", "move", "set", "drop", "bring", "carry", "transfer", "relocate", "shift", "slide",
             "push", "get", "throw", "toss", "pop", "deposit", "insert", "stick", "position", "lay", "return", "deliver",
-            "send"),
+            "send", "tidy"),
     "TAKE": ("take", "pick", "grab", "lift", "fetch", "grasp", "hold", "collect"),
     "STACK": ("stack", "pile", "heap"),
     "BUILD": ("build", "make", "assemble", "construct", "form", "create", "erect"),
@@ -225,6 +225,7 @@ FILLER = frozenset((
     "please", "pls", "kindly", "now", "just", "simply", "hey", "ok", "okay", "thanks", "thank", "carefully",
     "gently", "quickly", "slowly", "also", "too", "again", "back", "up", "down", "over", "out", "away", "around",
     "together", "single", "whole", "entire", "well", "oh", "um", "uh", "actually", "really", "neatly", "nicely",
+    "colored", "coloured", "colorful", "colourful",  # "the coloured blocks": every block has a colour
     "properly", "completely", "fully", "thoroughly", "very", "individually", "respectively", "somewhere",
 ))
 
@@ -276,6 +277,11 @@ _phrases("UNSTACK", "unstack", "take apart", "break up", "pull apart", "tear dow
 _phrases("LINE", "line", "line up")
 _phrases("TAKE", "take", "pick up", "take hold of", "get hold of")
 _phrases("DOSAME", "same", "do the same", "do the same thing", "do that", "do the same again")
+_phrases("_AS", "as", "in the shape of", "in the form of", "into the shape of", "into the form of")
+# "coloured" alone is filler (every block has a colour); beside same / different it says which
+_phrases("MATCHING", "matching", "same coloured", "same colored", "like coloured", "like colored")
+_phrases("MISMATCHED", "mismatched", "different coloured", "different colored", "differently coloured",
+         "differently colored", "other coloured", "other colored")
 _phrases("BUILD", "build", "build me", "make me", "build us", "make us")
 _phrases("HOWMANY", "how many", "how many", "how much")
 _phrases("ABIT", "a bit", "a bit", "a little", "a little bit", "a tiny bit", "a touch", "a few centimeters",

@@ -1094,6 +1094,7 @@ class Interpreter:
         self.mentioned: list[str] = []
         self.excluded: set[str] = set()
         self.antecedent: Pick | None = None
+        self.antecedent_each = False  # the antecedent was "each / every X": "it" is each of them
         self.current: Pick | None = None  # the objects of the step being read ("itself")
         self.recent: list[Pick] = []  # every phrase grounded so far, in order (for "it" as a bowl)
         self.referenced: list[Pick] = []  # phrases inside phrases ("the bowl" in "the block nearest the bowl")
@@ -1314,7 +1315,7 @@ class Interpreter:
             pick = self.current
         else:
             raise Incomplete(f"what does '{item.pronoun}' refer to? name the object")
-        if item.pronoun == "it" and pick.count != 1:
+        if item.pronoun == "it" and pick.count != 1 and not (pick is self.antecedent and self.antecedent_each):
             raise GroundingError(f"'it' should be one object, the last phrase names {pick.count}: say which")
         if pick.open and not pick.var:
             raise GroundingError(f"'{item.pronoun}' refers to objects still to be chosen: name them")
@@ -1361,7 +1362,7 @@ class Interpreter:
         dest = step.each or step.dest
         if dest is None:
             if step.verb == "take":
-                self.antecedent = movers
+                self._set_antecedent(movers, step.np)
                 return  # picking up only: a later step says where it goes
             raise Incomplete(f"where should {self._words(step.np)} go? name a destination, e.g. 'in the bowl'")
         if dest.kind == "there":
@@ -1370,7 +1371,13 @@ class Interpreter:
             dest = self.last.dest
         step.dest = dest
         self._send(movers, dest, step)
-        self.antecedent = movers  # after the destination: "put the green block on it" is not itself
+        self._set_antecedent(movers, step.np)  # after the destination: "put the green block on it" is not itself
+
+    def _set_antecedent(self, pick: Pick, np_: NP | None) -> None:
+        """What a later "it" / "them" refers to; "each" / "every block" lets "it" be each of
+        them ("pick up every block and put it in the bowl")."""
+        self.antecedent = pick
+        self.antecedent_each = np_ is not None and any(i.each for i in np_.items)
 
     def _check_movable(self, pick: Pick) -> None:
         for obj_id in pick.ids():

@@ -43,6 +43,10 @@ groups:
   say:
   - put all blocks in the bowl
   - Put every cube into the bowl.
+  - tidy up the blocks into the bowl
+  - put all the coloured blocks in the bowl
+  - grab every block and drop it into the bowl
+  - pick up each block and put it in the bowl
   - put all the blocks in the bowl
   - place every block into the bowl
   - put each block in the bowl
@@ -217,6 +221,8 @@ groups:
   - build a pyramid
   - build the pyramid in the pyramid area
   - stack the bricks into a 3-2-1 pyramid
+  - I want a pyramid
+  - stack the bricks in the shape of a pyramid
   - make a pyramid out of the six bricks
   - assemble the bricks as a pyramid
   - put the bricks into a pyramid
@@ -623,6 +629,7 @@ groups:
   expect: [[in, red_block, {one_of: [green_bowl, blue_bowl]}], [in, green_block, {one_of: [red_bowl, blue_bowl]}], [in, blue_block, {one_of: [red_bowl, green_bowl]}]]
   say:
   - put each block in a bowl of a different colour
+  - put each block in a different coloured bowl
   - place every block in a bowl whose colour differs from the block's
   - put the blocks in mismatched bowls
   - put each block into a bowl of another colour
@@ -646,6 +653,7 @@ groups:
   - put the red block in the red bowl
   - put the red block into its matching bowl
   - place the red one in the bowl that matches its color
+  - put the red block in the same coloured bowl
 - scene: matching
   expect: [[in, red_block, green_bowl], [in, blue_block, red_bowl]]
   say:
