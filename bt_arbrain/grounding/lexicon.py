@@ -278,6 +278,7 @@ _phrases("LINE", "line", "line up")
 _phrases("TAKE", "take", "pick up", "take hold of", "get hold of")
 _phrases("DOSAME", "same", "do the same", "do the same thing", "do that", "do the same again")
 _phrases("_AS", "as", "in the shape of", "in the form of", "into the shape of", "into the form of")
+_phrases("THE", "the", "the only", "the one and only")  # "the only yellow block": the one there is
 # "coloured" alone is filler (every block has a colour); beside same / different it says which
 _phrases("MATCHING", "matching", "same coloured", "same colored", "like coloured", "like colored")
 _phrases("MISMATCHED", "mismatched", "different coloured", "different colored", "differently coloured",

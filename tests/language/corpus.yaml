@@ -81,6 +81,7 @@ groups:
   say:
   - put the red one in the bowl
   - put the red block in the bowl
+  - put the only red block in the bowl
   - place the red cube inside the bowl
   - drop the red block into the bowl
   - please pick up the red block and put it in the bowl
