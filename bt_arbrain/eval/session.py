@@ -40,6 +40,7 @@ from bt_arbrain.grounding.equivalence import describe, same_task
 from bt_arbrain.grounding.semantics import Answer, Discourse, last_put
 from bt_arbrain.sim.goal_referee import GoalReferee, default_goals
 from bt_arbrain.sim.truth import placements
+from bt_arbrain.types import SceneState
 
 from .rerun_recorder import RerunRecorder, close_recording, open_recording
 from .trial import REFEREE_SETTLE_S, BadInput
@@ -129,6 +130,7 @@ class Session:
                       self._grounder())
         self._clear_view(brain)
         brain.perceive_scene()
+        before = placements_seen(brain.state.scene)
         try:
             first = brain.make_plan()
         except PlanningFailed as exc:
@@ -169,7 +171,7 @@ class Session:
                       wall_time_s=round(time.perf_counter() - wall0, 3))
         if margins.worst is not None:  # the closest any joint came to its limit (rad), after every tick
             record.update(joint_margin_rad=round(margins.worst.margin, 4), joint_margin_joint=margins.worst.joint + 1)
-        self._remember(brain)
+        self._remember(brain, before)
         return record
 
     def _clear_view(self, brain: Brain) -> None:
@@ -199,10 +201,11 @@ class Session:
                                          family=self.scene.family, start=placements(self.scene.world))
         return source
 
-    def _remember(self, brain: Brain) -> None:
+    def _remember(self, brain: Brain, before: dict[str, tuple[str, Any]]) -> None:
         """What the next command's "it" / "them" / "the others" refer to: the objects this
-        one moved (open roles as selection decided them); and the command itself, which "now
-        the blue one" and "do the same with the green block" repeat."""
+        one moved (open roles as selection decided them) and where they were before it (as
+        perceived: "put it back", "undo that"); and the command itself, which "now the blue
+        one" and "do the same with the green block" repeat."""
         task = brain.task
         if task is None:
             return
@@ -217,7 +220,22 @@ class Session:
             # before it, and so will the next one.
             repeated = brain.command if brain.state.scene is None or \
                 last_put(brain.command, brain.state.scene) is not None else self.discourse.command
-            self.discourse = Discourse(tuple(moved), concept, repeated)
+            self.discourse = Discourse(tuple(moved), concept, repeated,
+                                       tuple((obj, *before[obj]) for obj in moved if obj in before))
+
+
+def placements_seen(scene: SceneState | None) -> dict[str, tuple[str, Any]]:
+    """Where each object is in a perceived scene: ("in", bowl id), ("on", support id) or
+    ("at", (x, y)) (m, base frame), what "put it back" returns it to."""
+    if scene is None:
+        return {}
+    out: dict[str, tuple[str, Any]] = {}
+    for relation in scene.relations:
+        if relation.kind in ("in", "on") and relation.subject not in out:
+            out[relation.subject] = (relation.kind, relation.object)
+    for obj_id, obj in scene.objects.items():
+        out.setdefault(obj_id, ("at", (round(float(obj.position[0]), 4), round(float(obj.position[1]), 4))))
+    return out
 
 
 def _answer(brain: Brain, command: str) -> str:

@@ -162,6 +162,8 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "_OF": ("of",),
     "_WITH": ("with",),
     "_FOR": ("for",),
+    "BACK": ("back",),
+    "UNDO": ("undo", "revert"),
     "_USING": ("using",),
     "_OFF": ("off",),
     "_AS": ("as",),
@@ -223,7 +225,7 @@ _MEANINGS = {"into": "in", "inside": "in", "within": "in", "onto": "on", "upon":
 #: Words dropped before parsing: politeness, filler, particles that add nothing here.
 FILLER = frozenset((
     "please", "pls", "kindly", "now", "just", "simply", "hey", "ok", "okay", "thanks", "thank", "carefully",
-    "gently", "quickly", "slowly", "also", "too", "again", "back", "up", "down", "over", "out", "away", "around",
+    "gently", "quickly", "slowly", "also", "too", "again", "up", "down", "over", "out", "away", "around",
     "together", "single", "whole", "entire", "well", "oh", "um", "uh", "actually", "really", "neatly", "nicely",
     "colored", "coloured", "colorful", "colourful",  # "the coloured blocks": every block has a colour
     "properly", "completely", "fully", "thoroughly", "very", "individually", "respectively", "somewhere",
@@ -278,6 +280,13 @@ _phrases("LINE", "line", "line up")
 _phrases("TAKE", "take", "pick up", "take hold of", "get hold of")
 _phrases("DOSAME", "same", "do the same", "do the same thing", "do that", "do the same again")
 _phrases("_AS", "as", "in the shape of", "in the form of", "into the shape of", "into the form of")
+# "put it back (where it was)": where the command before moved it from (a session)
+_phrases("BACK", "back", "back where it was", "back where they were", "back to where it was", "back to where they were",
+         "back in its place", "back in their places", "back to its place", "back to their places",
+         "back where it came from", "back where they came from", "back to its original place",
+         "back to their original places", "back to where it started", "back to where they started")
+_phrases("UNDO", "undo", "undo that", "undo it", "undo the last step", "undo the last move", "undo the last command",
+         "take that back", "revert that", "undo what you did", "undo what you just did")
 _phrases("THE", "the", "the only", "the one and only")  # "the only yellow block": the one there is
 # "coloured" alone is filler (every block has a colour); beside same / different it says which
 _phrases("MATCHING", "matching", "same coloured", "same colored", "like coloured", "like colored")

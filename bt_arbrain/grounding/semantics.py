@@ -306,6 +306,9 @@ class Reader(Transformer):
     def again(self, c: list) -> Step:
         return Step("again", _first(c, NP))
 
+    def undo(self, c: list) -> Step:
+        return Step("undo")
+
     def want(self, c: list) -> Step:
         return self._with_mods(Step("put", _first(c, NP), _first(c, Dest)), c)
 
@@ -340,6 +343,9 @@ class Reader(Transformer):
 
     def d_out(self, c: list) -> Dest:
         return Dest("out", _first(c, NP))
+
+    def d_back(self, c: list) -> Dest:
+        return Dest("back")  # where the command before moved it from (a session's Discourse.before)
 
     def d_off(self, c: list) -> Dest:
         return Dest("out")  # "take the red block off": off what it stands on or out of its bowl
@@ -1069,6 +1075,9 @@ class Discourse:
     noun: str | None = None
     #: The command itself, for a follow-up that repeats its step ("now the blue one").
     command: str = ""
+    #: Where its objects were before it: (object, "in" | "on" | "at", bowl / support id or
+    #: (x, y) m, base frame), for "put it back" and "undo that".
+    before: tuple[tuple[str, str, Any], ...] = ()
 
 
 @dataclass
@@ -1434,12 +1443,35 @@ class Interpreter:
         elif kind == "pyramid":
             assert dest.pyramid is not None
             self._pyramid(Step("pyramid", pyramid=replace(dest.pyramid, np=step.np)))
+        elif kind == "back":
+            self._back(movers)
         elif kind == "position":
             if movers.open or len(movers.fixed) != 1:
                 raise GroundingError(f"{dest.position} of the tower: name one object")
             self.positions.append((movers.fixed[0], dest.position))
         else:  # pragma: no cover - every Dest kind is handled above
             raise GroundingError(f"cannot send objects {kind}")
+
+    def _back(self, movers: Pick) -> None:
+        """Each object back where it was before the command before this one moved it: in
+        the same bowl, on the same support, or at the same point (Discourse.before)."""
+        if movers.open:
+            raise GroundingError("back: which objects? name them")
+        before = {obj: (relation, where) for obj, relation, where in self.discourse.before}
+        for obj in movers.fixed:
+            if obj not in before:
+                raise GroundingError(f"back where? {obj} was not moved by the command before")
+            relation, where = before[obj]
+            key = {"in": "container", "on": "support", "at": "place"}[relation]
+            self._add({"relation": relation, "object": obj, key: list(where) if relation == "at" else where}, obj)
+
+    def _undo(self, step: Step) -> None:
+        """"undo that": what the command before moved goes back where it was."""
+        if not self.discourse.before:
+            raise GroundingError("nothing to undo: no command before this one moved anything")
+        movers = Pick([obj for obj, _, _ in self.discourse.before])
+        self._mention(movers)
+        self._back(movers)
 
     def _add(self, data: dict[str, Any], mover: str) -> None:
         self.goals.append(_Goal(data, mover))

@@ -319,3 +319,29 @@ def test_a_follow_up_repeats_the_previous_commands_step(previous, follow_up, exp
                                              ("do the same with the blue block", "the same as which command")])
 def test_a_follow_up_with_nothing_before_it_is_refused(command, reason):
     assert reason in refused(command, THREE)
+
+
+BEFORE = Discourse(("red_block", "green_block"), "block", "put the red and green blocks in the bowl",
+                   (("red_block", "at", (0.45, -0.12)), ("green_block", "on", "blue_block")))
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("put the red block back", [("at", "red_block", [0.45, -0.12])]),
+    ("put them back where they were", [("at", "red_block", [0.45, -0.12]), ("on", "green_block", "blue_block")]),
+    ("undo that", [("at", "red_block", [0.45, -0.12]), ("on", "green_block", "blue_block")]),
+    ("put the red block back in the bowl", [("in", "red_block", "yellow_bowl")]),  # "back" before a destination
+])
+def test_back_and_undo_return_objects_where_the_command_before_found_them(command, expected):
+    got = task_to_json(normal_form(RulesGrounder(BEFORE).to_spec(command, THREE)))["goals"]
+    assert sorted((g["relation"], g["object"], g.get("place") or g.get("support") or g.get("container"))
+                  for g in got) == sorted(expected)
+
+
+@pytest.mark.parametrize("discourse, command, reason", [
+    (BEFORE, "put the blue block back", "blue_block was not moved by the command before"),
+    (None, "put the red block back", "back where?"),
+    (None, "undo that", "nothing to undo"),
+])
+def test_back_with_nothing_to_return_to_is_refused(discourse, command, reason):
+    with pytest.raises(GroundingError, match=reason):
+        RulesGrounder(discourse).ground(command, THREE)

@@ -77,3 +77,28 @@ def test_a_follow_up_without_a_verb_repeats_the_step_before_on_another_object():
     for record, block in ((now, "green_block"), (same, "blue_block")):
         assert record["grounded"] == {"goals": [{"relation": "in", "object": block, "container": "pink_bowl"}]}
         assert record["success"] and record["judged_against"] == "expectation"
+
+
+@pytest.mark.slow
+def test_put_it_back_and_undo_return_objects_where_they_were():
+    """"put it back" returns the object the command before moved to where it was then (its
+    perceived place); "undo that" returns what that command moved. The referee's
+    expectations are the true start positions, read from the simulator, not the brain."""
+    from bt_arbrain.eval.session import Session
+
+    with Session("tabletop", 5, [("blocks", "red,green,blue"), ("bowls", "pink")]) as session:
+        start = {k: session.scene.world.pose(k)[:2, 3].round(4).tolist() for k in ("red_block", "green_block")}
+
+        def at(obj: str) -> dict:
+            return {"goals": [{"relation": "at", "object": obj, "place": start[obj]}]}
+
+        records = [session.run(Line("put the red block in the pink bowl")),
+                   session.run(Line("put it back", expect=at("red_block"))),
+                   session.run(Line("put the green block on the blue block")),
+                   session.run(Line("undo that", expect=at("green_block")))]
+    for record in records:
+        assert record["success"], record
+    back, undo = records[1], records[3]
+    assert back["judged_against"] == undo["judged_against"] == "expectation"
+    assert [g["relation"] for g in back["grounded"]["goals"]] == ["at"]
+    assert undo["grounded"]["goals"][0]["object"] == "green_block"
