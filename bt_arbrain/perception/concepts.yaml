@@ -14,6 +14,8 @@
 #       board  whiteboard (catalog.BOARD): plane, pose and the residual ink grid.
 #       ink    marks on the board (used by the board, never an object of its own).
 #       area   flat marked region on the table (catalog.PYRAMID.area_size).
+#       round  a cylinder standing or a sphere: not segmented on its own, but found among
+#              a box concept's segments whose top is a disc (pipeline.round_detection).
 # id: the object id; "{color}" is the colour name, "{k}" a running index (contracts.md);
 #     ids: per-colour exceptions to it (the pick-place scene's white bowl is "bowl").
 # symmetry: n-fold yaw symmetry of the top face (2 for a brick, 4 for a cube).
@@ -86,6 +88,16 @@ concepts:
     height: [0.015, 0.25]
     colors:
       dark: [[0, 0, 0, 179, 255, 45]]
+  cylinder:
+    kind: round
+    id: "{color}_cylinder"
+    height: [0.02, 0.3]
+    colors: [red, orange, brown, yellow, green, cyan, blue, purple, pink, gray]
+  sphere:
+    kind: round
+    id: "{color}_sphere"
+    height: [0.02, 0.3]
+    colors: [red, orange, brown, yellow, green, cyan, blue, purple, pink, gray]
   bowl:
     kind: bowl
     id: "{color}_bowl"

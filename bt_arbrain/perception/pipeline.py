@@ -16,6 +16,7 @@ from .occlusion import SHORT_BY
 from .placement import FrameView, Surfaces, complete_covered, place_boxes
 from .regions import pyramid_area_region
 from .relations import infer_relations, support_of
+from .rounds import round_detection
 from .segmentation import ColorDepthSegmenter, Segment, Segmenter, frame_hsv, largest_component
 from .states import block_state, face_for_height
 from .table_level import leveled
@@ -119,12 +120,18 @@ def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequen
         detections.append(ObjectDescriptor("", model.name, pose, np.array(catalog.BOARD.size), "on_table", surface,
                                            s.score, dict(s.attrs)))
 
-    boxes = [d for s, m in by_kind.get("box", []) if (d := _box_detection(s, m, geom)) is not None]
     bowl_regions = [b.attrs["region"] for b in bowls]
+    boxes: list[ObjectDescriptor] = []
+    rounds: list[ObjectDescriptor] = []  # cylinders and spheres: no box, and no part of the box placement
+    for s, model in by_kind.get("box", []):
+        if (d := _box_detection(s, model, geom)) is not None:
+            boxes.append(d)
+        elif (r := round_detection(s, geom, bowl_regions, config.concepts)) is not None:
+            rounds.append(r)
     # What the objects found hold; the rest (a box's fragments too small to be one) is
     # evidence for what they hide.
     claimed = np.zeros(geom.valid.shape, bool)
-    for d in detections + boxes:
+    for d in detections + boxes + rounds:
         claimed |= d.mask
     complete_covered(boxes, config.concepts)
     boxes = place_boxes(boxes, config.concepts, Surfaces(board_top, bowl_regions),
@@ -135,7 +142,7 @@ def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequen
         if b.concept == "block":
             b.state = block_state(b.position, b.attrs.get("support_height"), bowl_regions, ee, width,
                                   catalog.BLOCK.size[0])
-    detections += boxes
+    detections += boxes + rounds
 
     objects = assign_ids(detections, config.concepts, previous.objects if previous else {}, rgbd)
     for obj in objects.values():

@@ -117,6 +117,8 @@ class ColorDepthSegmenter:
         min_pixels = self.config.segmentation["min_pixels"]
         flat_hsv = hsv.reshape(-1, 1, 3)
         for model in models:
+            if model.kind == "round":
+                continue  # found among the boxes' segments (pipeline.round_detection)
             # One pass over the frame (invalid pixels are at -1 m, below every band).
             in_band = cv2.inRange(height, model.height[0], model.height[1]) > 0
             if model.kind == "box":
