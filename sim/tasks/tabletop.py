@@ -24,6 +24,7 @@ import numpy as np
 from bt_arbrain.goal_language import LINE_SIDES, PLACE_NAMES
 
 from ..places import CORNERS, named_point
+from ..scenes.pick_place import DISTRACTORS
 from ..scenes.tabletop import COLORS
 
 Goal = dict[str, Any]
@@ -333,6 +334,20 @@ def _two_stacks(rng: np.random.Generator, seed: int) -> Made:
                           "stack the {a} block on the {b} block, then the {c} block on the {d} block"))
     scene = _scene(_shuffled(rng, [a, b, c, d]), _colors(rng, int(rng.integers(0, 2))))
     return scene, command.format(a=a, b=b, c=c, d=d), [_on(_block(a), _block(b)), _on(_block(c), _block(d))]
+
+
+@_category("round_in_bowl", "a cylinder or a sphere (a distractor) into a bowl, among blocks and the other distractors",
+           target=False)
+def _round_in_bowl(rng: np.random.Generator, seed: int) -> Made:
+    n = int(rng.integers(1, len(DISTRACTORS) + 1))
+    color, shape, _ = DISTRACTORS[int(rng.integers(0, n))]
+    blocks = _colors(rng, int(rng.integers(2, 4)))
+    bowl = _colors(rng, 1)[0]
+    noun = _pick(rng, ("ball", "sphere")) if shape == "sphere" else "cylinder"
+    command = _pick(rng, ("put the {c} {s} in the {b} bowl", "drop the {c} {s} into the {b} bowl",
+                          "place the {c} {s} inside the {b} bowl")).format(c=color, s=noun, b=bowl)
+    scene = _scene(_shuffled(rng, blocks), [bowl], distractors=n)
+    return scene, command, [_in(f"{color}_{shape}", _bowl(bowl))]
 
 
 #: The categories issue 13 sets success targets for (the default set of a campaign).
