@@ -16,7 +16,7 @@ from .occlusion import SHORT_BY
 from .placement import FrameView, Surfaces, complete_covered, place_boxes
 from .regions import pyramid_area_region
 from .relations import infer_relations, support_of
-from .rounds import round_detection
+from .rounds import looks_round, round_detection
 from .segmentation import ColorDepthSegmenter, Segment, Segmenter, frame_hsv, largest_component
 from .states import block_state, face_for_height
 from .table_level import leveled
@@ -24,6 +24,9 @@ from .tracking import assign_ids
 
 #: Least top-face fill of its rectangle for a box (a disc fills pi/4 = 0.79).
 MIN_FILL = 0.88
+#: A square top this full that is no disc (rounds.looks_round) is a block too: colour noise
+#: in dim light leaves a block's top ragged (0.87, tabletop seed 8 under the combined fault).
+NOISY_FILL = 0.8
 
 _DEFAULT_SEGMENTER: ColorDepthSegmenter | None = None
 
@@ -44,8 +47,8 @@ def _box_detection(seg: Segment, model: ConceptModel, geom: FrameGeometry) -> Ob
     box = model.model
     pts, hgt = geom.points(sel), geom.height[sel]
     fp = fit_footprint(pts, hgt, square=model.symmetry == 4)
-    if fp.fill < MIN_FILL:  # a cylinder or a sphere of a block's colour, not a box
-        return None
+    if fp.fill < MIN_FILL and not (model.symmetry == 4 and fp.fill >= NOISY_FILL and not looks_round(pts, hgt, fp)):
+        return None  # a cylinder or a sphere of a block's colour, not a box
     if fp.size[0] < face_for_height(box, fp.top)[0] - SHORT_BY:
         # A fragment (the rest is covered) may be near square: PCA cannot see its axes.
         fp = fit_footprint(pts, hgt, square=True)

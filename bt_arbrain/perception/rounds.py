@@ -18,7 +18,7 @@ import numpy as np
 
 from .. import catalog
 from ..types import ObjectDescriptor
-from .backprojection import FrameGeometry, fit_footprint
+from .backprojection import Footprint, FrameGeometry, fit_footprint
 from .bowls import inside
 from .concepts import ConceptModel
 from .segmentation import Segment
@@ -54,7 +54,7 @@ def round_detection(seg: Segment, geom: FrameGeometry, bowl_regions: list[dict],
     if not ROUND_FILL[0] <= fp.fill < ROUND_FILL[1] or abs(float(fp.size[0] - fp.size[1])) > 0.25 * top_width \
             or not DIAMETER[0] <= width <= DIAMETER[1]:
         return None
-    if _roundness(pts[hgt > fp.top - TOP_BAND][:, :2]) < MIN_ROUNDNESS:
+    if not looks_round(pts, hgt, fp):
         return None  # a box's fragment (a corner cut off, a face half hidden) is no disc
     concept = "sphere" if top_width < CAP_SHARE * width else "cylinder"
     if concept not in concepts or color not in concepts[concept].colors:
@@ -72,6 +72,11 @@ def round_detection(seg: Segment, geom: FrameGeometry, bowl_regions: list[dict],
     return ObjectDescriptor(id="", concept=concept, pose=pose, extent=np.array([diameter, diameter, height]),
                             state="in_bowl" if in_bowl else "on_table", mask=seg.mask, score=seg.score,
                             attrs={**seg.attrs, "top": fp.top})
+
+
+def looks_round(points: np.ndarray, heights: np.ndarray, fp: Footprint) -> bool:
+    """Whether the top face (points within TOP_BAND of the footprint's top) is a disc."""
+    return _roundness(points[heights > fp.top - TOP_BAND][:, :2]) >= MIN_ROUNDNESS
 
 
 def _roundness(xy: np.ndarray) -> float:
