@@ -57,8 +57,10 @@ palette:
   green: [[45, 150, 50, 80, 255, 255]]
   cyan: [[85, 150, 60, 100, 255, 255]]
   blue: [[105, 170, 60, 125, 255, 255]]        # the light-blue area is far less saturated
-  purple: [[128, 140, 50, 156, 255, 255]]
-  pink: [[158, 90, 90, 171, 200, 255]]         # between purple and red in hue, half their saturation
+  purple: [[128, 140, 50, 154, 255, 255]]
+  # Between purple and red in hue, half their saturation. From H 155: a bluish light shifts
+  # pink down to 157-158, which fell between the two (tabletop seed 21, combined fault).
+  pink: [[155, 90, 90, 171, 200, 255]]
   gray: [[0, 0, 48, 179, 50, 115]]             # darker than the table, brighter than the eraser
   white: [[0, 0, 136, 179, 40, 255]]           # brighter than the table
 
