@@ -40,6 +40,7 @@ from bt_arbrain.goal_language import DIRECTIONS, PLACE_NAMES
 from bt_arbrain.places import WORKSPACE
 from bt_arbrain.types import SceneState
 
+from . import grammar
 from . import lexicon as lx
 from .base import GroundingError
 from .goals import pyramid_slots
@@ -979,8 +980,6 @@ def last_put(command: str, scene: SceneState) -> Step | None:
     """The command's last step that puts objects somewhere it names, as read on its own
     (the first reading that reads); None when it has none or does not read ("now the blue
     one" names no destination: a session keeps the command before it for the next)."""
-    from . import grammar  # the parser: only a session's follow-up reads a command again
-
     try:
         words = lx.tokenize(command, {o.concept for o in scene.objects.values()})
         readings = grammar.readings(words)
