@@ -74,7 +74,7 @@ NOT_THINGS = ("bowl", "board", "table", "eraser")
 VERBS: dict[str, tuple[str, ...]] = {
     "PUT": ("put", "place", "move", "set", "drop", "bring", "carry", "transfer", "relocate", "shift", "slide",
             "push", "get", "throw", "toss", "pop", "deposit", "insert", "stick", "position", "lay", "return", "deliver",
-            "send", "tidy"),
+            "send", "tidy", "add"),
     "TAKE": ("take", "pick", "grab", "lift", "fetch", "grasp", "hold", "collect"),
     "STACK": ("stack", "pile", "heap"),
     "BUILD": ("build", "make", "assemble", "construct", "form", "create", "erect"),
@@ -155,7 +155,7 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "DONT": ("dont",),
     "NEVER": ("never",),
     "_IN": ("in", "into", "inside", "within", "across"),
-    "_ON": ("on", "onto", "upon"),
+    "_ON": ("on", "onto", "upon", "atop"),
     "_AT": ("at",),
     "_TO": ("to", "towards", "toward"),
     "_FROM": ("from", "than"),
@@ -214,7 +214,7 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "INK": INK,
 }
 #: Closed-class word -> meaning where it is not the word itself.
-_MEANINGS = {"into": "in", "inside": "in", "within": "in", "onto": "on", "upon": "on", "towards": "to",
+_MEANINGS = {"into": "in", "inside": "in", "within": "in", "onto": "on", "upon": "on", "atop": "on", "towards": "to",
              "toward": "to", "upper": "top", "lower": "bottom", "base": "bottom", "center": "middle",
              "centre": "middle", "central": "middle", "edge": "side", "border": "side", "edges": "sides",
              "another": "different", "line": "row", "lines": "rows", "column": "tower", "stacks": "towers",
@@ -257,7 +257,7 @@ _phrases("DESIRE", "want", "i want", "i would like", "i need", "i wish", "i woul
 _phrases("SHOULDBE", "should", "should be", "must be", "needs to be", "need to be", "has to be", "have to be",
          "ought to be", "should end up", "should go", "must go", "should sit", "should stand", "ends up", "end up",
          "is to be", "are to be", "must end up", "should all be", "must all be", "should both be")
-_phrases("ONTOP", "on", "on top of", "on the top of", "on to the top of")
+_phrases("ONTOP", "on", "on top of", "on the top of", "on to the top of", "onto the top of", "onto the top")
 _phrases("FRONTOF", "front", "in front of", "to the front of", "at the front of")
 _phrases("BEHIND", "behind", "in back of", "at the back of", "to the back of")
 _phrases("NEXTTO", "beside", "next to", "close to", "closer to", "nearer to", "near to", "right next to",

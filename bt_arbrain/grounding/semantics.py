@@ -1417,6 +1417,8 @@ class Interpreter:
             target = self._pick(dest.np, "container")
             if all(self.scene.objects[i].concept == "bowl" for i in target.ids()):
                 self._into(terms, dest.np, step)
+            elif target.var == "tower":  # "add the yellow block to the tower": on its top
+                self._onto(terms, dest.np, step)
             else:
                 raise GroundingError(f"to {self._words(dest.np)}: in it, on it or next to it? say which")
         elif kind == "on":

@@ -866,6 +866,8 @@ groups:
   - put the block in the red bowl on the green block
   - take the red block out of the bowl and put it on the green block
   - put the red block on the green one
+  - place the red block atop the green block
+  - put the red block onto the top of the green one
 - scene: in-bowls
   expect: [[in, green_block, red_bowl], [in, yellow_block, red_bowl]]
   say:
@@ -905,6 +907,8 @@ groups:
   say:
   - put the yellow block on the tower
   - put the yellow block on top of the tower
+  - add the yellow block to the tower
+  - add the yellow block to the stack
   - stack the yellow block on the tower
   - put the yellow block on the highest block
 
