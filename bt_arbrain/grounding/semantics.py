@@ -441,7 +441,7 @@ class Reader(Transformer):
         where = tuple(x for x in c if isinstance(x, str) and not isinstance(x, Token))
         own = "OWN" in types
         order = _first(c, Order)
-        ref = next((x for x in c if isinstance(x, Ref)), None)  # "the nearest corner to the bowl"
+        ref = _first(c, Ref)  # "the nearest corner to the bowl"
         if order is not None and ref is not None:
             order = replace(order, ref=ref)
         return Places(kind, det or ("its" if own else ""), plural, numbers[0] if numbers else None,
@@ -698,9 +698,6 @@ class Reader(Transformer):
     def place_superl(self, c: list) -> Order:
         return Order(_tokens(c, "SUPERL")[0].value)
 
-    def place_ref(self, c: list) -> Ref | None:
-        return _first(c, Ref) or _ref_of(c)
-
     def superl_tail(self, c: list) -> Order:
         tok = _tokens(c, "SUPERL")[0]
         ref = _first(c, Ref) or _ref_of(c)
@@ -717,6 +714,8 @@ class Reader(Transformer):
 
     def ref_tail(self, c: list) -> Ref:
         return _first(c, Ref) or _ref_of(c)
+
+    place_ref = ref_tail  # "the nearest corner to the bowl"
 
     def ordinal_from(self, c: list) -> _Mod:
         return _Mod("from", _tokens(c, "LEFT", "RIGHT", "TOP", "BOTTOM")[0].value)

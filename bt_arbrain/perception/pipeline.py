@@ -16,7 +16,7 @@ from .occlusion import SHORT_BY
 from .placement import FrameView, Surfaces, complete_covered, place_boxes
 from .regions import pyramid_area_region
 from .relations import infer_relations, support_of
-from .rounds import looks_round, round_detection
+from .rounds import MeasuredTop, looks_round, round_detection
 from .segmentation import ColorDepthSegmenter, Segment, Segmenter, frame_hsv, largest_component
 from .states import block_state, face_for_height
 from .table_level import leveled
@@ -38,16 +38,22 @@ def _segmenter(config: PerceptionConfig) -> Segmenter:
     return _DEFAULT_SEGMENTER
 
 
-def _box_detection(seg: Segment, model: ConceptModel, geom: FrameGeometry) -> ObjectDescriptor | None:
-    """A box with its footprint measured; orientation and state are decided later, once
-    every box's top is known (supports)."""
+def _measured_top(seg: Segment, model: ConceptModel, geom: FrameGeometry) -> MeasuredTop | None:
+    """The segment's points and its top face's footprint, measured once for the box test and
+    the round one (None: too few points)."""
     sel = seg.mask & geom.valid
     if cv2.countNonZero(sel.view(np.uint8)) < 10:
         return None
-    box = model.model
     pts, hgt = geom.points(sel), geom.height[sel]
-    fp = fit_footprint(pts, hgt, square=model.symmetry == 4)
-    if fp.fill < MIN_FILL and not (model.symmetry == 4 and fp.fill >= NOISY_FILL and not looks_round(pts, hgt, fp)):
+    return MeasuredTop(pts, hgt, fit_footprint(pts, hgt, square=model.symmetry == 4))
+
+
+def _box_detection(seg: Segment, model: ConceptModel, top: MeasuredTop) -> ObjectDescriptor | None:
+    """A box with its footprint measured; orientation and state are decided later, once
+    every box's top is known (supports)."""
+    box = model.model
+    pts, hgt, fp = top
+    if fp.fill < MIN_FILL and not (model.symmetry == 4 and fp.fill >= NOISY_FILL and not looks_round(top)):
         return None  # a cylinder or a sphere of a block's colour, not a box
     if fp.size[0] < face_for_height(box, fp.top)[0] - SHORT_BY:
         # A fragment (the rest is covered) may be near square: PCA cannot see its axes.
@@ -127,10 +133,12 @@ def perceive(rgbd: RGBD, robot_state: RobotState | None = None, concepts: Sequen
     boxes: list[ObjectDescriptor] = []
     rounds: list[ObjectDescriptor] = []  # cylinders and spheres: no box, and no part of the box placement
     for s, model in by_kind.get("box", []):
-        if (d := _box_detection(s, model, geom)) is not None:
+        if (top := _measured_top(s, model, geom)) is None:
+            continue
+        if (d := _box_detection(s, model, top)) is not None:
             boxes.append(d)
-        elif (r := round_detection(s, geom, bowl_regions, config.concepts)) is not None:
-            rounds.append(r)
+        elif model.symmetry == 4 and (r := round_detection(s, top, bowl_regions, config.concepts)) is not None:
+            rounds.append(r)  # a disc is looked for only among square-topped boxes' colours (blocks)
     # What the objects found hold; the rest (a box's fragments too small to be one) is
     # evidence for what they hide.
     claimed = np.zeros(geom.valid.shape, bool)

@@ -11,14 +11,14 @@ Frames: points and poses in the base frame (m); heights above the table.
 """
 from __future__ import annotations
 
-from typing import Mapping
+from typing import Mapping, NamedTuple
 
 import cv2
 import numpy as np
 
 from .. import catalog
 from ..types import ObjectDescriptor
-from .backprojection import Footprint, FrameGeometry, fit_footprint
+from .backprojection import Footprint
 from .bowls import inside
 from .concepts import ConceptModel
 from .segmentation import Segment
@@ -38,23 +38,30 @@ TOP_BAND = 0.006
 MIN_ROUNDNESS = 0.8
 
 
-def round_detection(seg: Segment, geom: FrameGeometry, bowl_regions: list[dict],
+class MeasuredTop(NamedTuple):
+    """A segment's points (N, 3, base frame, m), their heights above the table (N,) and its
+    top face's footprint (fit_footprint, square)."""
+
+    points: np.ndarray
+    heights: np.ndarray
+    footprint: Footprint
+
+
+def round_detection(seg: Segment, top: MeasuredTop, bowl_regions: list[dict],
                     concepts: Mapping[str, ConceptModel]) -> ObjectDescriptor | None:
     """A cylinder or a sphere from a segment that is no box, or None. Its pose is the
     centre of its bounding box (resting on the table or a bowl's floor), its extent
     (d, d, height), its state "in_bowl" or "on_table"; attrs carry its colour and top."""
     color = str(seg.attrs.get("color", ""))
-    sel = seg.mask & geom.valid
-    if cv2.countNonZero(sel.view(np.uint8)) < MIN_POINTS:
+    pts, _, fp = top
+    if len(pts) < MIN_POINTS:
         return None
-    pts, hgt = geom.points(sel), geom.height[sel]
-    fp = fit_footprint(pts, hgt, square=True)
     width = float(np.mean(np.percentile(pts[:, :2], 99.0, axis=0) - np.percentile(pts[:, :2], 1.0, axis=0)))
     top_width = float(np.mean(fp.size))
     if not ROUND_FILL[0] <= fp.fill < ROUND_FILL[1] or abs(float(fp.size[0] - fp.size[1])) > 0.25 * top_width \
             or not DIAMETER[0] <= width <= DIAMETER[1]:
         return None
-    if not looks_round(pts, hgt, fp):
+    if not looks_round(top):
         return None  # a box's fragment (a corner cut off, a face half hidden) is no disc
     concept = "sphere" if top_width < CAP_SHARE * width else "cylinder"
     if concept not in concepts or color not in concepts[concept].colors:
@@ -74,8 +81,9 @@ def round_detection(seg: Segment, geom: FrameGeometry, bowl_regions: list[dict],
                             attrs={**seg.attrs, "top": fp.top})
 
 
-def looks_round(points: np.ndarray, heights: np.ndarray, fp: Footprint) -> bool:
+def looks_round(top: MeasuredTop) -> bool:
     """Whether the top face (points within TOP_BAND of the footprint's top) is a disc."""
+    points, heights, fp = top
     return _roundness(points[heights > fp.top - TOP_BAND][:, :2]) >= MIN_ROUNDNESS
 
 
