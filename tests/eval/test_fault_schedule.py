@@ -5,10 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from bt_arbrain import sim
 from bt_arbrain.eval.faults import SPOT_CLEARANCE, free_spot
 from bt_arbrain.geometry import footprint, footprint_gap, yaw_of
-
-sim = pytest.importorskip("sim")
 
 
 @pytest.mark.parametrize("family", ["pyramid-flat", "pick-place"])

@@ -4,13 +4,11 @@ measured by `arbrain eval --fault ...`, docs/evaluation.md)."""
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
+from bt_arbrain import sim
 from bt_arbrain.eval.faults import FAULT_KINDS, SPOT_CLEARANCE, placed_objects
 from bt_arbrain.eval.protocol import FAULTS
 from bt_arbrain.geometry import footprint, footprint_gap, yaw_of
-
-sim = pytest.importorskip("sim")
 
 
 def _schedule(fault: str, scene, seed: int = 0):

@@ -7,12 +7,11 @@ import dataclasses
 import numpy as np
 import pytest
 
+from bt_arbrain import sim
 from bt_arbrain.eval.bench_perception import _blocks_in_bowl, _touching_bricks, _wipe_board, score_scene
 from bt_arbrain.geometry import object_pose
 from bt_arbrain.perception import GroundTruthSegmenter, PerceptionError, perceive
 from bt_arbrain.types import RGBD
-
-sim = pytest.importorskip("sim")
 
 POS_TOL = 0.005  # m
 YAW_TOL = np.radians(6.0)  # max over objects; a hidden stack base is the worst case

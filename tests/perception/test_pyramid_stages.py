@@ -3,13 +3,11 @@ bricks, the fully hidden middle brick, and ids that follow each brick into its s
 from __future__ import annotations
 
 import numpy as np
-import pytest
 
+from bt_arbrain import sim
 from bt_arbrain.eval.bench_perception import place_in_slots, score_scene
 from bt_arbrain.geometry import object_pose
 from bt_arbrain.perception import perceive
-
-sim = pytest.importorskip("sim")
 
 POS_TOL = 0.005  # m
 YAW_TOL = np.radians(3.0)
