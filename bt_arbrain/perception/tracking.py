@@ -6,10 +6,10 @@ within a tight gate (objects that stayed), then the leftovers within a wide gate
 object the robot moved keeps its id). A block whose colour was not seen (hidden in a
 tower, colour UNKNOWN_COLOR) then takes the id and colour of the previous object of its
 concept that stood there, of any colour; and a previous such block seen now in its colour
-gives way to the coloured one. Unmatched detections get new ids from the concept's id
-template; unmatched previous objects vanish, unless something now stands in front of
-where they were (the arm, a block put on top of them) -- then they are kept, flagged
-occluded.
+gives way to the coloured one, which keeps the id it had among its `aliases`. Unmatched
+detections get new ids from the concept's id template; unmatched previous objects vanish,
+unless something now stands in front of where they were (the arm, a block put on top of
+them) -- then they are kept, flagged occluded.
 """
 from __future__ import annotations
 
@@ -21,6 +21,9 @@ import numpy as np
 from ..types import RGBD, ObjectDescriptor
 from .concepts import UNKNOWN_COLOR, ConceptModel
 
+#: attrs key: the ids an object had before (an "unknown_block" of a tower renamed once its
+#: colour was seen), oldest first, so a command read against an earlier scene finds it.
+ALIASES = "aliases"
 #: Gates (m) of the two matching rounds.
 STAY_GATE = 0.04
 MOVE_GATE = 1.0
@@ -103,6 +106,8 @@ def _rename(det: ObjectDescriptor, prev: ObjectDescriptor, stayed: bool) -> Obje
     out = replace(det, id=prev.id)
     if color_of(det) == UNKNOWN_COLOR and color_of(prev) != UNKNOWN_COLOR:
         out.attrs = {**det.attrs, "color": color_of(prev), "occluded": True}
+    if prev.attrs.get(ALIASES):
+        out.attrs = {**out.attrs, ALIASES: list(prev.attrs[ALIASES])}
     if stayed and det.attrs.get("inferred"):
         out.pose = prev.pose.copy()
         out.pose[2, 3] = det.pose[2, 3]
@@ -149,6 +154,7 @@ def assign_ids(detections: list[ObjectDescriptor], models: dict[str, ConceptMode
     paired_d: set[int] = set()
     used_p: set[int] = set()
     renamed: set[int] = set()
+    gave_way: dict[int, ObjectDescriptor] = {}
     for dist, i, j in wild:
         if dist >= STAY_GATE:
             break
@@ -159,11 +165,15 @@ def assign_ids(detections: list[ObjectDescriptor], models: dict[str, ConceptMode
         if color_of(free_dets[i]) == UNKNOWN_COLOR:
             renamed.add(i)
             out[free_prev[j].id] = _rename(free_dets[i], free_prev[j], True)
-        # else the block is seen in its colour now: it takes that colour's id (below)
+        else:  # the block is seen in its colour now: it takes that colour's id (below)
+            gave_way[i] = free_prev[j]
     for i, det in enumerate(free_dets):
         if i not in renamed:
             new_id = next(new_ids(template_of(det, models), color_of(det), taken | set(out)))
             out[new_id] = replace(det, id=new_id)
+            if i in gave_way:  # it was that one: what was said about it then still means it
+                old = gave_way[i]
+                out[new_id].attrs = {**det.attrs, ALIASES: [*old.attrs.get(ALIASES, []), old.id]}
     for j, prev_obj in enumerate(free_prev):
         if j not in used_p and occluded(prev_obj, rgbd):
             out[prev_obj.id] = replace(prev_obj, mask=None, score=prev_obj.score * 0.5,

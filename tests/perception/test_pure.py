@@ -62,7 +62,6 @@ def test_stack_relations():
 
 
 def test_bench_summary_keys():
-    pytest.importorskip("sim")
     from bt_arbrain.eval.bench_perception import run
 
     r = run(n_scenes=4, n_stages=1, n_tabletop=4)
@@ -152,6 +151,10 @@ def test_block_seen_again_in_its_colour_replaces_the_unknown_one():
     previous = {"unknown_block": _block("unknown_block", "unknown", (0.5, 0.0, 0.02), inferred=True)}
     out = assign_ids([_block("", "blue", (0.5, 0.001, 0.02))], load_config().concepts, previous, _frame_seeing(0.04))
     assert set(out) == {"blue_block"}
+    # It was the unknown one: its old id stays among its aliases, also once it has moved.
+    assert out["blue_block"].attrs["aliases"] == ["unknown_block"]
+    moved = assign_ids([_block("", "blue", (0.62, 0.15, 0.02))], load_config().concepts, out, _frame_seeing(0.04))
+    assert set(moved) == {"blue_block"} and moved["blue_block"].attrs["aliases"] == ["unknown_block"]
 
 
 def test_a_block_lifted_off_leaves_no_ghost():
