@@ -10,6 +10,7 @@ spot k, so the order is the only coupling between blocks (Held-Karp in selection
 from __future__ import annotations
 
 import math
+from typing import NamedTuple, Sequence
 
 import numpy as np
 
@@ -23,6 +24,7 @@ from bt_arbrain.verification import in_region
 from .common import (
     CompositionError,
     chain,
+    closest_yaw,
     grasp_z,
     pick_body,
     place_body,
@@ -35,52 +37,114 @@ from .problem import Option, Pickup, PlanProblem, Slot
 DROP_MARGIN = 0.035  # m: drop spots' distance inside the bowl's inner radius
 DROP_LIFT = 0.01  # m: a block is released this far above where it comes to rest
 SPOTS_PER_LAYER = 5  # a ring of 4 and the centre, then the next layer up
-#: m: a drop spot beside a block already lying in the bowl keeps at least this much between
-#: the two centres (1 cm between their faces); the spots farthest from such blocks come first.
-OCCUPIED_GAP = BLOCK.size[0] + 0.01
-#: m: and two such spots keep this much between them (they are filled one after another).
-SPOT_GAP = BLOCK.size[0] + 0.02
+#: m: a drop spot beside an object already lying in the bowl keeps this gap between the
+#: two (and between two such spots, filled one after another): released 1 cm above the
+#: floor, a block lands within a few mm of its spot.
+FACE_GAP = 0.01
+#: m: and the released block's corners keep this far inside the bowl's inner wall.
+WALL_ROOM = 0.005
 
 
-def drop_spots(region: dict, n: int, occupied: list[np.ndarray]) -> list[tuple[float, float, float]]:
-    """n release points [x, y, z] (grasp frame, m) inside a bowl region, nearest to the robot
-    first: a ring of 4 and the centre, then the same points a layer up; one block alone goes
-    to the centre. With blocks already lying in the bowl (`occupied`, their positions), the
-    first layer's points come from a ring of 8 and the centre instead, farthest from those
-    blocks first (at least OCCUPIED_GAP), each SPOT_GAP from the others, so letting go
-    beside a neighbour never pushes it up the wall."""
+class DropSpot(NamedTuple):
+    """A release point [x, y, z] (grasp frame, m) in a bowl, and the yaw (rad) the block
+    must be released at there (None: any), its faces parallel to a neighbour's."""
+
+    x: float
+    y: float
+    z: float
+    yaw: float | None = None
+
+
+def drop_spots(region: dict, n: int, occupied: Sequence[ObjectDescriptor]) -> list[DropSpot]:
+    """n release points inside a bowl region, nearest to the robot first: a ring of 4 and
+    the centre, then the same points a layer up; one block alone goes to the centre. With
+    objects already lying in the bowl (`occupied`), the first layer's points are released
+    at a set yaw, so that the block's square is known: each keeps FACE_GAP from every lying
+    object and from the spots before it (they are filled one after another, separating
+    axes) and WALL_ROOM inside the wall. Candidates, farthest from what lies there first:
+    a ring of 8 and the centre, the block's faces radial or turned like a lying object, and
+    beside each lying object the four points facing its faces, turned like it (two cubes
+    face to face fit where two turned at random would meet corner to corner: a neighbour
+    at the centre leaves no other room on the floor)."""
     c = np.asarray(region["center"], dtype=float)
     floor = c[2] - BOWL.wall_height + BOWL.floor_thickness
     ring = max(float(region["radius"]) - DROP_MARGIN, 0.0)
     toward_base = math.atan2(-c[1], -c[0])
+    z0 = float(floor + BLOCK.size[2] * 0.5 + DROP_LIFT)
 
     def on_ring(k: int, of: int) -> np.ndarray:
         angle = toward_base + 2.0 * math.pi * k / of
         return c[:2] + ring * np.array([math.cos(angle), math.sin(angle)])
 
     planar = [on_ring(k, SPOTS_PER_LAYER - 1) for k in range(SPOTS_PER_LAYER - 1)] + [c[:2]]
-    first = planar
-    if n == 1 and not occupied:
+    spots: list[DropSpot] = []
+    if not occupied:
         # A lone block goes to the centre: farthest from the wall, so it can be picked out
         # again at any grasp yaw (off-centre, the open fingers of some yaws reach the wall).
-        first = [c[:2]]
-    elif occupied:
-        candidates = [on_ring(k, 8) for k in (0, 2, 4, 6, 1, 3, 5, 7)] + [c[:2]]
-        clearance = [min(float(np.linalg.norm(xy - o[:2])) for o in occupied) for xy in candidates]
-        # Farthest from what lies there first (to the cm, so near-ties keep the ring-of-4 order).
-        order = sorted(range(len(candidates)), key=lambda i: (-round(clearance[i], 2), i))
-        first = []
+        spots = [DropSpot(float(xy[0]), float(xy[1]), z0) for xy in ([c[:2]] if n == 1 else planar)]
+    else:
+        lying = [_Footprint(o.position[:2], yaw_of(o.pose), o.extent[:2]) for o in occupied]
+        turns = [f.yaw for f in lying]
+        points = [on_ring(k, 8) for k in (0, 2, 4, 6, 1, 3, 5, 7)] + [c[:2]]
+        candidates = [(xy, yaw) for xy in points
+                      for yaw in [math.atan2(*(xy - c[:2])[::-1]), *turns]]
+        candidates += [(f.facing(k), f.yaw) for f in lying for k in range(4)]
+        room = float(region["radius"]) - WALL_ROOM
+        fits = [_Footprint(xy, yaw, BLOCK.size[:2]) for xy, yaw in candidates]
+        fits = [f for f in fits if f.reach(c[:2]) <= room]
+        # Farthest from what lies there first (to the cm), then nearest the centre (more
+        # room for the fingers), then the candidates' order.
+        clearance = [min(float(np.linalg.norm(f.xy - g.xy)) for g in lying) for f in fits]
+        order = sorted(range(len(fits)), key=lambda i: (-round(clearance[i], 2),
+                                                        round(float(np.linalg.norm(fits[i].xy - c[:2])), 2), i))
+        placed = list(lying)
         for i in order:
-            apart = all(np.linalg.norm(candidates[i] - f) >= SPOT_GAP for f in first)
-            if clearance[i] >= OCCUPIED_GAP - 1e-9 and apart:
-                first.append(candidates[i])
-    spots = [(float(xy[0]), float(xy[1]), float(floor + BLOCK.size[2] * 0.5 + DROP_LIFT)) for xy in first]
+            if all(fits[i].clear_of(f) for f in placed):
+                placed.append(fits[i])
+                spots.append(DropSpot(float(fits[i].xy[0]), float(fits[i].xy[1]), z0, fits[i].yaw))
     layer = 1
     while len(spots) < n:
         z = floor + BLOCK.size[2] * (layer + 0.5) + DROP_LIFT
-        spots += [(float(xy[0]), float(xy[1]), float(z)) for xy in planar]
+        spots += [DropSpot(float(xy[0]), float(xy[1]), float(z)) for xy in planar]
         layer += 1
     return spots[:n]
+
+
+class _Footprint:
+    """A box's rectangle on the bowl floor: centre xy (m), yaw (rad), side lengths (m)."""
+
+    def __init__(self, xy: np.ndarray, yaw: float, size: Sequence[float]) -> None:
+        self.xy = np.asarray(xy, dtype=float)
+        self.yaw = float(yaw)
+        self.half = np.asarray(size[:2], dtype=float) / 2.0
+
+    def facing(self, k: int) -> np.ndarray:
+        """The centre of a block beside face k (0..3, counter-clockwise from the box's x
+        axis), FACE_GAP between the faces."""
+        a = self.yaw + k * math.pi / 2.0
+        d = float(self.half[k % 2]) + BLOCK.size[0] / 2.0 + FACE_GAP
+        return self.xy + d * np.array([math.cos(a), math.sin(a)])
+
+    def reach(self, centre: np.ndarray) -> float:
+        """How far (m) the rectangle reaches from a point (the bowl's axis)."""
+        c, s = math.cos(self.yaw), math.sin(self.yaw)
+        return max(float(np.hypot(self.xy[0] + c * u - s * v - centre[0], self.xy[1] + s * u + c * v - centre[1]))
+                   for u in (-self.half[0], self.half[0]) for v in (-self.half[1], self.half[1]))
+
+    def _radius_along(self, axis: float) -> float:
+        """Half the rectangle's extent projected on the direction `axis` (rad)."""
+        d = self.yaw - axis
+        return float(abs(self.half[0] * math.cos(d)) + abs(self.half[1] * math.sin(d)))
+
+    def clear_of(self, other: "_Footprint") -> bool:
+        """FACE_GAP between the two rectangles along one of their edge normals (separating
+        axes: for two rectangles, one of these four separates them if anything does)."""
+        d = self.xy - other.xy
+        for axis in (self.yaw, self.yaw + math.pi / 2.0, other.yaw, other.yaw + math.pi / 2.0):
+            apart = abs(d[0] * math.cos(axis) + d[1] * math.sin(axis))
+            if apart - self._radius_along(axis) - other._radius_along(axis) >= FACE_GAP - 1e-9:
+                return True
+        return False
 
 
 def grasp_axes(obj: ObjectDescriptor) -> tuple[float, float, int]:
@@ -104,7 +168,7 @@ def compose_pick_place(task: GroundedTask, scene: SceneState,
     region = scene.regions[region_name]
     if any(g.params["region"] != region_name for g in open_goals):
         raise CompositionError("all blocks of one command go to one region")
-    inside = [o.position for o in scene.objects.values() if o.concept != "bowl" and in_region(o.position, region)]
+    inside = [o for o in scene.objects.values() if o.concept != "bowl" and in_region(o.position, region)]
     targets = {g.target for g in open_goals}
     if start.holding and start.holding not in targets:
         raise CompositionError(f"the hand holds {start.holding}, which no goal places")
@@ -170,9 +234,10 @@ def clear_of_the_wall(yaws: list[float], obj: ObjectDescriptor, bowl: dict) -> l
     return along or yaws
 
 
-def _option(slot: str, goal: GroundedGoal, obj: str, pickup: Pickup, spot: tuple[float, float, float], region: str,
+def _option(slot: str, goal: GroundedGoal, obj: str, pickup: Pickup, spot: DropSpot, region: str,
             safe_z: float, opening: float) -> Option:
-    place = place_body(obj, (spot[0], spot[1], safe_z, pickup.yaw), spot[2], goal.id, {"region": region},
+    yaw = pickup.yaw if spot.yaw is None else closest_yaw(symmetric_yaws(spot.yaw, 4), pickup.yaw, spot[:2])
+    place = place_body(obj, (spot[0], spot[1], safe_z, yaw), spot[2], goal.id, {"region": region},
                        [goal.verify] if goal.verify else [], opening=opening)
     body = pickup.actions + tuple(place)
     return Option(slot, obj, f"{pickup.label} -> {slot}", pickup.entry_state, body,

@@ -20,7 +20,9 @@ ordered by the slots' requirements (a support placed before what goes on it, a r
 before the place beside it) and by needs (an object on top of one to be moved is moved
 first). What must be out of the way and has no goal of its own — a block on one to be
 moved, the base of a Sussman tower resting on a block the task lifts, a block standing on
-a target point — is moved to a free spot first (the problem's prefix).
+a target point — is moved to a free spot first (the problem's prefix), and so is one member
+of goals that wait on each other in a ring (a swap: each block's point is where the other
+stands).
 """
 from __future__ import annotations
 
@@ -157,6 +159,29 @@ def _on_top(scene: SceneState, obj_id: str) -> list[str]:
     return sorted(r.subject for r in scene.related("on", obj=obj_id))
 
 
+def _ring(waits: dict[str, set[str]]) -> list[str]:
+    """A cycle of the wait-for graph (its members in order), [] if there is none."""
+    done: set[str] = set()
+
+    def walk(node: str, path: list[str]) -> list[str]:
+        if node in path:
+            return path[path.index(node):]
+        if node in done:
+            return []
+        for nxt in sorted(waits.get(node, ())):
+            found = walk(nxt, path + [node])
+            if found:
+                return found
+        done.add(node)
+        return []
+
+    for start in sorted(waits):
+        found = walk(start, [])
+        if found:
+            return found
+    return []
+
+
 def _height(obj: ObjectDescriptor) -> float:
     """How tall the object stands once placed (m): a brick is placed lying flat."""
     return BRICK.size[2] if obj.concept == "brick" else float(obj.extent[2])
@@ -227,11 +252,15 @@ class _Composer:
         what stands on a target point; and a tower's base that rests on an object to be moved."""
         goal_of = {g.target: g for g in self.goals if g.target}
         keep_free = set(movers) | {b for b in self.base_of.values()}
+        aside: dict[str, str] = {}
         for below in sorted(keep_free):
             for top in _on_top(self.scene, below):
                 if top in goal_of and not self._depends_on(goal_of[top], below) or self._is_level_one(top, below):
                     continue  # its own goal moves it away first (needs), or it belongs there
-                self._set_aside(top, f"it rests on {below}")
+                aside.setdefault(top, f"it rests on {below}")
+        # Highest first: a block is set aside only once nothing rests on it any more.
+        for top in sorted(aside, key=lambda o: (-float(self.objects[o].position[2]), o)):
+            self._set_aside(top, aside[top])
         for tower in self.towers:
             base = self.base_of[tower.base]
             support = self._support_of(base)
@@ -252,6 +281,36 @@ class _Composer:
                 self._set_aside(other, f"it stands on {goal.params['place']}")
         for labels, members in contested.items():
             self._make_room(labels, members, set(goal_of))
+        self._break_cycles(goal_of)
+
+    def _break_cycles(self, goal_of: dict[str, GroundedGoal]) -> None:
+        """Goals that wait on each other in a ring — "swap the red and blue blocks": each
+        one's point is where the other stands — can never be ordered. Set one member aside
+        first (the prefix), nothing resting on it, and look again, until no ring is left
+        or every member of one has been set aside once (then selection reports no plan)."""
+        set_aside: set[str] = set()
+        for _ in range(len(goal_of)):
+            ring = _ring(self._waits(goal_of))
+            free = [m for m in ring if m not in set_aside and not _on_top(self.scene, m) and m != self.hand.holding]
+            if not free:
+                return
+            self._set_aside(free[0], "it and " + ", ".join(m for m in ring if m != free[0])
+                            + " wait on each other's places")
+            set_aside.add(free[0])
+
+    def _waits(self, goal_of: dict[str, GroundedGoal]) -> dict[str, set[str]]:
+        """Object -> the objects whose goals must be done before its own: those standing on
+        its fixed target point, on top of it, or placing its support or reference."""
+        placers = {g.id: g.target for g in self.goals if g.target}
+        out: dict[str, set[str]] = {}
+        for obj, goal in goal_of.items():
+            wait = out.setdefault(obj, set())
+            if goal.relation == "at" and not goal.choices.get("place"):
+                wait |= {b for b in self._blocking(self._point(goal.params), goal) if b in goal_of}
+            wait |= {t for t in _on_top(self.scene, obj) if t in goal_of and not self._is_level_one(t, obj)}
+            wait |= {placers[r] for r in self._requires(goal) if r in placers}
+            wait.discard(obj)
+        return out
 
     def _make_room(self, labels: tuple[str, ...], members: list[GroundedGoal], movers: set[str]) -> None:
         """Goals choosing among the same places each take a different one (a point holds one
@@ -296,8 +355,10 @@ class _Composer:
         return ""
 
     def _is_level_one(self, top: str, below: str) -> bool:
-        """`top` is where a goal wants it: on `below`, the base of its tower."""
-        return any(self.base_of.get(t.base) == below and t.levels and t.levels[0].target == top for t in self.towers)
+        """`top` is where a goal wants it: on `below`, the base of its tower, which stays
+        where it is (a base with a goal of its own moves, and cannot carry it along)."""
+        return any(self.base_of.get(t.base) == below and t.levels and t.levels[0].target == top
+                   and t.base_goal is None for t in self.towers)
 
     def _depends_on(self, goal: GroundedGoal, obj_id: str) -> bool:
         """Whether the goal's destination is defined by `obj_id` (it goes on it, on its tower,
@@ -420,15 +481,15 @@ class _Composer:
             region = self.scene.regions[name]
             users = sum(1 for g in self.goals if g.relation == "in"
                         and name in (self._candidates(g, "container") or [g.params.get("region")]))
-            occupied = [o.position for o in self.objects.values()
+            occupied = [o for o in self.objects.values()
                         if o.concept != "bowl" and verification.in_region(o.position, region)]
             if self._is_base(goal):  # a tower in a bowl stands on the bowl's centre
                 x, y, floor, _ = self._surface(self.objects[name])
                 return [_Dest((x, y, floor + _height(obj) / 2.0), f"{name} centre", STACK_GAP, {"region": name},
                               binding=self._bound(goal, "container", name))]
             for k, spot in enumerate(drop_spots(region, users, occupied)):
-                out.append(_Dest((spot[0], spot[1], spot[2] - DROP_LIFT), f"{name} spot {k}", DROP_LIFT,
-                                 {"region": name},
+                out.append(_Dest((spot.x, spot.y, spot.z - DROP_LIFT), f"{name} spot {k}", DROP_LIFT,
+                                 {"region": name}, yaws=None if spot.yaw is None else symmetric_yaws(spot.yaw, 4),
                                  consumes=frozenset({f"{name}#{k}"}) | self._distinct(goal, "container", name),
                                  needs=frozenset({f"{name}#{k - 1}"}) if k else frozenset(),
                                  binding=self._bound(goal, "container", name)))

@@ -139,13 +139,17 @@ def on_support(ctx: ConditionContext, object: str, support: str, xy_tol: float =
 @predicate("at_place", needs_scene=True)
 def at_place(ctx: ConditionContext, object: str, point: Sequence[float] | None = None, ref: str = "",
              direction: str = "", gap: float = 0.0, tol: float = 0.03, place: str = "") -> Result:
-    """The object rests with its centre within tol (m, in xy) of `point` [x, y], or of the
-    point `gap` (m) beyond `ref`'s edge in `direction` (left / right / above / below) where
-    `ref` is now; `place` names it in messages."""
+    """The object rests on the table with its centre within tol (m, in xy) of `point`
+    [x, y], or of the point `gap` (m) beyond `ref`'s edge in `direction` (left / right /
+    above / below) where `ref` is now; `place` names it in messages. Resting on another
+    object above the point is not being at it (its bottom more than STACK_Z_TOL up)."""
     obj, why = _resting(ctx, object)
     if obj is None:
         return False, why
     assert ctx.scene is not None
+    bottom = bottom_z(obj.pose, obj.extent)
+    if bottom > STACK_Z_TOL:
+        return False, f"{object} is not on the table (its bottom is {bottom * 100:.1f} cm up)"
     if point is None:
         base = ctx.scene.objects.get(ref)
         if base is None or direction not in DIRECTION_VECTORS:

@@ -8,7 +8,7 @@ import reasoning_scenes as scenes
 from bt_arbrain import skills
 from bt_arbrain.composition import CompositionError, compose
 from bt_arbrain.composition.common import PREGRASP_MARGIN, top_z
-from bt_arbrain.composition.pick_place import OCCUPIED_GAP, SPOT_GAP, drop_spots
+from bt_arbrain.composition.pick_place import drop_spots
 from bt_arbrain.grounding import RulesGrounder
 from bt_arbrain.selection import PAPER_COST, Feasibility, plan
 from bt_arbrain.selection.evaluate import EvaluatedProblem
@@ -68,18 +68,49 @@ def test_pick_place_is_the_nominal_seven_action_sequence():
     assert math.remainder(move.xi["pose"][3] - 0.3, math.pi / 2) == pytest.approx(0.0, abs=1e-9)
 
 
-def test_drop_spots_keep_clear_of_blocks_already_in_the_bowl():
+def _corners(x, y, yaw, half=0.02):
+    c, s = math.cos(yaw), math.sin(yaw)
+    return [(x + c * u - s * v, y + s * u + c * v) for u in (-half, half) for v in (-half, half)]
+
+
+def _apart(a, b, gap):
+    """Whether two squares (x, y, yaw) keep `gap` between them (separating axis, sampled
+    finely enough for a test: the squares grown by gap/2 do not overlap)."""
+    def inside(p, q):
+        c, s = math.cos(q[2]), math.sin(q[2])
+        u, v = c * (p[0] - q[0]) + s * (p[1] - q[1]), -s * (p[0] - q[0]) + c * (p[1] - q[1])
+        return abs(u) < 0.02 + gap and abs(v) < 0.02 + gap
+    edge = [(x0 + t * (x1 - x0), y0 + t * (y1 - y0)) for (x0, y0), (x1, y1) in
+            zip(_corners(*a), _corners(*a)[1:] + _corners(*a)[:1]) for t in np.linspace(0, 1, 41)]
+    return not any(inside(p, b) for p in edge) and not inside(a[:2], b)
+
+
+@pytest.mark.parametrize("lying", [
+    [(0.0, 0.0, 0.7)],                      # a block at the centre, turned 40 deg
+    [(0.045, 0.0, 0.3), (-0.045, 0.0, -0.4)],  # two on the ring, turned differently
+    [(0.03, 0.02, 0.0)],
+])
+def test_drop_spots_keep_clear_of_blocks_already_in_the_bowl(lying):
     region = scenes.bowl_region()
     nominal = drop_spots(region, 5, [])
     assert len({s[:2] for s in nominal}) == 5 and len({s[2] for s in nominal}) == 1  # ring of 4 + centre
-    lying = [np.array([*nominal[1][:2], 0.03]), np.array([*region["center"][:2], 0.03])]
-    spots = drop_spots(region, 3, lying)
+    cx, cy = region["center"][:2]
+    objects = [scenes.block("red", cx + dx, cy + dy, yaw, suffix=f"_{k}") for k, (dx, dy, yaw) in enumerate(lying)]
+    spots = drop_spots(region, 2, objects)
+    assert len(spots) == 2
     floor_z = nominal[0][2]
-    for k, (x, y, z) in enumerate(spots):
-        assert z == pytest.approx(floor_z)  # still on the floor, beside them
-        assert all(math.dist((x, y), o[:2]) >= OCCUPIED_GAP - 1e-9 for o in lying)
-        assert all(math.dist((x, y), other[:2]) >= SPOT_GAP - 1e-9 for other in spots[:k])
-        assert math.dist((x, y), region["center"][:2]) < region["radius"] - 0.02  # inside the wall
+    placed = [(cx + dx, cy + dy, yaw) for dx, dy, yaw in lying]
+    for spot in spots:
+        assert spot.z == pytest.approx(floor_z)  # still on the floor, beside them
+        yaw = spot.yaw if spot.yaw is not None else 0.0
+        square = (spot.x, spot.y, yaw)
+        # released turned as the spot says (any yaw when it says none): clear of every block
+        # lying there and of the spot before it, whatever yaw a free spot is released at
+        for turn in ([0.0] if spot.yaw is not None else np.linspace(0, math.pi / 2, 7)):
+            assert all(_apart((spot.x, spot.y, yaw + turn), other, 0.0099) for other in placed)
+        # and wholly inside the wall
+        assert max(math.dist(p, (cx, cy)) for p in _corners(*square)) < region["radius"] - 0.004
+        placed.append(square)
 
 
 def test_second_unit_leaves_the_bowl_straight_up():

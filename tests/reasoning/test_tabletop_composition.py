@@ -181,6 +181,49 @@ def test_a_block_on_one_to_be_moved_goes_first_when_it_has_its_own_goal():
     assert picks(result) == ["green_block", "red_block"]
 
 
+def at(obj, place):
+    return {"relation": "at", "object": obj, "place": place}
+
+
+def test_goals_waiting_on_each_other_in_a_ring_set_one_member_aside_first():
+    """A swap: each block's point is where the other stands, so neither can go first. One
+    is set aside (the prefix), the other takes its point, then it takes the other's."""
+    red, blue = (0.45, 0.10), (0.60, -0.12)
+    scene = scenes.tabletop([scenes.block("red", *red), scenes.block("blue", *blue), scenes.block("green", 0.5, 0.2)])
+    result = planned(scene, at("red_block", list(blue)), at("blue_block", list(red)))
+    first, *rest = picks(result)
+    assert len(rest) == 2 and set(rest) == {"red_block", "blue_block"} and first == rest[-1]
+    aside = released(result, first)  # the first release of it is the set-aside spot
+    aside = [a for a in result.sequence.actions if a.kind == "release" and a.target == first][0].xi["place"]
+    assert min(math.dist(aside[:2], p) for p in (red, blue)) > 0.08
+    assert released(result, "red_block")[:2] == pytest.approx(blue)
+    assert released(result, "blue_block")[:2] == pytest.approx(red)
+
+
+def test_a_three_way_ring_also_sets_one_aside_and_a_stack_swapped_is_inverted():
+    a, b, c = (0.45, 0.10), (0.60, -0.12), (0.50, -0.22)
+    scene = scenes.tabletop([scenes.block("red", *a), scenes.block("blue", *b), scenes.block("green", *c)])
+    result = planned(scene, at("red_block", list(b)), at("blue_block", list(c)), at("green_block", list(a)))
+    assert len(picks(result)) == 4
+    red = scenes.block("red", 0.45, 0.1)
+    green = scenes.stacked("green", red)  # green on red: swapped, red goes on green where red stood
+    scene = scenes.tabletop([red, green, scenes.block("blue", 0.6, -0.1)])
+    result = planned(scene, at("green_block", [0.45, 0.1]), on("red_block", "green_block"))
+    assert picks(result)[-2:] == ["green_block", "red_block"]
+    assert released(result, "red_block")[:2] == pytest.approx((0.45, 0.1))
+
+
+def test_a_tower_moved_is_taken_down_from_the_top_and_rebuilt_at_its_place():
+    blue = scenes.block("blue", 0.45, 0.1)
+    green = scenes.stacked("green", blue)
+    red = scenes.stacked("red", green)
+    scene = scenes.tabletop([blue, green, red, scenes.block("yellow", 0.6, -0.1)])
+    result = planned(scene, at("blue_block", "bottom right corner"), on("green_block", "blue_block"),
+                     on("red_block", "green_block"))
+    assert picks(result) == ["red_block", "green_block", "blue_block", "green_block", "red_block"]
+    assert released(result, "red_block")[:2] == pytest.approx((0.40, -0.23))
+
+
 @pytest.mark.parametrize("case", ["corners", "any two in the bowl", "mismatched bowls"])
 def test_open_roles_are_assigned_at_the_optimum(case):
     scene = three_blocks(BOWLS_CLEAR_OF_CORNERS)
