@@ -227,6 +227,10 @@ class ExecutionRecord:
     replans: int = 0
     failure_reason: str = ""
     bindings: dict[str, dict[str, str]] = field(default_factory=dict)  # verified goal -> its open roles' values
+    #: S_0, the scene the command was first grounded in: what a command defined by where
+    #: things were when it was given ("swap the red and blue blocks") is read against on
+    #: every replan (grounding/semantics.py, Interpreter._swap). None until the first plan.
+    first_scene: SceneState | None = None
 
     def is_verified(self, goal_id: str) -> bool:
         return goal_id in self.verified_goals

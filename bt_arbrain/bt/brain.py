@@ -141,6 +141,8 @@ class Brain:
         if self.state.scene is None:
             raise PlanningFailed("no scene perceived yet")
         self.recheck_verified()
+        if self.state.record.first_scene is None:
+            self.state.record.first_scene = self.state.scene
         mode = "first" if self.config.ablation == "no-cost-selection" else "cost"
         try:
             if self.config.ablation == "single-call":

@@ -57,15 +57,21 @@ COLORS = ("red", "green", "blue", "yellow", "orange", "purple", "pink", "cyan", 
 #: words, refused by name.
 COLOR_SYNONYMS = {"grey": "gray", "violet": "purple", "lilac": "purple", "lavender": "purple", "magenta": "pink",
                   "crimson": "red", "scarlet": "red", "navy": "blue", "azure": "blue", "turquoise": "cyan",
-                  "aqua": "cyan", "teal": "cyan", "golden": "yellow", "gold": "yellow", "beige": "tan"}
+                  "aqua": "cyan", "teal": "cyan", "golden": "yellow", "gold": "yellow", "beige": "tan",
+                  # "-ish": a colour said loosely is still that colour
+                  "reddish": "red", "greenish": "green", "bluish": "blue", "blueish": "blue", "yellowish": "yellow",
+                  "orangish": "orange", "orangey": "orange", "purplish": "purple", "pinkish": "pink",
+                  "brownish": "brown", "grayish": "gray", "greyish": "gray", "whitish": "white",
+                  "blackish": "black"}
 #: The colour of a concept whose objects the scene reports without one (the pick-place bowl
 #: and the board are white; bricks are tan): what "the white bowl" can still refer to.
 CONCEPT_COLORS = {"bowl": "white", "board": "white", "brick": "tan"}
 
 #: Nouns (singular) -> concept. "thing" is any object that can be carried.
-NOUNS = {"block": "block", "cube": "block", "brick": "brick", "bowl": "bowl", "container": "bowl", "dish": "bowl",
-         "board": "board", "whiteboard": "board", "eraser": "eraser", "cylinder": "cylinder", "sphere": "sphere",
-         "ball": "sphere", "object": "thing", "thing": "thing", "item": "thing", "piece": "thing", "toy": "thing"}
+NOUNS = {"block": "block", "cube": "block", "box": "block", "brick": "brick", "bowl": "bowl", "container": "bowl",
+         "dish": "bowl", "board": "board", "whiteboard": "board", "eraser": "eraser", "cylinder": "cylinder",
+         "sphere": "sphere", "ball": "sphere", "object": "thing", "thing": "thing", "item": "thing", "piece": "thing",
+         "toy": "thing"}
 #: Concepts that are places or fixtures, never "things" to carry (catalog.NOT_GRASPABLE and
 #: tools): what "everything" and "object" leave out.
 NOT_THINGS = ("bowl", "board", "table", "eraser")
@@ -74,7 +80,7 @@ NOT_THINGS = ("bowl", "board", "table", "eraser")
 VERBS: dict[str, tuple[str, ...]] = {
     "PUT": ("put", "place", "move", "set", "drop", "bring", "carry", "transfer", "relocate", "shift", "slide",
             "push", "get", "throw", "toss", "pop", "deposit", "insert", "stick", "position", "lay", "return", "deliver",
-            "send", "tidy", "add"),
+            "send", "tidy", "add", "chuck", "plop", "stash"),
     "TAKE": ("take", "pick", "grab", "lift", "fetch", "grasp", "hold", "collect"),
     "STACK": ("stack", "pile", "heap"),
     "BUILD": ("build", "make", "assemble", "construct", "form", "create", "erect"),
@@ -91,6 +97,7 @@ VERBS: dict[str, tuple[str, ...]] = {
     "UNSTACK": ("unstack", "dismantle", "disassemble"),
     "TOUCH": ("touch", "disturb"),
     "COUNT": ("count",),
+    "SWAP": ("swap", "switch", "exchange", "interchange", "trade"),
 }
 #: Superlatives -> what they order by (phrases.SUPERLATIVES).
 SUPERLATIVES = {"closest": "near", "nearest": "near", "farthest": "far", "furthest": "far", "leftmost": "left",
@@ -114,7 +121,7 @@ INK = ("ink", "marker", "markers", "marking", "markings", "mark", "marks", "writ
 
 # ---- the closed classes: terminal -> its words (the meaning is the word unless _MEANINGS says) ----
 _CLOSED: dict[str, tuple[str, ...]] = {
-    "THE": ("the", "this", "these", "those"),
+    "THE": ("the", "this", "these", "those", "whichever"),
     "THAT": ("that", "which", "who"),
     "A": ("a", "an"),
     "ANY": ("any",),
@@ -129,7 +136,7 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "LAST": ("last",),
     "IT": ("it", "itself"),
     "THEM": ("them", "they", "themselves"),
-    "EVERYTHING": ("everything",),
+    "EVERYTHING": ("everything", "anything"),
     "REST": ("rest",),
     "REMAINING": ("remaining", "leftover"),
     "OTHER": ("other",),
@@ -149,6 +156,11 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "DESIRE": ("ensure",),
     "SHOULDBE": ("should", "must", "goes", "go", "belongs", "belong"),
     "_AND": ("and", "plus", "&"),
+    "_OR": ("or",),
+    "MADE": ("made", "built", "constructed", "assembled", "formed"),
+    "LEVEL": ("level", "levels", "tier", "tiers", "tiered", "layer", "layers", "layered", "story", "storey",
+              "stories", "storeys", "high"),
+    "EITHER": ("either",),
     "_THEN": ("then", "afterwards", "afterward", "next", "finally", "lastly", "later", "subsequently"),
     "EXCEPT": ("except", "but", "excluding", "besides", "minus"),
     "NOT": ("not", "non"),
@@ -169,7 +181,7 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "_AS": ("as",),
     "_BY": ("by",),
     "_ALONG": ("along", "alongside"),
-    "BEHIND": ("behind",),
+    "BEHIND": ("behind", "beyond"),
     "ABOVE": ("above",),
     "BELOW": ("below",),
     "UNDER": ("under", "underneath", "beneath"),
@@ -192,8 +204,10 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "ROW": ("row", "line"),
     "ROWS": ("rows", "lines"),
     "IS": ("is", "are", "be", "sits", "sit", "sitting", "lies", "lie", "lying", "rests", "resting", "stands",
-           "standing", "located", "placed", "positioned", "currently"),
-    "HAS": ("has", "have", "holds", "contains", "containing", "holding", "carrying", "having"),
+           "standing", "located", "placed", "positioned", "currently",
+           # "I'd like the green block moved to the corner": the state a move leaves
+           "moved", "dropped", "brought", "carried", "shifted", "relocated", "transferred"),
+    "HAS": ("has", "have", "holds", "contains", "contain", "containing", "holding", "carrying", "having"),
     "WITHOUT": ("without",),
     "YOU": ("you", "robot", "arm", "yourself"),
     "HAND": ("hand", "gripper", "claw", "fingers"),
@@ -201,7 +215,9 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "_THERE": ("there",),
     "SEE": ("see", "notice"),
     "SOTHAT": ("so",),
-    "QWORD": ("what", "where", "why", "when", "how", "does", "do", "did", "whats", "can", "will", "am", "who"),
+    "QWORD": ("what", "why", "when", "how", "does", "do", "did", "whats", "can", "will", "am", "who"),
+    "WHERE": ("where",),
+    "WAS": ("was", "were", "stood", "sat", "lay", "started"),
     "_COMMA": (",",),
     "QMARK": ("?",),
     "ALONE": ("alone", "untouched", "unchanged", "unmoved"),
@@ -212,6 +228,7 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "ALOT": ("far",),
     "SIZE": SIZES + ("size", "sizes", "height"),
     "INK": INK,
+    "CONTENTS": ("contents", "content"),
 }
 #: Closed-class word -> meaning where it is not the word itself.
 _MEANINGS = {"into": "in", "inside": "in", "within": "in", "onto": "on", "upon": "on", "atop": "on", "towards": "to",
@@ -229,6 +246,7 @@ FILLER = frozenset((
     "together", "single", "whole", "entire", "well", "oh", "um", "uh", "actually", "really", "neatly", "nicely",
     "colored", "coloured", "colorful", "colourful",  # "the coloured blocks": every block has a colour
     "properly", "completely", "fully", "thoroughly", "very", "individually", "respectively", "somewhere",
+    "instead", "alright", "quick", "anymore", "exactly", "precisely", "whole", "directly", "yo",
 ))
 
 #: Multi-word expressions, matched before single words (longest first): words -> (terminal,
@@ -250,7 +268,20 @@ _phrases("", "", "could you", "can you", "would you", "will you", "would you ple
          "if you can", "if possible", "if you could", "do me a favor and", "do me a favour and", "when you can",
          "as well", "at once", "right now", "one by one", "one at a time", "one after the other",
          "one after another", "you should", "you must", "you need to", "hey robot", "ok robot", "okay robot",
-         "are you able to", "is it possible to", "i am asking you to", "i ask you to", "would you mind")
+         "are you able to", "is it possible to", "i am asking you to", "i ask you to", "would you mind",
+         "ok so", "okay so", "so now", "all right", "right so", "alright so", "so first", "how about", "so uh",
+         "so um",
+         # what is left open anyway, said aloud
+         # (as spelled once normalised: "does not" is "dont")
+         "in any order", "any order is fine", "the order dont matter", "order dont matter",
+         "it dont matter which", "it dont matter which goes where", "it dont matter which one", "whatever combination",
+         "in whatever combination", "i dont care which", "i dont care which goes where",
+         "i dont care which colour goes where", "i dont care which color goes where", "any block is fine",
+         "in any arrangement", "any arrangement is fine", "keeping it in the same order", "keeping the same order",
+         "in the same order", "same order", "real quick", "preserving the stacking order", "preserving the order",
+         "keeping the stacking order", "keeping its order", "keeping their order",
+         "i would be very grateful if you could", "i would be grateful if you could",
+         "if it is not too much trouble", "if it is no trouble")
 _phrases("DESIRE", "want", "i want", "i would like", "i need", "i wish", "i would love", "i want to have",
          "i would like to have", "i want to see", "i would like to see", "make sure", "see to it", "i would prefer",
          "i prefer", "we need", "we want", "i would love to see")
@@ -287,6 +318,14 @@ _phrases("BACK", "back", "back where it was", "back where they were", "back to w
          "back to their original places", "back to where it started", "back to where they started")
 _phrases("UNDO", "undo", "undo that", "undo it", "undo the last step", "undo the last move", "undo the last command",
          "take that back", "revert that", "undo what you did", "undo what you just did")
+# "swap the positions of X and Y", "X and Y trade places": each goes where the other is
+_phrases("SPOTSOF", "positions of", "the positions of", "the places of", "the locations of", "the spots of",
+         "places of", "locations of", "spots of", "the position of", "the place of", "the location of")
+_phrases("SWAPPLACES", "swap places", "swap places", "switch places", "trade places", "exchange places",
+         "change places", "swap positions", "switch positions", "trade positions", "exchange positions",
+         "change positions", "swap spots", "switch spots", "trade spots", "swap their places",
+         "switch their places", "swap their positions", "switch their positions", "exchange their positions",
+         "exchange their places", "trade their places")
 _phrases("THE", "the", "the only", "the one and only")  # "the only yellow block": the one there is
 # "coloured" alone is filler (every block has a colour); beside same / different it says which
 _phrases("MATCHING", "matching", "same coloured", "same colored", "like coloured", "like colored")
@@ -314,7 +353,18 @@ _phrases("NOUN", "eraser", "board eraser", "whiteboard eraser", "board wiper", "
 _phrases("NOUN", "bowl", "mixing bowl")
 _phrases("HAND", "hand", "end effector")
 _phrases("IS", "is", "to be", "is now", "are now", "happens to be", "happen to be", "is currently",
-         "are currently", "is sitting", "are sitting")
+         "are currently", "is sitting", "are sitting", "to end up", "to end up being", "to sit", "to rest",
+         "to stand", "to lie", "lined up")
+# "the yellow, orange and purple blocks stay put": left where they are
+_phrases("_WITH", "with", "starting with", "beginning with", "starting from")
+# "where the red block was": where it stood when the command was given
+_phrases("WAS", "was", "used to be", "used to stand", "used to sit", "was before", "was standing", "was sitting",
+         "had been", "was at the start", "started out", "was originally", "originally was")
+# "..., one on top of the other": a tower, which putting several on one object makes anyway
+_phrases("", "", ", one on top of the other", ", one on top of another", ", one above the other",
+         ", one on the other")
+_phrases("STAY", "stay", "stay put", "stays put", "stay where they are", "stays where it is", "remain where they are",
+         "remains where it is", "stay in place", "stays in place", "stay unmoved", "remain untouched")
 _phrases("TABLE", "table", "table top", "work surface", "work space")
 _phrases("SIZE", "size", "by size", "by height", "order of size")
 
@@ -327,6 +377,8 @@ _PHRASE_NOUNS = {"board": "board", "white board": "board", "dry erase board": "b
 #: Spelling normalisation before words are looked up: (pattern, replacement), in order.
 _SPELLING = (
     (r"[\u2019`\u2018]", "'"),
+    # "the red block's left": the left of the red block (before "'s" is dropped)
+    (r"\b(?:the )?((?:\w+ )?(?:block|cube|box|bowl|dish|brick|one))'s (left|right)( side)?\b", r"the \2 of the \1"),
     (r"\b(do|does|did)\s+not\b", "dont"), (r"\b(do|does|did)n'?t\b", "dont"),
     (r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"\b(\w+)n't\b", r"\1 not"),
     (r"\bi'd\b", "i would"), (r"\bi'm\b", "i am"), (r"\bwe'd\b", "we would"), (r"\byou'd\b", "you would"),
@@ -336,6 +388,23 @@ _SPELLING = (
     (r"(\d)\s*(cm|mm|m|centimeters?|centimetres?|millimeters?|millimetres?|inch(?:es)?)\b", r"\1 \2"),
     (r"\b(top|left|right|bottom|up|upper|lower)\s*-\s*most\b", r"\1most"),
     (r"\bup\s*most\b", "uppermost"), (r"\bupmost\b", "uppermost"),
+    (r":", ","),  # "build a tower: red at the bottom, ..."
+    # corners said from the robot's seat: back / far = top, front / near = bottom
+    (r"\b(back|far) (left|right)\b", r"top \2"), (r"\b(front|near) (left|right)\b", r"bottom \2"),
+    (r"\b(top|bottom) (middle|centre|center)\b", r"\1 side"), (r"\b(left|right)[- ]hand\b", r"\1"),
+    (r"\bthe corner (?:at|in|on) the (top|bottom) (left|right)\b", r"the \1 \2 corner"),
+    (r"\bdown the (left|right|top|bottom) (side|edge)\b", r"along the \1 \2"),  # "in a line down the right side"
+    (r"\bto the top of the (tower|stack|pile)\b", r"on top of the \1"),  # "add X to the top of the tower"
+    (r"\bon top of that( one)?\b", "on top of it"), (r"\bbehind of\b", "behind"),
+    (r"\bthe (top|bottom|highest|lowest|uppermost) (two|three|four|2|3|4)\b", r"the \2 \1"),  # "the top two blocks"
+    # the far / near end of the table, its back / front: the top / bottom side
+    (r"\b(?:the )?(?:far|back) (?:end|edge|side) of the (table|workspace)\b", r"the top side of the \1"),
+    (r"\b(?:the )?(?:near|front) (?:end|edge|side) of the (table|workspace)\b", r"the bottom side of the \1"),
+    (r"\b(the )?(far|back) end\b", "the top side"), (r"\b(the )?(near|front) end\b", "the bottom side"),
+    (r"\bthe back of the table\b", "the top side of the table"),
+    (r"\bthe front of the table\b", "the bottom side of the table"),
+    # the far / near side of an object: behind it / in front of it
+    (r"\b(on |at |to )?the far side of\b", "behind"), (r"\b(on |at |to )?the near side of\b", "in front of"),
 )
 _TOKEN = re.compile(r"\d+(?:-\d+)+|\d+(?:\.\d+)?(?:st|nd|rd|th)?|[a-z]+(?:-[a-z]+)*|[,?;!.&]")
 
@@ -445,6 +514,20 @@ def tokenize(command: str, scene_nouns: Iterable[str] = ()) -> list[Word]:
         if word.terminal:
             out.append(word)
         i += 1
+    if out and out[0].text == "so":  # "so, put ...": a start, not "so that"
+        out = out[1:]
+    return _without_loose_commas(out)
+
+
+def _without_loose_commas(words: list[Word]) -> list[Word]:
+    """Commas left with nothing to separate once filler is gone ("..., please?", "ok,
+    put ..."): at the start, at the end, before "?" and after another comma."""
+    out: list[Word] = []
+    for k, w in enumerate(words):
+        if w.terminal == "_COMMA" and (not out or out[-1].terminal == "_COMMA" or k + 1 == len(words)
+                                       or words[k + 1].terminal == "QMARK"):
+            continue
+        out.append(w)
     return out
 
 
@@ -494,4 +577,23 @@ def _word(w: str, nouns: dict[str, str]) -> Word | None:
     noun = singular(w, nouns)
     if noun is not None:
         return Word("NOUN", nouns[noun[0]], w, plural=noun[1])
+    if w in GERUNDS:  # "would you mind putting ...", "how about stacking ...": the verb
+        terminal, verb = GERUNDS[w]
+        return Word(terminal, verb, w)
     return None
+
+
+def _gerunds() -> dict[str, tuple[str, str]]:
+    """Every verb's -ing form (put -> putting, place -> placing, stack -> stacking) -> its
+    (terminal, verb); forms that are words of their own are left out."""
+    out: dict[str, tuple[str, str]] = {}
+    for terminal, verbs in VERBS.items():
+        for v in verbs:
+            forms = {v + "ing", v[:-1] + "ing" if v.endswith("e") else "", v + v[-1] + "ing"}
+            for form in forms - {""}:
+                if form not in WORDS:
+                    out.setdefault(form, (terminal, v))
+    return out
+
+
+GERUNDS = _gerunds()

@@ -26,7 +26,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-from typing import Callable, Iterable, Sequence
+from typing import Any, Callable, Iterable, Sequence
 
 import numpy as np
 
@@ -144,14 +144,17 @@ class NP:
 
     items: list[Item]
     excluded: "NP | None" = None
+    either: bool = False  # "the red or the green block": one of the items' objects
 
     @property
     def plural(self) -> bool:
+        if self.either:
+            return False
         return len(self.items) > 1 or any(i.plural or (i.count or 0) > 1 or i.det in ("all", "both")
                                           for i in self.items)
 
     def words(self) -> str:
-        return " and ".join(i.words for i in self.items if i.words)
+        return (" or " if self.either else " and ").join(i.words for i in self.items if i.words)
 
 
 # ---- what a phrase picks ----------------------------------------------------------------------------
@@ -355,6 +358,8 @@ class Resolver:
         n = int(item.count) if item.det == "count" and item.count else 1
         if not found:
             raise GroundingError(f"there is no {_singular_text(item)} in the scene")
+        if order.kind == "middle":
+            return self._middle(item, found)
         groups = self._ranked_groups(order, found)
         if order.last:
             groups = [g[::-1] for g in groups[::-1]]
@@ -378,6 +383,16 @@ class Resolver:
                 raise GroundingError(f"'{item.words}' is ambiguous: the {far} {chosen[0]} or the {high} "
                                      f"{tallest[0]}? say '{far}' or '{high}'")
         return chosen
+
+    def _middle(self, item: Item, found: list[ObjectDescriptor]) -> list[str]:
+        """"the middle block of the tower": of objects one above the other, an odd number of
+        them, the one halfway up."""
+        ids = [o.id for o in found]
+        if len(ids) < 2 or not self._stack(ids):
+            raise GroundingError(f"'{item.words}': the middle of what? say e.g. 'the middle block of the tower'")
+        if len(ids) % 2 == 0:
+            raise GroundingError(f"'{item.words}': a tower of {len(ids)} has no middle block")
+        return [sorted(ids, key=lambda i: self.scene.objects[i].position[2])[len(ids) // 2]]
 
     def _ranked_groups(self, order: Order, found: list[ObjectDescriptor]) -> list[list[str]]:
         """The objects in order, objects level within TIE grouped together; for "top" /
@@ -452,7 +467,7 @@ class Resolver:
             return self._at_place(obj, f.place)
         refs = self._refs(f)
         if f.kind == "in":
-            return self.container(obj.id) in refs
+            return obj.id in refs if "__tower__" in refs else self.container(obj.id) in refs
         if f.kind == "from":  # "the block from the green bowl": in it or on it now
             return self.container(obj.id) in refs or self.support(obj.id) in refs
         if f.kind == "on":
@@ -476,6 +491,8 @@ class Resolver:
         pick = self.nested(f.np)
         if pick.var == "tower" and f.kind == "on":  # "the block on top of the tower": its top block
             return {"__tower_top__"}
+        if pick.var == "tower" and f.kind == "in":  # "the blocks in the tower": its members
+            return {"__tower__", *pick.ids()}
         return set(pick.ids())
 
     def _beside(self, obj: ObjectDescriptor, ref: ObjectDescriptor, kind: str) -> bool:
@@ -535,6 +552,19 @@ class Resolver:
                 if math.dist(obj.position[:2], c[:2]) < float(region["radius"]) and obj.position[2] < c[2]:
                     return bowl
         return None
+
+    def placement(self, obj_id: str) -> tuple[str, Any]:
+        """Where an object is now: ("in", bowl), ("on", support) or ("at", [x, y]) (m, base
+        frame, to the millimetre): what "swap" and "where the red block was" send another
+        object to."""
+        bowl = self.container(obj_id)
+        if bowl is not None:
+            return ("in", bowl)
+        support = self.support(obj_id)
+        if support is not None:
+            return ("on", support)
+        x, y = self.scene.objects[obj_id].position[:2]
+        return ("at", [round(float(x), 3), round(float(y), 3)])
 
     def contents(self, bowl: str) -> list[str]:
         return [o for o in sorted(self.scene.objects) if o != bowl and self.container(o) == bowl]

@@ -36,6 +36,10 @@ _QUESTION_WORDS = frozenset(("what", "where", "which", "who", "whose", "why", "w
                              "do", "did", "can", "could", "will", "would", "has", "have", "am", "whats"))
 
 
+#: How many readings a command is read in at most, when none of the simplest makes sense.
+WIDER_READINGS = 8 * grammar.MAX_READINGS
+
+
 class RulesGrounder:
     """Deterministic grounder; no model, no network. `discourse` is what "it", "them" and
     "the others" may refer to from before the command (a session sets it after each
@@ -46,17 +50,35 @@ class RulesGrounder:
     def __init__(self, discourse: Discourse | None = None) -> None:
         self.discourse = discourse
 
-    def to_spec(self, command: str, scene: SceneState) -> TaskSpec:
-        """The command in the goal language, against the scene (GroundingError otherwise)."""
+    def to_spec(self, command: str, scene: SceneState, first: SceneState | None = None) -> TaskSpec:
+        """The command in the goal language, against the scene (GroundingError otherwise);
+        `first`: the scene the command was first grounded in, when this is a replan."""
         words = lx.tokenize(command, {o.concept for o in scene.objects.values()})
-        if words and words[0].text in _QUESTION_WORDS and words[0].terminal != "HOWMANY":
-            raise GroundingError(f"'{command.strip()}' is a question: I answer 'how many ...?' questions, "
-                                 f"and carry out commands")
-        readings = grammar.readings(words)
+        question = bool(words) and words[0].text in _QUESTION_WORDS and words[0].terminal != "HOWMANY"
+        if question and words[-1].terminal == "QMARK" or question and words[0].terminal == "QWORD":
+            raise _question(command)
         found: list[tuple[int, TaskSpec]] = []
         failure: tuple[tuple[bool, int, int], GroundingError] | None = None
-        for cost, tree in readings:
-            interpreter = Interpreter(scene, self.discourse)
+        try:
+            readings = grammar.readings(words)
+        except GroundingError:
+            # "is the red block in the bowl", "have the red and blue blocks trade places": a
+            # question word first is a question unless the command reads as one to carry out
+            if question:
+                raise _question(command) from None
+            raise
+        if len(readings) == grammar.MAX_READINGS and sum(w.terminal in ("_COMMA", "_AND") for w in words) >= 2:
+            # Cut at the simplest readings: when none of them makes sense, the meant one may
+            # lie beyond them in a long list of steps whose short places also read as nouns
+            # ("..., the blue block to the bottom left and ..."), so look further then.
+            readings = readings + [None] + grammar.readings(words, WIDER_READINGS)[grammar.MAX_READINGS:]
+        for reading in readings:
+            if reading is None:
+                if found:
+                    break
+                continue
+            cost, tree = reading
+            interpreter = Interpreter(scene, self.discourse, first)
             try:
                 meaning = _read(words, tree)
                 spec = parse_task(interpreter.task(meaning))
@@ -74,6 +96,8 @@ class RulesGrounder:
                 found.append((cost, spec))
         if not found:
             assert failure is not None
+            if question:
+                raise _question(command)
             raise failure[1]
         # Of the readings that make sense, the simplest (minimal attachment, fewest steps)
         # is meant; two equally simple readings that differ make the command ambiguous.
@@ -85,7 +109,7 @@ class RulesGrounder:
         return simplest[0]
 
     def ground(self, command: str, scene: SceneState, record: ExecutionRecord | None = None) -> GroundedTask:
-        spec = self.to_spec(command, scene)
+        spec = self.to_spec(command, scene, record.first_scene if record is not None else None)
         task = resolve_task(spec, command, scene)  # resolve decides the family (the paper's pick-place, ...)
         if task.family == "pick-place" and _carries_others(task, scene):
             task = GroundedTask(task.command, "tabletop", task.goals)
@@ -94,6 +118,11 @@ class RulesGrounder:
         if task.family == "pyramid":
             _check_free_bricks(task, scene)
         return task
+
+
+def _question(command: str) -> GroundingError:
+    return GroundingError(f"'{command.strip()}' is a question: I answer 'how many ...?' questions, "
+                          f"and carry out commands")
 
 
 def _read(words: list[lx.Word], tree) -> object:

@@ -30,9 +30,11 @@ from __future__ import annotations
 import itertools
 import json
 import math
+from contextlib import contextmanager
 from dataclasses import dataclass, field, replace
-from typing import Any, Iterable
+from typing import Any, Iterable, Iterator
 
+import numpy as np
 from lark import Token, Transformer, v_args
 
 from bt_arbrain.catalog import NOT_GRASPABLE, PYRAMID
@@ -54,6 +56,11 @@ SIDES = ("top side", "bottom side", "left side", "right side")
 MAX_LINE = 6
 #: Offsets longer than this (m) are not "beside" anything on this table.
 MAX_OFFSET = 0.5
+#: The goal-language role that says where, per relation of a placement (Resolver.placement).
+PLACEMENT_ROLE = {"in": "container", "on": "support", "at": "place"}
+#: An object of the first scene not seen under its id now is the one of its concept this
+#: close (m) to where it stood then (a block of a tower seen in its colour only later).
+SAME_PLACE = 0.03
 
 
 class Answer(GroundingError):
@@ -93,7 +100,8 @@ class Dest:
     "table", "place" (`place`), "places" (`places`), "beside" (`direction` of `np`,
     `distance`), "next" / "between" (`np`), "shift" (`direction`, `distance`), "line"
     (`side`), "tower", "pyramid", "position" (`position`: "top" | "bottom" | "middle" of
-    the command's tower), "there" (the previous step's destination)."""
+    the command's tower), "there" (the previous step's destination), "where_was" (where
+    `np` stood when the command was given)."""
 
     kind: str
     np: NP | None = None
@@ -123,6 +131,7 @@ class Tower:
     states: list["Step"] = field(default_factory=list)
     by_size: bool = False
     bases: int = 0  # how many bases the command gave (more than one is refused)
+    above: list[NP] = field(default_factory=list)  # "... red at the bottom, then green, then blue": upwards
 
 
 @dataclass
@@ -148,7 +157,8 @@ class Clean:
 class Step:
     """One step of a command. kind: "put" (movers to dest; verb "take" without a dest
     only picks up), "elided" (verb and maybe dest from the step before), "chain", "tower",
-    "pyramid", "line", "sort", "fill", "clean", "leave", "unstack"."""
+    "pyramid", "line", "sort", "fill", "clean", "leave", "unstack", "swap" (np's two objects,
+    or np's one and other's one, each where the other is)."""
 
     kind: str
     np: NP | None = None
@@ -161,6 +171,7 @@ class Step:
     tower: Tower | None = None
     pyramid: Pyramid | None = None
     containers: NP | None = None
+    other: NP | None = None  # swap: the second object ("swap the red block with the blue one")
     clean: Clean | None = None
     after_then: bool = False  # the step follows "then" / "after that" (not just "and" or a comma)
 
@@ -313,11 +324,26 @@ class Reader(Transformer):
     def want(self, c: list) -> Step:
         return self._with_mods(Step("put", _first(c, NP), _first(c, Dest)), c)
 
+    def swap_where(self, c: list) -> None:
+        return None
+
+    def swap(self, c: list) -> Step:
+        nps = _of(c, NP)
+        return Step("swap", nps[0], other=nps[1] if len(nps) > 1 else None)
+
+    def want_holds(self, c: list) -> Step:
+        holder, held = _of(c, NP)[:2]
+        kind = "on" if _first(c, _OnIt) is not None else "in" if _first(c, _InIt) is not None else "to"
+        return Step("put", held, Dest(kind, holder))
+
     def want_stacked(self, c: list) -> Step:
         return Step("tower", tower=self._tower(_first(c, NP), c))
 
     def chain(self, c: list) -> Step:
         return Step("chain", chain=_of(c, NP))
+
+    def not_there(self, c: list) -> None:
+        return None  # where it should not be adds nothing to where it should be
 
     def one_each(self, c: list) -> _Each:
         return _Each(_first(c, Dest))
@@ -386,6 +412,9 @@ class Reader(Transformer):
 
     def d_position(self, c: list) -> Dest:
         return Dest("position", position=c[0])
+
+    def d_where_was(self, c: list) -> Dest:
+        return Dest("where_was", _first(c, NP))
 
     def d_there(self, c: list) -> Dest:
         return Dest("there")
@@ -490,8 +519,17 @@ class Reader(Transformer):
 
     # ---- noun phrases ------------------------------------------------------------------------------
     def np(self, c: list) -> NP:
+        either = _first(c, NP)
+        if either is not None:
+            return either
         excluded = _first(c, _Except)
-        return NP(_of(c, Item), excluded.np if excluded else None)
+        items = _of(c, Item)
+        if len(items) == 2 and items[0].det == "both":  # "both the red and the green blocks"
+            items[0] = replace(items[0], det="the", definite=True)
+        return NP(items, excluded.np if excluded else None)
+
+    def either(self, c: list) -> NP:
+        return NP(_of(c, Item), either=True)
 
     def _span(self, meta: Any) -> str:
         """The words a subtree covers, as written."""
@@ -548,10 +586,25 @@ class Reader(Transformer):
         item.filters.append(Filter(kind, _first(c, NP)))
         return item
 
+    def item_contents(self, c: list) -> Item:
+        """"the contents of the red bowl": everything in it."""
+        container = _first(c, NP)
+        return Item("everything", det="all", plural=True, concept="thing", filters=[Filter("in", container)],
+                    words=f"the contents of {container.words()}")
+
+    @v_args(meta=True)
+    def item_others(self, meta: Any, c: list) -> Item:
+        """"the other two": all of the others, and they must be that many."""
+        item = self._item("elided", c, meta=meta)
+        item.det, item.count, item.definite = "count", int(float(_tokens(c, "NUMBER")[0].value)), True
+        item.plural = item.count > 1
+        return item
+
     @v_args(meta=True)
     def item_elided(self, meta: Any, c: list) -> Item:
         item = self._item("elided", c, meta=meta)
-        if not (item.colors or item.not_colors or item.different or item.det and item.other):
+        if not (item.colors or item.not_colors or item.different or item.det and item.other or item.det == "count"
+                or item.order is not None and any(f.kind == "part_of" for f in item.filters)):
             # a noun is left out after a colour ("the red and blue blocks", "red is on blue") or
             # "the other"; "on top", "to the left of" are not "on the top one", "to the leftmost one of"
             raise GroundingError(f"'{item.words}' names no object")
@@ -628,6 +681,9 @@ class Reader(Transformer):
     def m_superl(self, c: list) -> _Mod:
         tok = c[0]
         return _Mod("order", Order(tok.value if tok.type == "SUPERL" else tok.value))
+
+    def m_middle(self, c: list) -> _Mod:
+        return _Mod("order", Order("middle"))
 
     def m_ordinal(self, c: list) -> _Mod:
         tok = c[0]
@@ -835,10 +891,27 @@ class Reader(Transformer):
     def m_size_order(self, c: list) -> "_SizeOrder":
         return _SizeOrder()
 
+    def pyr_level(self, c: list) -> tuple[int, str]:
+        return int(float(_tokens(c, "NUMBER", "ONE")[0].value)), next(x for x in c if isinstance(x, str)
+                                                                      and not isinstance(x, Token))
+
+    def pyr_levels(self, c: list) -> "_PyramidLevels":
+        return _PyramidLevels([x for x in c if isinstance(x, tuple)])
+
     def _pyramid(self, bricks: NP | None, c: list) -> Pyramid:
         levels = _tokens(c, "LEVELS")
+        spec = levels[0].value if levels else ""
+        if _tokens(c, "LEVEL"):  # "a three-level pyramid": n levels of n, n-1, ..., 1
+            n = int(float(_tokens(c, "NUMBER")[0].value))
+            spec = "-".join(str(k) for k in range(n, 0, -1))
+        described = _first(c, _PyramidLevels)
+        if described is not None:  # "three on the bottom, two in the middle and one on top", or some of it
+            level = {"bottom": 0, "middle": len(PYRAMID.levels) // 2, "top": len(PYRAMID.levels) - 1}
+            if any(n != PYRAMID.levels[level[pos]] for n, pos in described.levels):
+                rank = {"bottom": 0, "middle": 1, "top": 2}
+                spec = "-".join(str(n) for n, _ in sorted(described.levels, key=lambda lv: rank[lv[1]]))
         place = _first(c, _Place)
-        return Pyramid(bricks, levels[0].value if levels else "", place.name if place else "")
+        return Pyramid(bricks, spec, place.name if place else "")
 
     def pyramid(self, c: list) -> Step:
         return Step("pyramid", pyramid=self._pyramid(None, c))
@@ -935,6 +1008,11 @@ setattr(Reader, "except", Reader.except_)
 @dataclass
 class _Distance:
     word: str
+
+
+@dataclass
+class _PyramidLevels:
+    levels: list[tuple[int, str]]  # (how many, "bottom" | "middle" | "top")
 
 
 @dataclass
@@ -1092,11 +1170,12 @@ class Interpreter:
     `progress` counts the steps grounded so far (a refusal that got further in one reading
     is the one reported)."""
 
-    def __init__(self, scene: SceneState, discourse: Discourse | None = None) -> None:
+    def __init__(self, scene: SceneState, discourse: Discourse | None = None, first: SceneState | None = None) -> None:
         self.scene = scene
+        self.first = first  # the scene the command was first grounded in (a replan), or None
         self.discourse = discourse or Discourse()
-        self.res = Resolver(scene, self.discourse.objects, self.discourse.noun)
-        self.res.nested = self._reference
+        self.res = self._resolver(scene)
+        self.first_res = self._resolver(first) if first is not None and first is not scene else None
         self.goals: list[_Goal] = []
         self.mentioned: list[str] = []
         self.excluded: set[str] = set()
@@ -1109,8 +1188,67 @@ class Interpreter:
         self.last: Step | None = None
         self.towers: list[tuple[Tower, Pick, str | None]] = []  # a tower, its members, what it stands on
         self.positions: list[tuple[str, str]] = []
+        self.grown: dict[str, str] = {}  # a tower's top block -> what this command stacked on it last
+        self.last_source: list[str] = []  # what the latest "out of / off" step took its objects from
         self.progress = 0
         self._names = itertools.count(1)
+
+    def _resolver(self, scene: SceneState) -> Resolver:
+        res = Resolver(scene, self.discourse.objects, self.discourse.noun)
+        res.nested = self._reference
+        return res
+
+    def _towers(self) -> list[list[str]]:
+        """The towers as they stood when the command was first grounded (each bottom
+        first): "the tower" of "move the tower to the corner", "put the yellow block on the
+        tower" or "unstack the tower" is the one that stood when it was said, not what is
+        left of it half-way through (a replan reads the command again)."""
+        if self.first_res is None or self.res is self.first_res:
+            return self.res.towers()
+        towers = self.first_res.towers()
+        alias = self._seen_now([m for t in towers for m in t])
+        if alias is None:
+            return self.res.towers()  # the first scene's towers cannot be found again: read them now
+        return [[alias.get(m, m) for m in t] for t in towers]
+
+    def _seen_now(self, ids: list[str]) -> dict[str, str] | None:
+        """The first scene's objects under their ids now: an object seen then without its
+        colour (a block hidden in a tower: "unknown_block") takes its colour's id once seen,
+        keeping the old one among its "aliases" (perception/tracking.py); else the one of its
+        concept where it stood (within SAME_PLACE). {first id: id now} for those renamed,
+        None when one is not found."""
+        assert self.first is not None
+        out: dict[str, str] = {}
+        first_ids = set(self.first.objects)
+        renamed = {old: o.id for o in self.scene.objects.values() for old in o.attrs.get("aliases", ())}
+        for obj_id in ids:
+            if obj_id in self.scene.objects:
+                continue
+            if obj_id in renamed:
+                out[obj_id] = renamed[obj_id]
+                continue
+            then = self.first.objects[obj_id]
+            near = [(float(np.linalg.norm(o.position - then.position)), o.id) for o in self.scene.objects.values()
+                    if o.concept == then.concept and o.id not in first_ids and o.id not in out.values()]
+            near = [x for x in near if x[0] < SAME_PLACE]
+            if not near:
+                return None
+            out[obj_id] = min(near)[1]
+        return out
+
+    @contextmanager
+    def _as_first_seen(self) -> Iterator[None]:
+        """Read phrases against the scene the command was first grounded in (if this is a
+        replan): for a step whose meaning is where things were when it was said."""
+        if self.first_res is None or self.res is self.first_res:
+            yield
+            return
+        scene, res = self.scene, self.res
+        self.scene, self.res = self.first_res.scene, self.first_res
+        try:
+            yield
+        finally:
+            self.scene, self.res = scene, res
 
     # ---- the whole command ---------------------------------------------------------------------------
     def task(self, command: Command) -> dict[str, Any]:
@@ -1132,6 +1270,7 @@ class Interpreter:
             if step.kind == "put" and step.dest is None and step.each is None and step.verb != "take" \
                     and after.kind == "elided" and after.dest is not None and after.after_then:
                 step.dest = after.dest
+        steps = _levels_upwards(steps)
         later = [s for s in steps if s.kind != "leave" and self._refers_to_rest(s)]
         for step in [s for s in steps if s.kind != "leave" and s not in later]:
             self._step(step)
@@ -1212,6 +1351,11 @@ class Interpreter:
             out.fixed += [i for i in part.fixed if i not in out.fixed]
             out.open += part.open
             out.var = out.var or part.var
+        if np_.either:
+            if out.open or len(out.fixed) < 2:
+                raise GroundingError(f"'{np_.words()}': name the objects to choose between, e.g. "
+                                     f"'the red or the green block'")
+            out = Pick([], [(list(out.fixed), 1)])
         drop: set[str] = set()
         if excluded is not None:
             for item in excluded.items:
@@ -1276,6 +1420,11 @@ class Interpreter:
             if item.of is not None:
                 concept = self._complete(item.of.items, role)[0].concept
             item = replace(item, concept=concept or self._default_noun(role) or "thing", kind="noun")
+        if item.other and item.det == "the" and not item.plural and role != "mover" and self.current is not None \
+                and not self.current.fixed and len(self.current.open) == 1 and len(self.current.open[0][0]) == 2 \
+                and self.current.open[0][1] == 1:
+            # "put one green block on the other": the other of the two that phrase chooses from
+            return Pick([], [(list(self.current.open[0][0]), 1)])
         mentioned = self.mentioned or list(self.discourse.objects)
         if item.other and not self.mentioned and not self.discourse.objects and role == "mover" and \
                 item.kind == "noun" and item.det in ("", "the", "all") and item.plural:
@@ -1304,7 +1453,7 @@ class Interpreter:
         """"it" / "them": the objects of the latest step; as a container, the latest bowl
         named ("put the red block in the bowl, then put the green one in it"), else the
         latest one a phrase referred to ("put the block nearest the red bowl into it")."""
-        if role == "container" and item.pronoun in ("it", "them"):
+        if role in ("container", "source") and item.pronoun in ("it", "them"):  # "... take the blue block out of it"
             def is_bowl(p: Pick) -> bool:
                 return bool(p.fixed) and all(self.scene.objects[i].concept == "bowl" for i in p.fixed)
             bowls = [p for p in self.recent if is_bowl(p)] or [p for p in self.referenced if is_bowl(p)]
@@ -1322,13 +1471,18 @@ class Interpreter:
             pick = self.current
         else:
             raise Incomplete(f"what does '{item.pronoun}' refer to? name the object")
-        if item.pronoun == "it" and pick.count != 1 and not (pick is self.antecedent and self.antecedent_each):
+        if item.pronoun == "it" and pick.count != 1 and pick.var != "tower" \
+                and not (pick is self.antecedent and self.antecedent_each):  # "take the tower and put it ..."
             raise GroundingError(f"'it' should be one object, the last phrase names {pick.count}: say which")
         if pick.open and not pick.var:
             raise GroundingError(f"'{item.pronoun}' refers to objects still to be chosen: name them")
         return pick
 
     def _part(self, item: Item) -> Pick:
+        if item.det == "all" and self.antecedent is None and not self.discourse.objects and self.current is None:
+            # "stack them all", said of what is on the table: every object there is to move
+            return Pick([o.id for o in self.res.matches(Item("noun", det="all", plural=True,
+                                                             concept=self._default_noun("mover") or "thing"))])
         base = self._pronoun(replace(item, pronoun="them"))
         ids = base.ids()
         if item.det == "all":
@@ -1343,7 +1497,7 @@ class Interpreter:
         return Pick(ids) if n == len(ids) else Pick(open=[(ids, n)])
 
     def _tower_item(self, item: Item) -> Pick:
-        towers = self.res.towers()
+        towers = self._towers()
         if not towers:
             raise GroundingError("there is no tower (no stack) in the scene")
         if not item.plural and item.det in ("", "the") and len(towers) > 1:
@@ -1376,6 +1530,13 @@ class Interpreter:
             if self.last is None or self.last.dest is None or self.last.dest.kind == "there":
                 raise GroundingError("'there' where? name the destination")
             dest = self.last.dest
+            if dest.kind == "out" and len(self.last_source) == 1 \
+                    and self.scene.objects[self.last_source[0]].concept == "bowl":
+                # "take X out of the bowl and put Y in there": into the bowl X came out of
+                for term, mover in self._terms(movers):
+                    self._add({"relation": "in", "object": term, "container": self.last_source[0]}, mover)
+                self._set_antecedent(movers, step.np)
+                return
         step.dest = dest
         self._send(movers, dest, step)
         self._set_antecedent(movers, step.np)  # after the destination: "put the green block on it" is not itself
@@ -1388,6 +1549,8 @@ class Interpreter:
 
     def _check_movable(self, pick: Pick) -> None:
         for obj_id in pick.ids():
+            if obj_id not in self.scene.objects:
+                raise GroundingError(f"{obj_id} is not seen any more")
             concept = self.scene.objects[obj_id].concept
             if concept in NOT_GRASPABLE:
                 raise GroundingError(f"{obj_id} cannot be carried (it is a {concept})")
@@ -1409,6 +1572,9 @@ class Interpreter:
     def _send(self, movers: Pick, dest: Dest, step: Step) -> None:
         """The goals that send each object of `movers` to `dest`."""
         kind = dest.kind
+        if movers.var == "tower" and kind in ("in", "to", "on", "place", "beside", "next", "between", "shift"):
+            self._move_tower(movers, dest, step)
+            return
         terms = self._terms(movers)
         if kind == "in":
             self._into(terms, dest.np, step)
@@ -1445,12 +1611,40 @@ class Interpreter:
             self._pyramid(Step("pyramid", pyramid=replace(dest.pyramid, np=step.np)))
         elif kind == "back":
             self._back(movers)
+        elif kind == "where_was":
+            self._where_was(terms, dest)
         elif kind == "position":
             if movers.open or len(movers.fixed) != 1:
                 raise GroundingError(f"{dest.position} of the tower: name one object")
             self.positions.append((movers.fixed[0], dest.position))
         else:  # pragma: no cover - every Dest kind is handled above
             raise GroundingError(f"cannot send objects {kind}")
+
+    def _move_tower(self, members: Pick, dest: Dest, step: Step) -> None:
+        """"move the tower to the top left corner": its bottom object goes there and the
+        others stand on it again in the same order."""
+        towers = [t for t in self._towers() if set(t) <= set(members.fixed)]
+        if len(towers) != 1:
+            raise GroundingError("move which tower? more than one stands on the table")
+        bottom, *upper = towers[0]
+        self._send(Pick([bottom]), dest, step)
+        for lower, obj in zip(towers[0], upper):
+            self._add({"relation": "on", "object": obj, "support": lower}, obj)
+
+    def _where_was(self, terms: list[tuple[Any, str]], dest: Dest) -> None:
+        """"put the yellow block where the red one was": where that object stood when the
+        command was given (its bowl, its support or its point), read as for a swap."""
+        assert dest.np is not None
+        with self._as_first_seen():
+            ref = self._one(dest.np, "where ... was")
+            relation, value = self.res.placement(ref)
+        if relation != "in" and len(terms) > 1:
+            raise GroundingError(f"{len(terms)} objects cannot all stand where {ref} was: one place holds one object")
+        key = PLACEMENT_ROLE[relation]
+        for term, mover in terms:
+            if mover and mover == value:
+                raise GroundingError(f"{mover} cannot be on itself")
+            self._add({"relation": relation, "object": term, key: value}, mover)
 
     def _back(self, movers: Pick) -> None:
         """Each object back where it was before the command before this one moved it: in
@@ -1462,7 +1656,7 @@ class Interpreter:
             if obj not in before:
                 raise GroundingError(f"back where? {obj} was not moved by the command before")
             relation, where = before[obj]
-            key = {"in": "container", "on": "support", "at": "place"}[relation]
+            key = PLACEMENT_ROLE[relation]
             self._add({"relation": relation, "object": obj, key: list(where) if relation == "at" else where}, obj)
 
     def _undo(self, step: Step) -> None:
@@ -1479,7 +1673,11 @@ class Interpreter:
     def _into(self, terms: list[tuple[Any, str]], np_: NP | None, step: Step) -> None:
         assert np_ is not None
         if len(np_.items) == 1 and np_.items[0].each and not np_.items[0].plural:
-            terms = self._one_each(terms, self._pick(np_, "container").ids(), "bowl")
+            bowls = self._pick(np_, "container").ids()
+            if _several_open(terms):  # "put two blocks in every bowl": two in each ("a block": one each)
+                self._k_each(terms, bowls)
+                return
+            terms = self._one_each(terms, bowls, "bowl")
             step.per = "bowl"
         per_mover = any(i.color_rel or i.different and len(terms) == 1 for i in np_.items) or \
             np_.excluded is not None and any(i.color_rel for i in np_.excluded.items)
@@ -1523,9 +1721,13 @@ class Interpreter:
         assert np_ is not None
         if len(terms) > 1 and not np_.plural and not any(i.det in ("a",) or i.different for i in np_.items):
             pick = self._pick(np_, "support")
-            if len(pick.fixed) == 1 and not pick.open:
-                raise GroundingError(f"{pick.fixed[0]} can hold one object on top, not {len(terms)}: "
-                                     f"say 'stack ... on {self._words(np_)}' for a tower")
+            if len(pick.fixed) == 1 and not pick.open and pick.var != "tower":
+                # "put both green blocks on the red block": one holds one on top, so a tower on it
+                if not all(mover for _, mover in terms):
+                    raise GroundingError(f"{pick.fixed[0]} can hold one object on top, not {len(terms)}: "
+                                         f"say 'stack ... on {self._words(np_)}' for a tower")
+                self._tower(Step("tower", tower=Tower(base=np_, bases=1)), Pick([m for _, m in terms]))
+                return
         group = f"stack{next(self._names)}"
         for term, mover in terms:
             pick = self._pick(np_, "support", mover=mover or None)
@@ -1540,9 +1742,9 @@ class Interpreter:
                 concept = self.scene.objects[s].concept
                 if concept not in ("block", "brick", "bowl"):
                     raise GroundingError(f"{s} is a {concept}: nothing can rest on top of it")
-            if pick.var == "tower":  # on the tower: on its top block
-                tops = [t[-1] for t in self.res.towers() if t[-1] in supports]
-                supports = tops
+            if pick.var == "tower":  # on the tower: on its top block, or on what this command put there last
+                tops = [t[-1] for t in self._towers() if t[-1] in supports]
+                supports = [self.grown.get(t, t) for t in tops]
             self._mention(pick)
             if len(pick.fixed) == 1 and not pick.open and pick.var != "tower":
                 support: Any = pick.fixed[0]
@@ -1556,6 +1758,9 @@ class Interpreter:
             else:
                 support = {"one_of": supports, "distinct": "supports"}
             self._add({"relation": "on", "object": term, "support": support}, mover)
+            if pick.var == "tower" and mover and isinstance(support, str):
+                top = next(t for t, now in [(t, self.grown.get(t, t)) for t in tops] if now == support)
+                self.grown[top] = mover  # "... and then the blue block on top of the tower": on this one
 
     def _out_of(self, movers: Pick, np_: NP | None) -> list[tuple[Any, str]]:
         """Objects taken out of a bowl or off a support: those that are in or on it now.
@@ -1577,6 +1782,7 @@ class Interpreter:
                 raise
             source = Pick(held)
         ids = set(source.ids())
+        self.last_source = sorted(ids)
         keep = []
         for obj in movers.fixed:
             if self.res.container(obj) in ids or self.res.support(obj) in ids:
@@ -1595,6 +1801,12 @@ class Interpreter:
         """Anywhere on the table (a free named place). `weak`: taking an object out of a
         bowl or off a stack gives way to where a later step puts it ("take the red block
         out of the bowl and put it on the green block")."""
+        # An object already resting on the table is there: nothing to do for it ("take the
+        # tower apart and put each block on the table": the bottom one stays).
+        on_table = [t for t in terms if t[1] and self.res.support(t[1]) is None and self.res.container(t[1]) is None
+                    and self.scene.objects[t[1]].state != "held"]
+        if len(on_table) < len(terms):
+            terms = [t for t in terms if t not in on_table]
         free = self.res.free_places()
         if len(free) < len(terms):
             raise GroundingError(f"only {len(free)} free places on the table for {len(terms)} objects")
@@ -1624,6 +1836,19 @@ class Interpreter:
         self._check_place(name)
         for term, mover in terms:
             self._add({"relation": "at", "object": term, "place": name}, mover)
+
+    def _k_each(self, terms: list[tuple[Any, str]], bowls: list[str]) -> None:
+        """k open objects into every bowl: k x bowls goals, each bowl named, the objects
+        all different (selection chooses which go where)."""
+        cands = terms[0][0]["one_of"]
+        if len(terms) * len(bowls) > len(cands):
+            raise GroundingError(f"{len(terms)} in each of {len(bowls)} bowls takes {len(terms) * len(bowls)} "
+                                 f"objects, there are {len(cands)}")
+        for bowl in bowls:
+            self._mention(Pick([bowl]))
+            for _ in terms:
+                self._add({"relation": "in", "object": {"one_of": list(cands), "distinct": "objects"},
+                           "container": bowl}, "")
 
     def _one_each(self, terms: list[tuple[Any, str]], targets: list[str], what: str) -> list[tuple[Any, str]]:
         """"one block in each bowl": as many objects as targets; an open "a block" becomes
@@ -1711,6 +1936,9 @@ class Interpreter:
 
     def _beside(self, terms: list[tuple[Any, str]], dest: Dest) -> None:
         ref = self._pick(dest.np, "reference")
+        if ref.var == "tower":  # beside the tower: beside its bottom block (the others stand above it)
+            bottoms = [t[0] for t in self._towers() if set(t) <= set(ref.fixed)]
+            ref = Pick(bottoms) if len(bottoms) == 1 else ref
         ref_ids = ref.ids()
         for _, mover in terms:
             if mover and mover in ref_ids and len(ref_ids) == 1:
@@ -1802,6 +2030,9 @@ class Interpreter:
         named = {pos for _, pos in tower.positions}
         if members is None and tower.np is None and {"top", "middle", "bottom"} <= named and tower.count is None:
             members = Pick([self._one(np_, "tower level") for np_, _ in tower.positions])  # a tower of three named
+        if members is None and tower.np is None and tower.above and tower.count is None:
+            # "a tower with red at the bottom, then green, then blue": of the blocks it names
+            members = Pick([self._one(np_, "tower level") for np_ in [p for p, _ in tower.positions] + tower.above])
         if members is None:
             if tower.np is None:
                 concept = tower.concept or "block"
@@ -1812,10 +2043,16 @@ class Interpreter:
                 members = self._pick(tower.np, "mover")
         base = None
         if tower.base is not None:
+            self.current = members
             base_pick = self._pick(tower.base, "support")
             if base_pick.var == "tower":  # on the tower: on its top block
-                tops = [t[-1] for t in self.res.towers() if t[-1] in base_pick.fixed]
+                tops = [t[-1] for t in self._towers() if t[-1] in base_pick.fixed]
                 base_pick = Pick(tops)
+            if base_pick.open and members.count == 1 and not tower.positions and not tower.place:
+                # "stack one green block on the other one": one object on one of several
+                self._mention(members)
+                self._onto(self._terms(members), tower.base, step)
+                return
             if base_pick.open or len(base_pick.fixed) != 1:
                 raise GroundingError(f"stack on which object? '{self._words(tower.base)}' should name one")
             base = base_pick.fixed[0]
@@ -1852,12 +2089,16 @@ class Interpreter:
             n = members.count
             levels: list[Any] = [None] * n
             named = list(self.positions) + [(self._one(np_, "tower level"), pos) for np_, pos in tower.positions]
+            named += [(self._one(np_, "tower level"), f"up {j + 1}") for j, np_ in enumerate(tower.above)]
+            if len(tower.above) >= n:
+                raise GroundingError(f"a tower of {n} has {n} levels, not {len(tower.above) + 1}")
             for obj, pos in named:
                 if obj not in pool:
                     if obj == base and pos == "bottom":
                         continue
                     raise GroundingError(f"{obj} is not one of the tower's objects")
-                index = {"top": 0, "bottom": n - 1, "middle": (n - 1) // 2}[pos]
+                index = {"top": 0, "bottom": n - 1, "middle": (n - 1) // 2}[pos] if not pos.startswith("up ") \
+                    else n - 1 - int(pos.split()[1])
                 if pos == "middle" and n % 2 == 0:
                     raise GroundingError(f"a tower of {n} has no middle level")
                 if levels[index] not in (None, obj):
@@ -1937,9 +2178,44 @@ class Interpreter:
             self._add({"relation": "in", "object": obj, "container": bowls[0] if len(bowls) == 1 else
                        {"one_of": bowls}}, obj)
 
+    def _swap(self, step: Step) -> None:
+        """"swap the red and blue blocks": each goes where the other is now, as perceived:
+        into its bowl, onto its support or to its point on the table. One resting on the
+        other trades places with it (the lower one goes on top). Refused when the two are
+        not exactly two objects, share a bowl or a support (nothing would change), or carry
+        a third object (where that one should go is not said). Read against the scene the
+        command was first grounded in, so that every replan asks for the same swap."""
+        with self._as_first_seen():  # half-way through a swap, "where the other is" has changed
+            self._swap_now(step)
+
+    def _swap_now(self, step: Step) -> None:
+        picks = [self._pick(np_, "mover") for np_ in (step.np, step.other) if np_ is not None]
+        ids = [i for p in picks for i in p.fixed]
+        if any(p.open for p in picks) or len(set(ids)) != 2 or len(ids) != 2:
+            raise GroundingError(f"swap which two objects? {self._words(step.np)}"
+                                 + (f" with {self._words(step.other)}" if step.other else "")
+                                 + " should name exactly two")
+        movers = Pick(ids)
+        self._check_movable(movers)
+        self._mention(movers)
+        self._set_antecedent(movers, None)
+        where = {obj: self.res.placement(obj) for obj in ids}
+        for obj in ids:
+            above = [o for o in self.scene.objects if self.res.support(o) == obj and o not in ids]
+            if above:
+                raise GroundingError(f"{above[0]} stands on {obj}: say where it goes before swapping")
+        a, b = ids
+        if where[a] == where[b]:
+            raise GroundingError(f"{a} and {b} are both {where[a][0]} {where[a][1]}: swapping them changes nothing")
+        for obj, other in ((a, b), (b, a)):
+            relation, value = where[other]
+            if value == obj:  # the other rests on this one: this one goes on the other
+                value = other
+            self._add({"relation": relation, "object": obj, PLACEMENT_ROLE[relation]: value}, obj)
+
     def _unstack(self, step: Step) -> None:
         if step.np is None:
-            movers = Pick([b for t in self.res.towers() for b in t[1:]])
+            movers = Pick([b for t in self._towers() for b in t[1:]])
         else:
             pick = self._pick(step.np, "mover")
             movers = Pick([i for i in pick.fixed if self.res.support(i) is not None])
@@ -1950,7 +2226,10 @@ class Interpreter:
         self._check_movable(movers)
         self._mention(movers)
         self.antecedent = movers
-        self._send(movers, step.dest or Dest("table"), step)
+        if step.dest is None:  # off the stack, onto the table: gives way to where a later step puts it
+            self._to_table(self._terms(movers), weak=True)
+        else:
+            self._send(movers, step.dest, step)
 
     def _clean(self, step: Step) -> None:
         spec = step.clean
@@ -2055,6 +2334,30 @@ class Interpreter:
 
     def _words(self, np_: NP | None) -> str:
         return f"'{np_.words()}'" if np_ is not None and np_.words() else "it"
+
+
+def _several_open(terms: list[tuple[Any, str]]) -> bool:
+    """Two or more terms, all the same open choice ("two blocks")."""
+    return len(terms) > 1 and all(isinstance(t, dict) and t.get("one_of") == terms[0][0].get("one_of")
+                                  for t, _ in terms)
+
+
+def _levels_upwards(steps: list[Step]) -> list[Step]:
+    """"build a tower with red at the bottom, then green, then blue": the verbless steps
+    without a destination right after a tower whose bottom is named are its next levels
+    up, in order (they are not steps of their own)."""
+    out: list[Step] = []
+    for step in steps:
+        prev = out[-1] if out else None
+        tower = prev.tower if prev is not None and prev.kind == "tower" else None
+        top = step.dest is not None and step.dest.kind == "position" and step.dest.position == "top"
+        if tower is not None and step.kind == "elided" and (step.dest is None or top and tower.above) \
+                and step.np is not None and not step.excepts \
+                and (tower.above or any(pos == "bottom" for _, pos in tower.positions)):
+            tower.above.append(step.np)  # "..., and the red one on top": the last of them
+            continue
+        out.append(step)
+    return out
 
 
 def _has_group(data: dict[str, Any]) -> bool:

@@ -32,6 +32,7 @@ anchors:
   line_top_3: &line_top_3 [{along: top side, index: 0, count: 3}, {along: top side, index: 1, count: 3}, {along: top side, index: 2, count: 3}]
   line_bottom_3: &line_bottom_3 [{along: bottom side, index: 0, count: 3}, {along: bottom side, index: 1, count: 3}, {along: bottom side, index: 2, count: 3}]
   line_top_4: &line_top_4 [{along: top side, index: 0, count: 4}, {along: top side, index: 1, count: 4}, {along: top side, index: 2, count: 4}, {along: top side, index: 3, count: 4}]
+  line_right4: &line_right4 [{along: right side, index: 0, count: 4}, {along: right side, index: 1, count: 4}, {along: right side, index: 2, count: 4}, {along: right side, index: 3, count: 4}]
   line_left_4: &line_left_4 [{along: left side, index: 0, count: 4}, {along: left side, index: 1, count: 4}, {along: left side, index: 2, count: 4}, {along: left side, index: 3, count: 4}]
 
 groups:
@@ -219,6 +220,21 @@ groups:
 - scene: pyramid-flat
   expect: pyramid
   say:
+  - use the six bricks to make a pyramid
+  - go ahead and build a three-level pyramid
+  - I'd like a pyramid made from those bricks
+  - ok so I'd like a little pyramid made from those bricks
+  - build a pyramid made out of the bricks
+  - build a pyramid with three bricks on the bottom, two in the middle and one on top
+  - build me a pyramid with those bricks, three on the bottom
+- scene: pyramid-flat
+  refuse: "only the 3-2-1 pyramid can be built, not 2-1"
+  say:
+  - build a two-level pyramid
+  - build a pyramid with two bricks on the bottom and one on top
+- scene: pyramid-flat
+  expect: pyramid
+  say:
   - build a pyramid
   - build the pyramid in the pyramid area
   - stack the bricks into a 3-2-1 pyramid
@@ -283,6 +299,7 @@ groups:
   - remove the writing
   - erase the text on the board with the eraser
   - wipe down the whiteboard using the eraser
+  - I want all the ink off the whiteboard
   - clean up the scribbles
   - take the eraser and wipe the board
   - I want the board clean
@@ -290,6 +307,20 @@ groups:
 # ======================================================================================
 # Tabletop: red, green and blue blocks, a yellow bowl ("three")
 # ======================================================================================
+- scene: three
+  expect: [[on, green_block, {one_of: *rb, var: x, distinct: t}], [on, {one_of: *rb, var: x, distinct: t}, {one_of: *rb, var: y, distinct: t}]]
+  say:
+  - tower of all three, green on top
+  - a tower of the three blocks with green on top, please
+- scene: stack
+  expect: [[at, red_block, {one_of: *free_stack}]]
+  say:
+  - I'd like the red block on the table, not on top of the green block anymore
+- scene: three
+  expect: [[at, blue_block, {of: yellow_bowl, direction: above}]]
+  say:
+  - I'd like the blue one on the far side of the bowl
+  - move the blue box so it sits just beyond the bowl
 - scene: three
   expect: [[on, red_block, blue_block]]
   say:
@@ -565,6 +596,92 @@ groups:
 # Tabletop: four blocks and a yellow bowl ("four")
 # ======================================================================================
 - scene: four
+  expect: [[in, red_block, yellow_bowl], [at, yellow_block, [0.45, -0.12]]]
+  say:
+  - put the red block in the bowl and put the yellow block where the red one used to be
+  - put the red block in the bowl, then put the yellow block where the red block was
+- scene: four
+  expect: [[in, red_block, yellow_bowl]]
+  say:
+  - put whichever block is red into the bowl
+- scene: four
+  expect: [[on, {one_of: [red_block, green_block], distinct: t}, {one_of: [red_block, green_block], var: x, distinct: t}], [on, {one_of: [red_block, green_block], var: x, distinct: t}, blue_block]]
+  say:
+  - put the red block and the green block on the blue block, one on top of the other
+  - put both the red and the green block on the blue block
+- scene: four
+  expect: [[in, yellow_block, yellow_bowl]]
+  say:
+  - put the block that matches the bowl in the bowl
+- scene: no-bowls
+  expect: [[on, red_block, yellow_block], [on, green_block, red_block]]
+  say:
+  - stack the red block on the yellow block, and then the green one on top of that
+- scene: no-bowls
+  expect: [[at, blue_block, top left corner]]
+  say:
+  - blue block, top-left corner
+  - I'd like the blue block to end up in the back left corner
+  - take the blue one and set it down in the corner at the top left
+  - so, uh, put the blue box in the far left corner, please?
+- scene: no-bowls
+  expect: [[at, yellow_block, {of: red_block, direction: left}]]
+  say:
+  - set the yellow one down on the red block's left
+- scene: no-bowls
+  expect: [[at, green_block, bottom side]]
+  say:
+  - I'd like the green block moved down to the near edge of the table
+  - set the green box at the bottom middle of the table
+- scene: no-bowls
+  expect: [[at, red_block, {one_of: *corners_all, distinct: c}], [at, green_block, {one_of: *corners_all, distinct: c}], [at, blue_block, {one_of: *corners_all, distinct: c}], [at, yellow_block, {one_of: *corners_all, distinct: c}]]
+  say:
+  - put each block in a different corner, it does not matter which goes where
+- scene: no-bowls
+  expect: [[at, red_block, {one_of: *line_right4, distinct: l}], [at, green_block, {one_of: *line_right4, distinct: l}], [at, blue_block, {one_of: *line_right4, distinct: l}], [at, yellow_block, {one_of: *line_right4, distinct: l}]]
+  say:
+  - I want the four blocks lined up along the right-hand side of the table
+  - please put all the boxes in a line down the right side
+- scene: no-bowls
+  expect: [[at, red_block, top left corner], [at, green_block, top right corner], [at, blue_block, bottom left corner], [at, yellow_block, bottom right corner]]
+  say:
+  - move the red block to the top left corner, the green block to the top right, the blue block to the bottom left and the yellow block to the bottom right
+- scene: four
+  expect: [[on, red_block, green_block], [on, green_block, blue_block], [on, blue_block, yellow_block]]
+  say:
+  - "build a tower: yellow at the bottom, then blue, then green, then red"
+  - build a tower with the yellow block at the bottom, then the blue one, then the green one and then the red one
+- scene: four
+  expect: [[on, green_block, red_block]]
+  say:
+  - build a tower with red at the bottom, then green
+- scene: four
+  expect: [[in, red_block, yellow_bowl]]
+  say:
+  - the bowl should have the red block in it
+  - the bowl should contain the red block
+  - ok so would you mind putting the reddish block in the bowl
+  - how about dropping the red block into the bowl
+  - chuck the red block in the bowl
+- scene: four
+  expect: [[on, red_block, green_block]]
+  say:
+  - the green block should have the red one on it
+  - I want the green block to have the red block on top
+- scene: four
+  expect: [[in, red_block, yellow_bowl], [in, blue_block, yellow_bowl]]
+  say:
+  - put both the red and the blue blocks in the bowl
+- scene: four
+  expect: [[at, green_block, top side]]
+  say:
+  - move the green block to the far end of the table
+  - put the green block at the back of the table
+- scene: four
+  expect: [[at, green_block, bottom side]]
+  say:
+  - move the green block to the near end of the table
+- scene: four
   expect: [[on, blue_block, {one_of: [red_block, green_block, yellow_block], var: x, distinct: t}], [on, {one_of: [red_block, green_block, yellow_block], var: x, distinct: t}, {one_of: [red_block, green_block, yellow_block], var: y, distinct: t}], [on, {one_of: [red_block, green_block, yellow_block], var: y, distinct: t}, {one_of: [red_block, green_block, yellow_block], var: z, distinct: t}]]
   recorded: {openai: [openai_tower_missing_candidate.json, openai_tower_four_valid.json]}
   say:
@@ -606,6 +723,29 @@ groups:
 # ======================================================================================
 # Tabletop: matching colours (red, green, blue blocks and bowls)
 # ======================================================================================
+- scene: matching
+  expect: [[at, red_block, [0.66, -0.02]], [at, blue_block, [0.42, -0.05]]]
+  say:
+  - swap the red and blue blocks
+  - switch the red block with the blue one
+  - exchange the positions of the red and blue blocks
+  - make the red and blue blocks trade places
+  - the red block and the blue block should swap places
+- scene: matching
+  expect: [[in, {one_of: [red_block, green_block]}, blue_bowl]]
+  say:
+  - put the red or the green block in the blue bowl
+  - put either the red or the green block into the blue bowl
+  - drop the red block or the green one in the blue bowl
+- scene: matching
+  expect: [[in, red_block, {one_of: [red_bowl, blue_bowl]}]]
+  say:
+  - put the red block in the red bowl or the blue bowl
+  - put the red block in either the red or the blue bowl
+- scene: matching
+  refuse: "name the objects to choose between"
+  say:
+  - put the red or the red block in the blue bowl
 - scene: matching
   expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
   recorded: {anthropic: [anthropic_matching_colours_valid.json], openai: [openai_matching_colours_valid.json]}
@@ -689,6 +829,23 @@ groups:
 # Tabletop: a stack (red on green), yellow and blue blocks, a blue bowl ("stack")
 # ======================================================================================
 - scene: stack
+  expect: [[on, yellow_block, red_block], [on, blue_block, yellow_block]]
+  say:
+  - put the yellow block and then the blue block on top of the stack
+  - put the yellow block and the blue block on top of the stack
+- scene: stack
+  expect: [[at, green_block, top right corner], [on, red_block, green_block]]
+  say:
+  - move the stack to the top right corner
+- scene: stack
+  expect: [[at, red_block, [0.58, -0.10]], [on, green_block, red_block]]
+  say:
+  - swap the red and green blocks
+- scene: stack
+  expect: [[at, red_block, {one_of: *free_stack}]]
+  say:
+  - unstack the red block and put it on the table
+- scene: stack
   expect: [[on, yellow_block, green_block]]
   recorded: {anthropic: [anthropic_stack_valid.json], openai: [openai_stack_valid.json]}
   say:
@@ -735,6 +892,19 @@ groups:
 # ======================================================================================
 # Tabletop: six blocks, red / green / blue bowls ("six"), and the Sussman start ("sussman")
 # ======================================================================================
+- scene: six
+  expect: [[in, {one_of: [red_block, green_block, blue_block, yellow_block, orange_block, purple_block], distinct: o}, red_bowl], [in, {one_of: [red_block, green_block, blue_block, yellow_block, orange_block, purple_block], distinct: o}, red_bowl], [in, {one_of: [red_block, green_block, blue_block, yellow_block, orange_block, purple_block], distinct: o}, green_bowl], [in, {one_of: [red_block, green_block, blue_block, yellow_block, orange_block, purple_block], distinct: o}, green_bowl], [in, {one_of: [red_block, green_block, blue_block, yellow_block, orange_block, purple_block], distinct: o}, blue_bowl], [in, {one_of: [red_block, green_block, blue_block, yellow_block, orange_block, purple_block], distinct: o}, blue_bowl]]
+  say:
+  - put two blocks in every bowl
+  - place two of the blocks in each bowl
+- scene: matching
+  refuse: "2 in each of 3 bowls takes 6 objects, there are 3"
+  say:
+  - put two blocks in every bowl
+- scene: six
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - put the red, green and blue blocks in the bowls of the same colour; yellow, orange and purple stay put
 - scene: six
   expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
   say:
@@ -837,6 +1007,39 @@ groups:
 # Tabletop: blocks already in bowls ("in-bowls")
 # ======================================================================================
 - scene: in-bowls
+  expect: [[in, red_block, green_bowl], [in, blue_block, red_bowl]]
+  say:
+  - swap the contents of the red bowl and the green bowl
+- scene: in-bowls
+  expect: [[at, red_block, {one_of: *free_inbowls}], [in, yellow_block, red_bowl]]
+  say:
+  - take the red block out of its bowl and put the yellow block in there instead
+- scene: in-bowls
+  expect: [[in, yellow_block, green_bowl]]
+  say:
+  - put the yellow block where the blue block was
+- scene: in-bowls
+  expect: [[in, yellow_block, green_bowl], [at, blue_block, {one_of: *free_inbowls}]]
+  say:
+  - put the yellow block in the green bowl, then take the blue block out of it
+- scene: in-bowls
+  expect: [[in, {one_of: [green_block, yellow_block, red_block, blue_block], distinct: o}, red_bowl], [in, {one_of: [green_block, yellow_block, red_block, blue_block], distinct: o}, red_bowl], [in, {one_of: [green_block, yellow_block, red_block, blue_block], distinct: o}, green_bowl], [in, {one_of: [green_block, yellow_block, red_block, blue_block], distinct: o}, green_bowl]]
+  say:
+  - put two blocks into each bowl   # two bowls, two blocks: still two in each, not one each
+- scene: in-bowls
+  expect: [[in, red_block, green_bowl], [in, blue_block, red_bowl]]
+  say:
+  - swap the red and blue blocks
+  - swap the blocks in the red and green bowls
+  - switch the blocks in the two bowls
+  - exchange the red block with the blue one
+  - swap the positions of the red block and the blue block
+- scene: in-bowls
+  refuse: "should name exactly two"
+  say:
+  - swap the blocks
+  - swap the red block
+- scene: in-bowls
   expect: [[at, red_block, {one_of: *free_inbowls}]]
   say:
   - take the red block out of the red bowl
@@ -888,6 +1091,38 @@ groups:
 # Tabletop: a tower of three, a yellow block and bowl ("tower")
 # ======================================================================================
 - scene: tower
+  expect: [[at, yellow_block, {one_of: [{of: blue_block, direction: left, distance: a bit}, {of: blue_block, direction: right, distance: a bit}, {of: blue_block, direction: above, distance: a bit}, {of: blue_block, direction: below, distance: a bit}]}]]
+  say:
+  - I'd be very grateful if you could move the yellow block next to the tower
+- scene: tower
+  expect: [[at, green_block, {one_of: *free_stack, distinct: p}], [at, red_block, {one_of: *free_stack, distinct: p}]]
+  say:
+  - take the tower apart and put each block on the table
+- scene: tower
+  expect: [[at, blue_block, middle], [on, green_block, blue_block], [on, red_block, green_block]]
+  say:
+  - relocate the entire tower to the middle of the table, preserving the stacking order
+- scene: tower
+  expect: [[on, yellow_block, red_block]]
+  say:
+  - add the yellow block to the top of the tower
+- scene: tower
+  expect: [[in, red_block, yellow_bowl], [in, green_block, yellow_bowl]]
+  say:
+  - put the top two blocks of the tower in the bowl
+- scene: tower
+  expect: [[in, green_block, yellow_bowl]]
+  say:
+  - put the middle block of the tower in the bowl
+- scene: no-bowls
+  expect: [[on, {one_of: *rgby, var: a, distinct: t}, {one_of: *rgby, var: b, distinct: t}], [on, {one_of: *rgby, var: b, distinct: t}, {one_of: *rgby, var: c, distinct: t}], [on, {one_of: *rgby, var: c, distinct: t}, {one_of: *rgby, var: d, distinct: t}]]
+  say:
+  - stack them all
+- scene: six
+  expect: [[in, red_block, blue_bowl]]
+  say:
+  - put anything red into the blue bowl
+- scene: tower
   expect: [[in, red_block, yellow_bowl]]
   say:
   - take the top block of the tower and put it in the bowl
@@ -911,6 +1146,31 @@ groups:
   - add the yellow block to the stack
   - stack the yellow block on the tower
   - put the yellow block on the highest block
+
+- scene: tower
+  expect: [[at, blue_block, bottom left corner], [on, green_block, blue_block], [on, red_block, green_block]]
+  say:
+  - move the tower to the bottom left corner
+  - put the tower in the bottom left corner
+  - carry the whole stack over to the bottom left corner
+- scene: tower
+  expect: [[in, blue_block, yellow_bowl], [on, green_block, blue_block], [on, red_block, green_block]]
+  say:
+  - put the tower in the bowl
+- scene: tower
+  expect: [[on, red_block, blue_block], [on, green_block, red_block]]
+  say:
+  - swap the red and green blocks
+  - swap the red and green blocks in the tower
+  - the red block and the green block should trade places
+- scene: tower
+  refuse: "green_block stands on blue_block"
+  say:
+  - swap the blue and yellow blocks
+- scene: tower
+  expect: [[at, green_block, {one_of: *free_stack, distinct: p}], [in, red_block, yellow_bowl]]
+  say:
+  - unstack the tower and put the red block in the bowl
 
 # ======================================================================================
 # Tabletop: blocks, bricks, a cylinder and a red bowl ("mixed")
@@ -950,7 +1210,10 @@ groups:
 # Refusals: words the lexicon does not know (named in the reason)
 # ======================================================================================
 - scene: pick-place
-  refuse: "unknown word 'box'"
+  refuse: "unknown word 'crate'"
+  say: [put the red block in the crate]
+- scene: pick-place
+  refuse: "'the box' is ambiguous"  # a box is a cube here ("the red box"), so which one?
   say: [put the red block in the box]
 - scene: pick-place
   refuse: "unknown word 'blok' \\(did you mean 'block'\\?\\)"
@@ -1077,6 +1340,15 @@ groups:
   refuse: "ambiguous"
   say: [put the bottom block in the middle]
 - scene: two-greens
+  expect: [[on, {one_of: [green_block, green_block_2], distinct: s}, {one_of: [green_block, green_block_2], distinct: s}]]
+  say:
+  - put one green block on the other
+  - stack one green block on top of the other one
+- scene: two-greens
+  expect: [[on, red_block, {one_of: [green_block, green_block_2]}]]
+  say:
+  - stack the red block on a green block
+- scene: two-greens
   refuse: "ambiguous"
   say: [put the green block on the red block]
 - scene: mixed
@@ -1117,7 +1389,8 @@ groups:
   - put the red and blue blocks in the top left corner
   - put all the blocks in the middle
 - scene: three
-  refuse: "can hold one object on top"
+  # a block holds one block on top, so two put on it stand one on the other: a tower on it
+  expect: [[on, {one_of: [red_block, green_block], distinct: t}, {one_of: [red_block, green_block], var: x, distinct: t}], [on, {one_of: [red_block, green_block], var: x, distinct: t}, blue_block]]
   say: [put the red and green blocks on the blue block]
 - scene: three
   refuse: "asked for 5"

@@ -43,7 +43,7 @@ def test_words_are_classified_with_their_meaning():
     assert lx.tokenize("put the blocks")[-1].plural and not lx.tokenize("put the block")[-1].plural
 
 
-@pytest.mark.parametrize("command, word", [("put the red block in the box", "box"),
+@pytest.mark.parametrize("command, word", [("put the red block in the crate", "crate"),
                                            ("put it in the sun-coloured bowl", "sun-coloured"),
                                            ("kindly juggle everything", "juggle")])
 def test_an_unknown_word_is_refused_by_name(command, word):

@@ -95,7 +95,7 @@ def test_clean_commands(command):
 @pytest.mark.parametrize("scene, command, reason", [
     ("pick", "put the purple block in the bowl", "no purple block"),
     ("pick", "move every block except the purple one into the bowl", "no purple block"),
-    ("pick", "put the red block in the box", "unknown word 'box'"),
+    ("pick", "put the red block in the crate", "unknown word 'crate'"),
     ("pick", "put the red block", "destination"),
     ("pick", "sing a song", "unknown word 'sing'"),
     ("pick", "put the fluffy block in the bowl", "unknown word 'fluffy'"),
@@ -149,3 +149,35 @@ def test_a_task_whose_object_carries_another_is_composed_as_a_tabletop_task():
                             [("blue", 0.62, 0.18)])
     assert G.ground("put the blue block in the bowl", stack).family == "pick-place"
     assert G.ground("put the green block in the bowl", stack).family == "tabletop"
+
+
+def test_a_swap_is_read_against_the_scene_it_was_first_grounded_in():
+    """Half-way through a swap, the red block stands where the blue one was: read again
+    from that scene, "swap the red and blue blocks" would ask for something else. A replan
+    reads it from the record's first scene, so it asks for the same goals (same ids)."""
+    start = scenes.tabletop([scenes.block("red", 0.45, 0.10), scenes.block("blue", 0.60, -0.12)])
+    first = G.ground("swap the red and blue blocks", start)
+    assert {(g.target, tuple(g.params["point"])) for g in first.goals} == \
+        {("red_block", (0.60, -0.12)), ("blue_block", (0.45, 0.10))}
+    halfway = scenes.tabletop([scenes.block("red", 0.60, -0.12), scenes.block("blue", 0.38, 0.20)])
+    record = ExecutionRecord(verified_goals=[first.goals[0].id], first_scene=start)
+    again = G.ground("swap the red and blue blocks", halfway, record)
+    assert [g.id for g in again.goals] == [first.goals[1].id]
+    drifted = G.ground("swap the red and blue blocks", halfway)  # without the first scene
+    assert {g.id for g in drifted.goals} != {g.id for g in first.goals}
+
+
+@pytest.mark.parametrize("command", ["move the tower to the bottom right corner", "put the yellow block on the tower"])
+def test_the_tower_is_the_one_that_stood_when_the_command_was_given(command):
+    """A replan reads the command again: half-way through, the tower is taken apart (or has
+    grown), but "the tower" is still the one the command was given about."""
+    blue = scenes.block("blue", 0.45, 0.1)
+    green = scenes.stacked("green", blue)
+    start = scenes.tabletop([blue, green, scenes.block("yellow", 0.6, -0.1)])
+    first = G.ground(command, start)
+    if "move" in command:  # the green block set aside, the blue one still where it was
+        later = scenes.tabletop([blue, scenes.block("green", 0.62, 0.2), scenes.block("yellow", 0.6, -0.1)])
+    else:  # the yellow block already on top
+        later = scenes.tabletop([blue, green, scenes.stacked("yellow", green)])
+    again = G.ground(command, later, ExecutionRecord(first_scene=start))
+    assert [g.id for g in again.goals] == [g.id for g in first.goals]

@@ -240,20 +240,20 @@ def parse(words: Sequence[Word]) -> list[Tree]:
     return [tree for _, tree in readings(words)]
 
 
-def readings(words: Sequence[Word]) -> list[tuple[int, Tree]]:
+def readings(words: Sequence[Word], limit: int = MAX_READINGS) -> list[tuple[int, Tree]]:
     """The readings of the command with their costs (COSTS), simplest first (at most
-    MAX_READINGS), each a tree with a `sequence` of steps; or GroundingError saying where
-    the command stops making sense."""
+    `limit`), each a tree with a `sequence` of steps; or GroundingError saying where the
+    command stops making sense."""
     if not words:
         raise GroundingError("the command is empty: say what to do, e.g. \"put all blocks in the bowl\"")
     parts = _parts(words)
-    per_part = [_parse_part(words, part, "start" if k == 0 else "continuation") for k, part in enumerate(parts)]
+    per_part = [_parse_part(words, part, "start" if k == 0 else "continuation", limit) for k, part in enumerate(parts)]
     if len(parts) == 1:
         return per_part[0]
     combos: list[tuple[int, list[Tree]]] = [(0, [])]
     for part in per_part:
         combos = sorted(((c + k, trees + [t]) for c, trees in combos for k, t in part), key=lambda x: x[0])
-        combos = combos[:MAX_READINGS]
+        combos = combos[:limit]
     out = []
     for cost, trees in combos:  # the parts' steps as one sequence, a `part_break` where "then" was
         steps = []
@@ -291,11 +291,11 @@ def _parts(words: Sequence[Word]) -> list[list[int]]:
     return out
 
 
-def _parse_part(words: Sequence[Word], part: list[int], start: str) -> list[tuple[int, Tree]]:
-    key = (start, tuple(words[i].terminal for i in part))
+def _parse_part(words: Sequence[Word], part: list[int], start: str, limit: int) -> list[tuple[int, Tree]]:
+    key = (start, tuple(words[i].terminal for i in part), limit)
     trees = _CACHE.get(key)
     if trees is None:
-        trees = _parse_fresh(words, part, start)
+        trees = _parse_fresh(words, part, start, limit)
         _CACHE[key] = trees
         while len(_CACHE) > CACHE_SIZE:
             _CACHE.popitem(last=False)
@@ -304,7 +304,7 @@ def _parse_part(words: Sequence[Word], part: list[int], start: str) -> list[tupl
     return [(cost, _rebind(t, words, part)) for cost, t in trees]
 
 
-def _parse_fresh(words: Sequence[Word], part: list[int], start: str) -> list[tuple[int, Tree]]:
+def _parse_fresh(words: Sequence[Word], part: list[int], start: str, limit: int) -> list[tuple[int, Tree]]:
     """Trees whose token positions are offsets 0.. into the part (re-bound by `_rebind`)."""
     lark = parser()
     assert _WordLexer.lookahead is not None
@@ -318,11 +318,11 @@ def _parse_fresh(words: Sequence[Word], part: list[int], start: str) -> list[tup
         raise GroundingError(_unexpected(words, part, exc)) from None
     except UnexpectedInput as exc:  # pragma: no cover - other lark input errors
         raise GroundingError(f"cannot read the command: {exc}") from None
-    return _kbest(forest, {})
+    return _kbest(forest, {}, limit)
 
 
-def _kbest(node: Any, memo: dict[int, list[tuple[int, Any]]]) -> list[tuple[int, Any]]:
-    """The MAX_READINGS simplest trees (cost, tree) of an explicitly ambiguous parse tree
+def _kbest(node: Any, memo: dict[int, list[tuple[int, Any]]], limit: int) -> list[tuple[int, Any]]:
+    """The `limit` simplest trees (cost, tree) of an explicitly ambiguous parse tree
     (lark's `_ambig` nodes where readings part), simplest first (COSTS): each `_ambig`
     node keeps its simplest alternatives, each rule node the simplest combinations of its
     children's. Subtrees shared by several readings are expanded once (memo)."""
@@ -332,17 +332,17 @@ def _kbest(node: Any, memo: dict[int, list[tuple[int, Any]]]) -> list[tuple[int,
     if key in memo:
         return memo[key]
     if node.data == "_ambig":
-        out = sorted((x for child in node.children for x in _kbest(child, memo)), key=lambda x: x[0])[:MAX_READINGS]
+        out = sorted((x for child in node.children for x in _kbest(child, memo, limit)), key=lambda x: x[0])[:limit]
     else:
         combos: list[tuple[int, list[Any]]] = [(COSTS.get(str(node.data), 0), [])]
         for child in node.children:
-            alternatives = _kbest(child, memo)
+            alternatives = _kbest(child, memo, limit)
             if len(alternatives) == 1:
                 cost, tree = alternatives[0]
                 combos = [(c + cost, kids + [tree]) for c, kids in combos]
             else:
                 combos = sorted(((c + cost, kids + [tree]) for c, kids in combos for cost, tree in alternatives),
-                                key=lambda x: x[0])[:MAX_READINGS]
+                                key=lambda x: x[0])[:limit]
         out = [(cost, Tree(node.data, kids, node.meta)) for cost, kids in combos]
     memo[key] = out
     return out
