@@ -126,7 +126,8 @@ def build_parser() -> argparse.ArgumentParser:
     ev = sub.add_parser("eval", help="run the paper's evaluation protocol (SR, TP, time)")
     ev.add_argument("--scene", action="append", default=[],
                     help="scene (repeatable; default the paper's four; tabletop runs its command set: seed s is "
-                         "category s mod 13)")
+                         "category s mod 13; tabletop:CATEGORY one category of it, e.g. tabletop:swap, extras "
+                         "included: sim/tasks/tabletop.py, docs/sim.md)")
     ev.add_argument("--variant", action="append", default=[], help="variant (repeatable; default full)")
     ev.add_argument("--fault", action="append", default=[], help="fault (repeatable; default none)")
     ev.add_argument("--planner", default="rules")

@@ -25,7 +25,7 @@ from bt_arbrain.eval.ray_runner import run_in_ray
 from bt_arbrain.eval.store import TRIALS_FILE, TrialKey, append_record, load_records
 from bt_arbrain.eval.trial import TrialSpec, run_trial, validate_spec
 from bt_arbrain.eval.version import code_version
-from bt_arbrain.sim.tasks import tabletop_trial
+from bt_arbrain.sim.tasks import CATEGORIES, TabletopTrial, tabletop_trial
 
 #: A trial function: takes a TrialSpec-like object (the attributes of `TrialKey`) and returns
 #: the trial's --json record.
@@ -43,9 +43,27 @@ class CampaignResult:
     wall_time_s: float  # wall-clock seconds of this call
 
 
+#: Trials per condition of one tabletop category ("tabletop:swap") when none are asked for.
+CATEGORY_TRIALS = 10
+
+
 def trials_for(scene: str, trials: int | None) -> int:
-    """N for a scene: `trials` when given, else the paper's count (10, or 5 per pyramid condition)."""
-    return DEFAULT_TRIALS[scene] if trials is None else trials
+    """N for a scene: `trials` when given, else the paper's count (10, or 5 per pyramid
+    condition), 26 for the tabletop command set, CATEGORY_TRIALS for one of its categories."""
+    if trials is not None:
+        return trials
+    return CATEGORY_TRIALS if ":" in scene else DEFAULT_TRIALS[scene]
+
+
+def check_scenes(scenes: list[str]) -> None:
+    """ValueError naming the first unknown scene, or unknown tabletop category
+    ("tabletop:CATEGORY" runs one category of the command set, extras included)."""
+    check_names("scene", [s.partition(":")[0] for s in scenes], SCENES)
+    for scene in scenes:
+        family, colon, category = scene.partition(":")
+        if colon and (family != "tabletop" or category not in CATEGORIES):
+            raise ValueError(f"unknown scene {scene!r}: a command-set category is tabletop:NAME, NAME one of "
+                             f"{', '.join(CATEGORIES)}")
 
 
 def plan_trials(scenes: Iterable[str], variants: Iterable[str], trials: int | None,
@@ -55,7 +73,7 @@ def plan_trials(scenes: Iterable[str], variants: Iterable[str], trials: int | No
     and fault of a scene sees the same N initial scenes, so their differences are paired
     comparisons (a later first_seed gives held-out scenes)."""
     scenes, variants, faults = list(scenes), list(variants), list(faults)
-    check_names("scene", scenes, SCENES)
+    check_scenes(scenes)
     check_names("variant", variants, VARIANTS)
     check_names("fault", faults, FAULTS)
     check_names("planner", [planner], PLANNERS)
@@ -122,15 +140,26 @@ def _label(key: TrialKey) -> str:
     return f"{key.scene} {key.variant} {key.fault} seed {key.seed}"
 
 
+def _command_set_trial(key: TrialKey) -> TabletopTrial | None:
+    """The command-set trial of a tabletop key: scene "tabletop" (seed s: target category
+    s mod 13) or "tabletop:CATEGORY" (that category, extras included); None for another
+    scene. ValueError for an unknown category."""
+    family, _, category = key.scene.partition(":")
+    if family != "tabletop":
+        return None
+    return tabletop_trial(key.seed, category or None)
+
+
 def trial_spec(key: TrialKey) -> TrialSpec:
     """The trial a campaign key stands for. A tabletop key takes its command, scene and
-    expectation from the family's command set (seed s: category s mod 13); the offline
-    planner runs the set's goals where it cannot ground the command yet."""
-    if key.scene != "tabletop":
+    expectation from the family's command set (`_command_set_trial`); the offline planner
+    runs the set's goals where it cannot ground the command yet."""
+    trial = _command_set_trial(key)
+    if trial is None:
         return TrialSpec(**key.fields())
-    trial = tabletop_trial(key.seed)
     expected = json.dumps(trial.expected)
-    return TrialSpec(**key.fields(), command=trial.command, scene_opts=tuple(sorted(trial.scene_options.items())),
+    return TrialSpec(**{**key.fields(), "scene": "tabletop"}, command=trial.command,
+                     scene_opts=tuple(sorted(trial.scene_options.items())),
                      goals=expected, goals_if_refused=True, expect=expected, expect_source="command set")
 
 
@@ -144,8 +173,9 @@ def stamp_of(key: TrialKey, real: bool, version: str) -> dict[str, str]:
     definition, the code version and, for a tabletop trial of the project, its command-set
     category (so a trial that raised still counts in its category's row)."""
     stamp = {"definition": definition(key, real), "code_version": version}
-    if real and key.scene == "tabletop":
-        stamp["category"] = tabletop_trial(key.seed).category
+    trial = _command_set_trial(key) if real else None
+    if trial is not None:
+        stamp["category"] = trial.category
     return stamp
 
 

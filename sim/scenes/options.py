@@ -119,6 +119,29 @@ def points(x_range: tuple[float, float], y_range: tuple[float, float], most: int
     return parse
 
 
+def named_points(x_range: tuple[float, float], y_range: tuple[float, float], most: int) -> Parser:
+    """`NAME:x,y[+NAME:x,y...]`: up to `most` names, each with a point (m) as `point` reads
+    it. Returns [(name, (x, y))]; what the names mean is the scene's to check."""
+    one = point(x_range, y_range)
+
+    def parse(name: str, value: str) -> list[tuple[str, tuple[float, float]]]:
+        out = []
+        for part in value.split("+"):
+            label, sep, xy = part.partition(":")
+            if not sep or not label.strip():
+                raise SceneOptionError(f"option {name}={value!r}: expected NAME:x,y per item, items joined by '+', "
+                                       f"got {part.strip()!r}")
+            try:
+                out.append((label.strip(), one(name, xy.strip())))
+            except SceneOptionError as exc:  # name the whole item, not just its point
+                raise SceneOptionError(f"option {name}={value!r}: {label.strip()}: {str(exc).split(': ', 1)[-1]}") \
+                    from None
+        if len(out) > most:
+            raise SceneOptionError(f"option {name}={value!r}: at most {most} items")
+        return out
+    return parse
+
+
 def resolution(name: str, value: str) -> tuple[int, int]:
     """`WxH` pixels, each in [64, 1920]."""
     try:

@@ -19,6 +19,9 @@ Options (strings, as `--scene-opt KEY=VALUE`):
 - `free=X,Y[+X,Y...]`: points (m, inside W) kept free at the start as if a block stood
   there: nothing starts within `spacing` of them (a command set's target place, so no
   trial starts already done).
+- `at=BLOCK:X,Y[+...]`: a loose block (or a tower, by its bottom block) starts centred at
+  the point (m, its footprint inside W), turned by a seeded yaw; the rest of the layout
+  keeps `spacing` from it (a command set that must know where a block starts: "swap").
 
 Layout (seeded): bowls first, their centres inside the place rectangle (5 cm inside the
 workspace W, `places.PLACE_X/Y`), so their insides are reachable and the rims overhang W
@@ -43,7 +46,7 @@ from ..goal_referee import GoalReferee
 from ..robot import SimRobot
 from ..world import SimObject, SimWorld, quat_from_matrix
 from . import layout, pick_place, pyramid
-from .options import SceneOptionError, chains, integer, points, real, words
+from .options import SceneOptionError, chains, integer, named_points, points, real, words
 
 #: Colours of blocks and bowls.
 COLORS = ("red", "green", "blue", "yellow", "orange", "purple", "pink", "cyan", "brown", "gray")
@@ -74,6 +77,7 @@ SPEC = {
     "inbowl": (chains(2, 2, 6), None),
     "spacing": (real(0.06, 0.20), 0.12),
     "free": (points(layout.WORKSPACE_X, layout.WORKSPACE_Y, 9), None),
+    "at": (named_points(layout.WORKSPACE_X, layout.WORKSPACE_Y, 6), None),
 }
 SETTLE_S = 1.0
 
@@ -129,7 +133,19 @@ def resolve(opts: dict[str, Any]) -> dict[str, Any]:
         inbowl[block] = bowl
         if list(inbowl.values()).count(bowl) > MAX_PER_BOWL:
             raise SceneOptionError(f"option inbowl: at most {MAX_PER_BOWL} blocks start in one bowl ({bowl})")
-    opts["stacks"], opts["inbowl"] = towers, inbowl
+    pinned: dict[str, tuple[float, float]] = {}
+    for block_token, xy in opts["at"] or []:
+        block = _name("at", block_token, opts["blocks"], blocks, "block")
+        if block in pinned or block in on_top or block in inbowl:
+            why = "is used twice" if block in pinned else "stands on another block" if block in on_top else \
+                "starts in a bowl"
+            raise SceneOptionError(f"option at: {block} {why}")
+        f = layout.Footprint(xy[0], xy[1], 0.0, *BLOCK.size[:2])
+        if not all(layout.Footprint(f.x, f.y, yaw, f.lx, f.ly).inside(layout.WORKSPACE_X, layout.WORKSPACE_Y)
+                   for yaw in (0.0, math.pi / 4.0)):
+            raise SceneOptionError(f"option at: {block} at {xy[0]:g},{xy[1]:g} would stick out of the workspace")
+        pinned[block] = xy
+    opts["stacks"], opts["inbowl"], opts["at"] = towers, inbowl, pinned
     return opts
 
 
@@ -187,13 +203,18 @@ def _place_box(rng: np.random.Generator, size: tuple[float, float], bowls: list[
 
 
 def lay_out(rng: np.random.Generator, n_bowls: int, sizes: list[tuple[float, float]], spacing: float,
-            free: list[tuple[float, float]] | None = None) -> tuple[list[np.ndarray], list[layout.Footprint]]:
+            free: list[tuple[float, float]] | None = None,
+            pinned: list[layout.Footprint] = ()) -> tuple[list[np.ndarray], list[layout.Footprint]]:
     """Seeded bowl centres (x, y) and footprints for objects of the given sizes (m, in
     the order given, best biggest first), keeping the `free` points as if a block stood
-    on each. The first half of the LAYOUT_ATTEMPTS take the first free candidate (uniform
-    positions); a table too full for that is packed (each object where it leaves the most
-    room). SceneOptionError when both fail."""
-    kept = [layout.Footprint(x, y, 0.0, *BLOCK.size[:2]) for x, y in free or []]
+    on each and the `pinned` footprints where they are. The first half of the
+    LAYOUT_ATTEMPTS take the first free candidate (uniform positions); a table too full for
+    that is packed (each object where it leaves the most room). SceneOptionError when both
+    fail."""
+    kept = [layout.Footprint(x, y, 0.0, *BLOCK.size[:2]) for x, y in free or []] + list(pinned)
+    for i, a in enumerate(pinned):
+        if any(math.hypot(a.x - b.x, a.y - b.y) < spacing for b in pinned[:i]):
+            raise SceneOptionError(f"tabletop: two pinned blocks (option at) lie closer than spacing={spacing:g} m")
     for attempt in range(LAYOUT_ATTEMPTS):
         packed = attempt >= LAYOUT_ATTEMPTS // 2
         bowls: list[np.ndarray] = []
@@ -231,11 +252,16 @@ def build(world: SimWorld, robot: SimRobot, rng: np.random.Generator, opts: dict
     in_towers = {b for t in opts["stacks"] for b in t}
     loose = [b for b in block_colors if b not in in_towers and b not in opts["inbowl"]]
     table_units = [[b] for b in loose] + towers
+    # Units pinned by option `at` are laid out first, where they were asked to stand.
+    pinned = {u[-1]: layout.Footprint(*opts["at"][u[-1]], float(rng.uniform(-math.pi, math.pi)), *BLOCK.size[:2])
+              for u in table_units if u[-1] in opts["at"]}
+    table_units = [u for u in table_units if u[-1] not in pinned]
     distractors = pick_place.DISTRACTORS[: opts["distractors"]]
     sizes = ([pyramid._STATES[s][2] for s in brick_states] + [BLOCK.size[:2]] * len(table_units)
              + [d[2][:2] for d in distractors])
     order = sorted(range(len(sizes)), key=lambda k: -sizes[k][0] * sizes[k][1])  # biggest first
-    bowl_xy, feet = lay_out(rng, len(bowl_colors), [sizes[k] for k in order], opts["spacing"], opts["free"])
+    bowl_xy, feet = lay_out(rng, len(bowl_colors), [sizes[k] for k in order], opts["spacing"], opts["free"],
+                            list(pinned.values()))
     foot = {k: feet[i] for i, k in enumerate(order)}
 
     for (bowl_id, color), xy in zip(bowl_colors.items(), bowl_xy):
@@ -257,6 +283,7 @@ def build(world: SimWorld, robot: SimRobot, rng: np.random.Generator, opts: dict
     for i, unit in enumerate(table_units):
         f = foot[len(brick_states) + i]
         bases[unit[-1]] = (f.x, f.y, 0.0, f.yaw)
+    bases.update({b: (f.x, f.y, 0.0, f.yaw) for b, f in pinned.items()})
     floor = BOWL.floor_thickness  # a bowl's floor top above the table (it starts upright)
     for bowl_id, xy in zip(bowl_colors, bowl_xy):
         inside = [b for b, w in opts["inbowl"].items() if w == bowl_id]

@@ -15,6 +15,7 @@ grounding, and nothing here imports it. To add a category, write one function
 """
 from __future__ import annotations
 
+import math
 import zlib
 from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, Sequence
@@ -348,6 +349,89 @@ def _round_in_bowl(rng: np.random.Generator, seed: int) -> Made:
                           "place the {c} {s} inside the {b} bowl")).format(c=color, s=noun, b=bowl)
     scene = _scene(_shuffled(rng, blocks), [bowl], distractors=n)
     return scene, command, [_in(f"{color}_{shape}", _bowl(bowl))]
+
+
+@_category("two_per_bowl", "two blocks (which ones open, all different) in each of 2 bowls, 4-5 blocks", target=False)
+def _two_per_bowl(rng: np.random.Generator, seed: int) -> Made:
+    blocks = _colors(rng, int(rng.integers(4, 6)))
+    bowls = _colors(rng, 2)
+    command = _pick(rng, ("put two blocks in every bowl", "put two blocks into each bowl",
+                          "place two of the blocks in each bowl"))
+    term = {"one_of": [_block(c) for c in blocks], "distinct": "blocks"}
+    goals = [_in(dict(term), _bowl(b)) for b in bowls for _ in range(2)]
+    return _scene(_shuffled(rng, blocks), _shuffled(rng, bowls)), command, goals
+
+
+@_category("where_was", "a block into a bowl, another block to where the first one stood (pinned), 3-4 blocks",
+           target=False)
+def _where_was(rng: np.random.Generator, seed: int) -> Made:
+    a, b, *others = _colors(rng, int(rng.integers(3, 5)))
+    bowl = _colors(rng, 1)[0]
+    pa = _SWAP_GRID[int(rng.integers(len(_SWAP_GRID)))]
+    command = _pick(rng, ("put the {a} block in the {w} bowl and put the {b} block where the {a} one was",
+                          "move the {a} block into the {w} bowl, then put the {b} block where the {a} block used "
+                          "to be")).format(a=a, b=b, w=bowl)
+    scene = _scene(_shuffled(rng, [a, b, *others]), [bowl], at=f"{a}:{pa[0]:g},{pa[1]:g}")
+    return scene, command, [_in(_block(a), _bowl(bowl)), _at(_block(b), list(pa))]
+
+
+@_category("stack_two_on_one", "two named blocks put on a third: a tower on it, the order of the two open, 3-4 "
+                               "blocks", target=False)
+def _stack_two_on_one(rng: np.random.Generator, seed: int) -> Made:
+    a, b, c, *others = _colors(rng, int(rng.integers(3, 5)))
+    command = _pick(rng, ("put the {a} and {b} blocks on the {c} block",
+                          "put the {a} block and the {b} block on the {c} block, one on top of the other"))
+    levels = _open_levels([_block(a), _block(b)], 2)
+    goals = _tower([*levels, _block(c)])
+    return _scene(_shuffled(rng, [a, b, c, *others])), command.format(a=a, b=b, c=c), goals
+
+
+@_category("move_tower", "a tower of 2-3 blocks moved to a named place, rebuilt there in the same order", target=False)
+def _move_tower(rng: np.random.Generator, seed: int) -> Made:
+    n = 2 + seed % 2
+    blocks = _colors(rng, n + int(rng.integers(1, 3)))
+    tower = blocks[:n]  # top first
+    place = _pick(rng, ("middle", *CORNERS))
+    noun = _pick(rng, ("tower", "stack"))
+    command = _pick(rng, ("move the {t} to {p}", "put the {t} in {p}", "carry the whole {t} over to {p}",
+                          "relocate the {t} to {p}")).format(t=noun, p=_place_phrase(rng, place))
+    goals = _tower([_block(c) for c in tower]) + [_at(_block(tower[-1]), place)]
+    scene = _scene(_shuffled(rng, blocks), _colors(rng, int(rng.integers(0, 2))), stacks="/".join(tower),
+                   free=_free(place))
+    return scene, command, goals
+
+
+#: Points (m) a swapped block may be pinned to: a 5 cm grid inside the place rectangle.
+_SWAP_GRID = [(x, y) for x in (0.42, 0.47, 0.52, 0.57, 0.62) for y in (-0.20, -0.15, -0.10, -0.05, 0.0, 0.05, 0.10,
+                                                                        0.15, 0.20)]
+
+
+@_category("swap", "two blocks trade places: both on the table (pinned, so the points are known), both in bowls, "
+                   "or one in a bowl and one on the table", target=False)
+def _swap(rng: np.random.Generator, seed: int) -> Made:
+    a, b, *others = _colors(rng, int(rng.integers(3, 5)))
+    where = ("table", "bowls", "mixed")[seed % 3]
+    bowls = _colors(rng, 2) if where != "table" else _colors(rng, int(rng.integers(0, 2)))
+    pa, pb = (0.0, 0.0), (0.0, 0.0)
+    while math.dist(pa, pb) < 0.15:
+        pa, pb = (_SWAP_GRID[int(k)] for k in rng.choice(len(_SWAP_GRID), size=2, replace=False))
+    if where == "table":
+        extra = {"at": f"{a}:{pa[0]:g},{pa[1]:g}+{b}:{pb[0]:g},{pb[1]:g}"}
+        goals = [_at(_block(a), list(pb)), _at(_block(b), list(pa))]
+    elif where == "bowls":
+        extra = {"inbowl": f"{a}/{bowls[0]}+{b}/{bowls[1]}"}
+        goals = [_in(_block(a), _bowl(bowls[1])), _in(_block(b), _bowl(bowls[0]))]
+    else:
+        extra = {"inbowl": f"{a}/{bowls[0]}", "at": f"{b}:{pb[0]:g},{pb[1]:g}"}
+        goals = [_at(_block(a), list(pb)), _in(_block(b), _bowl(bowls[0]))]
+    phrasings = ["swap the {a} and {b} blocks", "switch the {a} block with the {b} one",
+                 "exchange the positions of the {a} block and the {b} block",
+                 "make the {a} and {b} blocks trade places", "the {a} block and the {b} block should swap places"]
+    if where == "bowls":
+        phrasings.append("swap the blocks in the {x} and {y} bowls")
+    command = _pick(rng, phrasings).format(a=a, b=b, x=bowls[0] if bowls else "", y=bowls[1] if len(bowls) > 1 else "")
+    scene = _scene(_shuffled(rng, [a, b, *others]), _shuffled(rng, bowls), **extra)
+    return scene, command, goals
 
 
 #: The categories issue 13 sets success targets for (the default set of a campaign).

@@ -44,7 +44,9 @@ def test_first_seed_shifts_every_condition_to_held_out_scenes():
 @pytest.mark.parametrize("kwargs", [dict(scenes=["moon"], variants=["full"]),
                                     dict(scenes=["pick-place"], variants=["half"]),
                                     dict(scenes=["pick-place"], variants=["full"], faults=("meteor",)),
-                                    dict(scenes=["pick-place"], variants=["full"], trials=0)])
+                                    dict(scenes=["pick-place"], variants=["full"], trials=0),
+                                    dict(scenes=["tabletop:moon"], variants=["full"]),
+                                    dict(scenes=["pick-place:swap"], variants=["full"])])
 def test_bad_names_and_counts_are_refused_before_running(kwargs, tmp_path):
     with pytest.raises(ValueError):
         run_campaign(**{"trials": 2, **kwargs}, out_dir=tmp_path, run_trial=fake_trial, workers=0, progress=False)
@@ -189,3 +191,15 @@ def test_a_tabletop_trial_that_raised_still_names_its_category():
     crashed = {**campaign.failure_record(key, "error: BadInput: no brown_block", 0.1), **stamp}
     assert [c for c, _ in by_category([crashed])] == [stamp["category"]]
     assert "category" not in campaign.stamp_of(TrialKey("pick-place", "full", "rules", "none", 12), True, "v")
+
+
+def test_one_tabletop_category_runs_its_own_trials_under_its_own_name():
+    """"tabletop:swap": every seed is a trial of that category (extras included), run on
+    the tabletop scene, recorded and reported under the key's scene name."""
+    keys = plan_trials(["tabletop:swap"], ["full"], None)
+    assert len(keys) == campaign.CATEGORY_TRIALS and {k.scene for k in keys} == {"tabletop:swap"}
+    spec = campaign.trial_spec(keys[4])
+    trial = campaign.tabletop_trial(4, "swap")
+    assert spec.scene == "tabletop" and spec.command == trial.command
+    assert json.loads(spec.expect) == trial.expected
+    assert campaign.stamp_of(keys[4], True, "v")["category"] == "swap"

@@ -110,6 +110,27 @@ def test_free_points_start_free(scene_factory):
         assert all(np.linalg.norm(s.world.pose(k)[:2, 3] - corner) >= 0.12 - 0.003 for k in s.world.objects)
 
 
+def test_pinned_blocks_start_at_their_points_and_the_rest_keeps_away(scene_factory):
+    for seed in range(3):
+        s = scene_factory("tabletop", seed, blocks="red,green,blue,yellow", bowls="red", stacks="blue/yellow",
+                          at="red:0.45,0.1+yellow:0.62,-0.15")
+        assert s.world.pose("red_block")[:2, 3] == pytest.approx((0.45, 0.1), abs=2e-3)
+        assert s.world.pose("yellow_block")[:2, 3] == pytest.approx((0.62, -0.15), abs=2e-3)  # a tower's bottom
+        assert s.world.pose("blue_block")[:2, 3] == pytest.approx((0.62, -0.15), abs=3e-3)
+        for k in ("green_block", "red_bowl"):
+            for pinned in ((0.45, 0.1), (0.62, -0.15)):
+                assert np.linalg.norm(s.world.pose(k)[:2, 3] - pinned) >= 0.12 - 0.003
+
+
+@pytest.mark.parametrize("value, reason", [
+    ("blue:0.45,0.1", "stands on another block"), ("red:0.45,0.1+red:0.6,0.1", "used twice"),
+    ("red:0.351,0.0", "stick out of the workspace"), ("red:0.45,0.1+green:0.47,0.1", "closer than spacing"),
+    ("red0.45,0.1", "expected NAME:x,y"), ("purple:0.45,0.1", "no block 'purple'")])
+def test_pinned_blocks_that_cannot_stand_there_are_refused(value, reason):
+    with pytest.raises(SceneOptionError, match=reason):
+        make_scene("tabletop", 0, {"blocks": "red,green,blue,yellow", "stacks": "blue/yellow", "at": value}).close()
+
+
 def test_brick_states_are_pyramid_irregulars(scene_factory):
     s = scene_factory("tabletop", 4, blocks="red", bricks=4)
     gt = s.ground_truth()
