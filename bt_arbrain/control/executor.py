@@ -55,7 +55,10 @@ class MotionResult:
 class Tolerances:
     """pos (m), rot (rad): convergence bounds on the measured pose; settle_steps: consecutive
     periods within them after the trajectory ends; settle_timeout (s): give up after that long;
-    max_tracking: largest |q_cmd - q_measured| (rad) before a tracking-fault stop;
+    max_tracking: largest |q_cmd - q_measured| (rad) the arm may lag its command;
+    tracking_grace: how long (s of robot time) the lag may stay above max_tracking before
+    the tracking-fault stop: an arm blocked or pushed away stays away, while a stream that
+    was late for a few periods (a loaded host in front of franky-sim) catches up;
     max_force: bound on |contact force| (N) in free motion (None: unchecked)."""
 
     pos: float = 5e-4
@@ -63,6 +66,7 @@ class Tolerances:
     settle_steps: int = 5
     settle_timeout: float = 1.0
     max_tracking: float = 0.1
+    tracking_grace: float = 0.05
     max_force: float | None = 50.0
 
     def widened_for(self, jitter: TrackingJitter | None) -> "Tolerances":
@@ -109,6 +113,7 @@ class MotionExecutor:
         self.q_command = np.array(start, dtype=float)
         self._steps = 0
         self._settled = 0
+        self._lagging = 0  # consecutive periods the arm has been beyond max_tracking
         self.result: MotionResult | None = None
 
     @property
@@ -130,7 +135,8 @@ class MotionExecutor:
             return True
         q_meas = self.robot.joint_positions()
         lag = float(np.max(np.abs(self.q_command - q_meas)))
-        if lag > self.tol.max_tracking:
+        self._lagging = self._lagging + 1 if lag > self.tol.max_tracking else 0
+        if self._lagging * self.controller.dt > self.tol.tracking_grace:
             raise ControlError(f"tracking fault: the arm is {lag:.3f} rad from its command")
         T, twist = self.trajectory.sample(self.time)
         force = self.robot.contact_force()
