@@ -7,7 +7,8 @@ A command is read in three steps, each in its own place:
    (case, contractions, "top-left", "5cm"), then multi-word expressions are matched
    longest first ("on top of", "other than", "get rid of", "how many"), then single
    words. Politeness and filler ("please", "could you", "go ahead and") are dropped here.
-   A word the lexicon does not know is a refusal that names it, before any parsing;
+   A long word one typo away from exactly one known word is read as that word; any other
+   word the lexicon does not know is a refusal that names it, before any parsing;
 2. the grammar arranges word classes into constructions (`grammar/commands.lark`);
 3. the semantics (`semantics.py`, with `phrases.py` for object phrases) turns a parse
    into goals of the goal language, against the scene.
@@ -19,7 +20,7 @@ Terminal names starting with "_" are connectors the parse tree leaves out.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Iterable
 
 from .base import GroundingError
@@ -47,6 +48,7 @@ class Word:
     meaning: str
     text: str
     plural: bool = False
+    typo: str = ""  # the word as written when it was read as `text`, one typo away
 
 
 # ---- the open classes -------------------------------------------------------------------------
@@ -63,6 +65,11 @@ COLOR_SYNONYMS = {"grey": "gray", "violet": "purple", "lilac": "purple", "lavend
                   "orangish": "orange", "orangey": "orange", "purplish": "purple", "pinkish": "pink",
                   "brownish": "brown", "grayish": "gray", "greyish": "gray", "whitish": "white",
                   "blackish": "black"}
+#: Colour families people name (the painter's colour wheel: red, yellow and blue primary,
+#: their mixtures secondary; red to yellow warm, green to purple cool): a COLOR word that
+#: stands for any of its colours ("the warm-coloured blocks").
+COLOR_GROUPS = {"warm": ("red", "orange", "yellow", "pink"), "cool": ("green", "blue", "purple", "cyan"),
+                "primary": ("red", "yellow", "blue"), "secondary": ("green", "orange", "purple")}
 #: The colour of a concept whose objects the scene reports without one (the pick-place bowl
 #: and the board are white; bricks are tan): what "the white bowl" can still refer to.
 CONCEPT_COLORS = {"bowl": "white", "board": "white", "brick": "tan"}
@@ -98,6 +105,7 @@ VERBS: dict[str, tuple[str, ...]] = {
     "TOUCH": ("touch", "disturb"),
     "COUNT": ("count",),
     "SWAP": ("swap", "switch", "exchange", "interchange", "trade"),
+    "REVERSE": ("reverse", "invert", "flip"),
 }
 #: Superlatives -> what they order by (phrases.SUPERLATIVES).
 SUPERLATIVES = {"closest": "near", "nearest": "near", "farthest": "far", "furthest": "far", "leftmost": "left",
@@ -187,7 +195,7 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "UNDER": ("under", "underneath", "beneath"),
     "NEXTTO": ("beside", "near", "nearby"),
     "BETWEEN": ("between",),
-    "TOP": ("top", "upper"),
+    "TOP": ("top", "upper", "peak", "apex", "summit"),
     "BOTTOM": ("bottom", "lower", "base"),
     "LEFT": ("left",),
     "RIGHT": ("right",),
@@ -238,7 +246,8 @@ _MEANINGS = {"into": "in", "inside": "in", "within": "in", "onto": "on", "upon":
              "piles": "towers", "columns": "towers", "they": "them", "their": "its", "which": "that",
              "who": "that", "these": "the", "those": "the", "this": "the", "color": "colour", "colours": "colour",
              "colors": "colour", "coloured": "colour", "colored": "colour", "tabletop": "table",
-             "workspace": "table", "corresponding": "matching", "near": "beside", "nearby": "beside"}
+             "workspace": "table", "corresponding": "matching", "near": "beside", "nearby": "beside",
+             "peak": "top", "apex": "top", "summit": "top"}
 #: Words dropped before parsing: politeness, filler, particles that add nothing here.
 FILLER = frozenset((
     "please", "pls", "kindly", "now", "just", "simply", "hey", "ok", "okay", "thanks", "thank", "carefully",
@@ -247,6 +256,7 @@ FILLER = frozenset((
     "colored", "coloured", "colorful", "colourful",  # "the coloured blocks": every block has a colour
     "properly", "completely", "fully", "thoroughly", "very", "individually", "respectively", "somewhere",
     "instead", "alright", "quick", "anymore", "exactly", "precisely", "whole", "directly", "yo",
+    "hi", "hiya", "hello", "cheers", "already", "flat",
 ))
 
 #: Multi-word expressions, matched before single words (longest first): words -> (terminal,
@@ -383,7 +393,43 @@ _SPELLING = (
     (r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"\b(\w+)n't\b", r"\1 not"),
     (r"\bi'd\b", "i would"), (r"\bi'm\b", "i am"), (r"\bwe'd\b", "we would"), (r"\byou'd\b", "you would"),
     (r"\blet's\b", "let us"), (r"\b(it|that|there|what|where|here|who|which)'s\b", r"\1 is"),
-    (r"\b(they|you|we)'re\b", r"\1 are"), (r"\b(i|you|we|they)'ll\b", r"\1 will"), (r"'s\b", ""),
+    (r"\b(they|you|we)'re\b", r"\1 are"),
+    # the same contractions typed without the apostrophe ("thats", "isnt", "whatevers")
+    (r"\b(that|there|what|whatever|where|here)s\b", r"\1 is"), (r"\b(is|are|was|were|has|have)nt\b", r"\1 not"),
+    (r"\bcant\b", "can not"), (r"\bim\b", "i am"), (r"\byoure\b", "you are"), (r"\bya\b", "you"),
+    # "i'd love it if the green block ended up on the blue one": a wish
+    (r"\bi would (love|like|prefer) it if\b", r"i would \1"),
+    (r"\bit would be (?:great|nice|good) if\b", "i would like"),
+    (r"\bended up\b", "is"),
+    # "turn the tower upside down", "rebuild it in reverse order": reverse it
+    (r"\b(?:turn|rebuild|restack|stack|build|flip|invert|reverse) ((?:the |that |this |it|them)\w*(?: \w+)?) "
+     r"(?:upside down|(?:back )?in (?:the )?reversed? order|the other way (?:round|around)|in the opposite order)\b",
+     r"reverse \1"),
+    (r"\breverse the order of\b", "reverse"),
+    # "take it back out (of the bowl)": back is out's, not "put it back"
+    (r"\bback (out|off)\b", r"\1"),
+    # "the corner that has no bowl", "a corner without anything on it": a free one
+    (r"\b(corners?|sides?|places?|spots?) (?:that (?:has|have|is|are) no |with no |without (?:a |an |any )?)"
+     r"(?:bowls?|objects?|things?|blocks?|anything|nothing)(?: (?:in|on|at) (?:it|them))?\b", r"free \1"),
+    # "all but the purple one": all except it
+    (r"\ball but\b", "all except"), (r"\beverything but\b", "everything except"),
+    # "whatever is in the red bowl": its contents
+    (r"\b(?:whatever|what)(?:'s| is| are) (?:in|inside)\b", r"the contents of"),
+    # "the reds": the red ones
+    (r"\b(red|green|blue|yellow|orange|purple|pink|cyan|brown|gray|grey|white|black)s\b", r"\1 ones"),
+    # "the block that matches the bowl's colour": the block that matches the bowl
+    (r"\b(match(?:es)?) (the \w+(?: \w+)?)'s colou?r\b", r"\1 \2"),
+    # "at the marked spot", "at the target location": the pyramid's area, the only marked one
+    (r"\bthe (?:marked|target|designated|goal|assigned) (?:spot|location|area|position|place|site|zone)\b",
+     "the pyramid area"),
+    # indifference said aloud, at the end of a clause: leaves open what is open anyway
+    (r",?\s*(?:(?:it|the order|order|the order in between) )?(?:dont|does not|do not) matter"
+     r"(?: which(?: ones?)?| the order| what order| which goes where| about the order)?(?=\s*(?:[,;.!]|$))", ""),
+    (r",?\s*any (?:one|two|three|four|five|six|\d|order)? ?(?:of them )?(?:will do|is fine|are fine|works|is ok)"
+     r"(?=\s*(?:[,;.!]|$))", ""),
+    (r",?\s*if (?:that is|it is|that's|it's) (?:ok|okay|alright|all right|fine)(?=\s*(?:[,;.!?]|$))", ""),
+    (r",?\s*if you (?:dont|do not) mind(?=\s*(?:[,;.!?]|$))", ""),
+    (r"\b(i|you|we|they)'ll\b", r"\1 will"), (r"'s\b", ""),
     (r"s'(\s|$)", r"s\1"),
     (r"(\d)\s*(cm|mm|m|centimeters?|centimetres?|millimeters?|millimetres?|inch(?:es)?)\b", r"\1 \2"),
     (r"\b(top|left|right|bottom|up|upper|lower)\s*-\s*most\b", r"\1most"),
@@ -432,6 +478,8 @@ def _build_words() -> None:
         WORDS[c] = ("COLOR", c)
     for w, c in COLOR_SYNONYMS.items():
         WORDS[w] = ("COLOR", c)
+    for w in COLOR_GROUPS:
+        WORDS[w] = ("COLOR", w)
 
 
 _build_words()
@@ -510,7 +558,10 @@ def tokenize(command: str, scene_nouns: Iterable[str] = ()) -> list[Word]:
             continue
         word = _word(words[i], nouns)
         if word is None:
-            raise UnknownWord(pairs[i][1], first=not out, like=_known_like(words[i], nouns))
+            like = _known_like(words[i], nouns)
+            if len(words[i]) < MIN_CORRECTED or not like:
+                raise UnknownWord(pairs[i][1], first=not out, like=like)
+            word = replace(_word(like, nouns), typo=pairs[i][1])  # "botom": one typo from one known word
         if word.terminal:
             out.append(word)
         i += 1
@@ -534,10 +585,15 @@ def _without_loose_commas(words: list[Word]) -> list[Word]:
 _LONGEST = max(len(k) for k in PHRASES)
 
 
+#: Letters a misspelt word needs for its correction to be read instead of refused: in five
+#: letters or more, one edit from exactly one known word is that word ("botom", "stakc");
+#: a shorter one is only suggested ("bol": bowl? box?), a guess is not what was said.
+MIN_CORRECTED = 5
+
+
 def _known_like(w: str, nouns: dict[str, str]) -> str:
     """The one known word a misspelt `w` (3 letters or more) is one edit away from (a letter
-    added, dropped or changed, or two neighbours swapped), for the refusal to suggest; ""
-    when none or several are. Never acted on: a guess is not what was said."""
+    added, dropped or changed, or two neighbours swapped); "" when none or several are."""
     if len(w) < 3:
         return ""
     # A typo seldom changes the first letter (unless it swaps the first two): without

@@ -236,9 +236,9 @@ class Resolver:
             raise GroundingError("I cannot tell objects apart by size: the blocks are all the same size")
         out = self.of_concept(item.concept)
         if item.colors:
-            out = [o for o in out if color_of(o) in item.colors]
+            out = [o for o in out if color_of(o) in _colors_meant(item.colors)]
         if item.not_colors:
-            out = [o for o in out if color_of(o) not in item.not_colors]
+            out = [o for o in out if color_of(o) not in _colors_meant(item.not_colors)]
         for f in item.filters:
             out = [o for o in out if self.holds(f, o) != f.negated]
         if item.other or item.different:
@@ -455,8 +455,8 @@ class Resolver:
     # ---- filters ----------------------------------------------------------------------------------
     def holds(self, f: Filter, obj: ObjectDescriptor) -> bool:
         """Whether a filter holds of an object now (before negation)."""
-        if f.kind == "color":
-            return color_of(obj) == f.value
+        if f.kind == "color":  # a colour, or a family of them ("that are warm")
+            return color_of(obj) in _colors_meant((f.value,))
         if f.kind == "empty":
             return obj.concept in CONTAINERS and not self.contents(obj.id)
         if f.kind == "stacked":
@@ -623,6 +623,11 @@ def _names(np_: NP, obj: ObjectDescriptor) -> bool:
     the block's") is that object: a plain "the <its noun>"."""
     return (len(np_.items) == 1 and np_.items[0].kind == "noun" and np_.items[0].det in ("", "the")
             and not np_.items[0].colors and not np_.items[0].filters and np_.items[0].concept == obj.concept)
+
+
+def _colors_meant(said: tuple[str, ...]) -> set[str]:
+    """The colours that colour words said stand for (a family such as "warm": each of its)."""
+    return {c for word in said for c in lx.COLOR_GROUPS.get(word, (word,))}
 
 
 def _plural(text: str) -> str:

@@ -54,6 +54,18 @@ class RulesGrounder:
         """The command in the goal language, against the scene (GroundingError otherwise);
         `first`: the scene the command was first grounded in, when this is a replan."""
         words = lx.tokenize(command, {o.concept for o in scene.objects.values()})
+        try:
+            return self._spec(words, command, scene, first)
+        except Answer:
+            raise
+        except GroundingError:
+            typo = next((w for w in words if w.typo), None)
+            if typo is None:
+                raise
+            # the correction did not make sense ("crate" read as "create"): refuse the word as written
+            raise lx.UnknownWord(typo.typo, first=False, like=typo.text) from None
+
+    def _spec(self, words: list[lx.Word], command: str, scene: SceneState, first: SceneState | None) -> TaskSpec:
         question = bool(words) and words[0].text in _QUESTION_WORDS and words[0].terminal != "HOWMANY"
         if question and words[-1].terminal == "QMARK" or question and words[0].terminal == "QWORD":
             raise _question(command)

@@ -110,6 +110,7 @@ class Dest:
     direction: str = ""
     distance: float | str | None = None
     side: str = ""
+    order: "_LineOrder | None" = None  # a line's: from which end to which, the objects listed in order
     position: str = ""
     tower: "Tower | None" = None
     pyramid: "Pyramid | None" = None
@@ -158,7 +159,7 @@ class Step:
     """One step of a command. kind: "put" (movers to dest; verb "take" without a dest
     only picks up), "elided" (verb and maybe dest from the step before), "chain", "tower",
     "pyramid", "line", "sort", "fill", "clean", "leave", "unstack", "swap" (np's two objects,
-    or np's one and other's one, each where the other is)."""
+    or np's one and other's one, each where the other is), "reverse" (np's tower upside down)."""
 
     kind: str
     np: NP | None = None
@@ -233,6 +234,16 @@ class _Side:
 
 
 @dataclass
+class _LineOrder:
+    """"from left to right (: red, green, blue)": the end the line starts at, and the
+    objects in order when listed apart from the line's own phrase."""
+
+    start: str
+    end: str
+    listed: NP | None = None
+
+
+@dataclass
 class _Except:
     np: NP
 
@@ -282,10 +293,14 @@ class Reader(Transformer):
         for x in c:
             if isinstance(x, _Break):
                 after_then = True
-            elif isinstance(x, Step):
-                x.after_then, after_then = after_then, False
-                steps.append(x)
+            for step in x if isinstance(x, list) else [x]:
+                if isinstance(step, Step):
+                    step.after_then, after_then = after_then, False
+                    steps.append(step)
         return Command(steps)
+
+    def so_states(self, c: list) -> list[Step]:
+        return _of(c, Step)
 
     def part_break(self, c: list) -> "_Break":
         return _Break()
@@ -330,6 +345,9 @@ class Reader(Transformer):
     def swap(self, c: list) -> Step:
         nps = _of(c, NP)
         return Step("swap", nps[0], other=nps[1] if len(nps) > 1 else None)
+
+    def reverse(self, c: list) -> Step:
+        return Step("reverse", _first(c, NP))
 
     def want_holds(self, c: list) -> Step:
         holder, held = _of(c, NP)[:2]
@@ -402,7 +420,11 @@ class Reader(Transformer):
 
     def d_line(self, c: list) -> Dest:
         side = _first(c, _Side)
-        return Dest("line", side=side.name if side else "")
+        return Dest("line", side=side.name if side else "", order=_first(c, _LineOrder))
+
+    def line_order(self, c: list) -> _LineOrder:
+        start, end = (t.value for t in _tokens(c, "LEFT", "RIGHT", "TOP", "BOTTOM"))
+        return _LineOrder(start, end, _first(c, NP))
 
     def d_tower(self, c: list) -> Dest:
         return Dest("tower", tower=self._tower(None, c))
@@ -441,6 +463,8 @@ class Reader(Transformer):
     def p_side_bare(self, c: list) -> _Place:
         pos = next(x for x in c if isinstance(x, str) and not isinstance(x, Token))
         return _Place(f"{pos} side", bare=True)
+
+    p_side_the = p_side_bare
 
     def p_middle(self, c: list) -> _Place:
         return _Place("middle")
@@ -754,6 +778,10 @@ class Reader(Transformer):
     def place_superl(self, c: list) -> Order:
         return Order(_tokens(c, "SUPERL")[0].value)
 
+    def on_top(self, c: list) -> Order:
+        """"the block on top": the highest one (of a single tower, its top)."""
+        return Order("high")
+
     def superl_tail(self, c: list) -> Order:
         tok = _tokens(c, "SUPERL")[0]
         ref = _first(c, Ref) or _ref_of(c)
@@ -924,7 +952,7 @@ class Reader(Transformer):
         if side is None:
             pos = [x for x in c if isinstance(x, str) and not isinstance(x, Token)]
             side = _Side(f"{pos[0]} side") if pos else None
-        step = Step("put", _first(c, NP), Dest("line", side=side.name if side else ""))
+        step = Step("put", _first(c, NP), Dest("line", side=side.name if side else "", order=_first(c, _LineOrder)))
         return self._with_mods(step, c)
 
     def sort(self, c: list) -> Step:
@@ -1188,6 +1216,9 @@ class Interpreter:
         self.last: Step | None = None
         self.towers: list[tuple[Tower, Pick, str | None]] = []  # a tower, its members, what it stands on
         self.positions: list[tuple[str, str]] = []
+        self.reversed: list[list[str]] = []  # the stacks "reverse the tower" asks for, bottom first
+        self.one_of_two: list[list[str]] = []  # the candidates of each "one of the two" moved, in order
+        self.other_of_two: list[frozenset[str]] = []  # those that "the other" then named: the two differ
         self.grown: dict[str, str] = {}  # a tower's top block -> what this command stacked on it last
         self.last_source: list[str] = []  # what the latest "out of / off" step took its objects from
         self.progress = 0
@@ -1420,11 +1451,12 @@ class Interpreter:
             if item.of is not None:
                 concept = self._complete(item.of.items, role)[0].concept
             item = replace(item, concept=concept or self._default_noun(role) or "thing", kind="noun")
-        if item.other and item.det == "the" and not item.plural and role != "mover" and self.current is not None \
-                and not self.current.fixed and len(self.current.open) == 1 and len(self.current.open[0][0]) == 2 \
-                and self.current.open[0][1] == 1:
-            # "put one green block on the other": the other of the two that phrase chooses from
-            return Pick([], [(list(self.current.open[0][0]), 1)])
+        two = self._one_of_two() if item.other and item.det == "the" and not item.plural else None
+        if two is not None:
+            # "put one green block on the other", "one green block in the corner and the other
+            # in the middle": the other of the two the last "one of them" chose from
+            self.other_of_two.append(frozenset(two))
+            return Pick([], [(list(two), 1)])
         mentioned = self.mentioned or list(self.discourse.objects)
         if item.other and not self.mentioned and not self.discourse.objects and role == "mover" and \
                 item.kind == "noun" and item.det in ("", "the", "all") and item.plural:
@@ -1442,6 +1474,15 @@ class Interpreter:
         if pick.open and len(pick.open) == 1 and pick.open[0][1] == 1:
             pick.var = f"o{next(self._names)}"
         return pick
+
+    def _one_of_two(self) -> list[str] | None:
+        """The candidates of the latest "one of the two" this command moves: of the step
+        being read, else of a step before."""
+        cur = self.current
+        if cur is not None and not cur.fixed and len(cur.open) == 1 and len(cur.open[0][0]) == 2 \
+                and cur.open[0][1] == 1:
+            return list(cur.open[0][0])
+        return self.one_of_two[-1] if self.one_of_two else None
 
     def _reference(self, np_: NP) -> Pick:
         """What a phrase inside a phrase picks, kept for a later "it"."""
@@ -1520,12 +1561,16 @@ class Interpreter:
         self._check_movable(movers)
         self._mention(movers)
         self.current = movers
+        if not movers.fixed and len(movers.open) == 1 and len(movers.open[0][0]) == 2 and movers.open[0][1] == 1:
+            self.one_of_two.append(movers.open[0][0])
         dest = step.each or step.dest
         if dest is None:
             if step.verb == "take":
                 self._set_antecedent(movers, step.np)
                 return  # picking up only: a later step says where it goes
             raise Incomplete(f"where should {self._words(step.np)} go? name a destination, e.g. 'in the bowl'")
+        if self._same_as_before(dest):  # "..., then move the green one into that same bowl"
+            dest = self.last.dest
         if dest.kind == "there":
             if self.last is None or self.last.dest is None or self.last.dest.kind == "there":
                 raise GroundingError("'there' where? name the destination")
@@ -1540,6 +1585,15 @@ class Interpreter:
         step.dest = dest
         self._send(movers, dest, step)
         self._set_antecedent(movers, step.np)  # after the destination: "put the green block on it" is not itself
+
+    def _same_as_before(self, dest: Dest) -> bool:
+        """Whether `dest` is "the same bowl" (or block) with nothing saying the same as what:
+        the one the step before sent its objects into (onto)."""
+        if dest.kind not in ("in", "on") or dest.np is None or len(dest.np.items) != 1:
+            return False
+        item = dest.np.items[0]
+        before = self.last.dest if self.last is not None else None
+        return item.same and not item.filters and before is not None and before.kind == dest.kind
 
     def _set_antecedent(self, pick: Pick, np_: NP | None) -> None:
         """What a later "it" / "them" refers to; "each" / "every block" lets "it" be each of
@@ -1602,7 +1656,7 @@ class Interpreter:
         elif kind == "shift":
             self._shift(terms, dest)
         elif kind == "line":
-            self._line(terms, dest.side)
+            self._line(terms, dest.side, dest.order)
         elif kind == "tower":
             assert dest.tower is not None
             self._tower(Step("tower", tower=replace(dest.tower, np=step.np)), movers)
@@ -1828,7 +1882,7 @@ class Interpreter:
         name = dest.place
         if name == "pyramid area":
             raise GroundingError("the pyramid area is where the pyramid is built: say 'build a pyramid'")
-        if dest.bare and self.towers:
+        if dest.bare and (self.towers or self.reversed):
             raise GroundingError(f"'the {name.split()[0]}' of the tower or of the table? say 'on top' or 'the "
                                  f"{name}'")
         if len(terms) > 1:
@@ -1881,7 +1935,9 @@ class Interpreter:
             places = replace(places, det="a", order=None)
         if places.same:
             raise GroundingError(f"{len(terms)} objects cannot stand in the same {kind}: one place holds one object")
-        if places.det == "the" and not places.plural:
+        if places.det == "the" and not places.plural and (places.empty or places.other) and len(names) == 1:
+            places = replace(places, det="a")  # "the free corner", "the other corner": the one there is
+        elif places.det == "the" and not places.plural:
             raise GroundingError(f"which {kind}? say e.g. the top left {kind}" if kind == "corner"
                                  else "which side? say e.g. the left side")
         if places.det == "each" or (places.det == "all" and not places.plural):
@@ -1988,17 +2044,42 @@ class Interpreter:
             x, y = (float(v) for v in self.scene.objects[mover].position[:2])
             self._add({"relation": "at", "object": term, "place": [round(x, 3), round(y + dy, 3)]}, mover)
 
-    def _line(self, terms: list[tuple[Any, str]], side: str) -> None:
+    def _line(self, terms: list[tuple[Any, str]], side: str, order: _LineOrder | None = None) -> None:
+        """n objects at the n points along `side`, each at a distinct one; with `order`, the
+        objects in the order said (the line's own phrase, or the list after the order) from
+        its start: "from left to right: red, green, blue"."""
         if not side:
             raise GroundingError("a line along which side? say e.g. 'along the right side'")
         n = len(terms)
         if n > MAX_LINE:
             raise GroundingError(f"a line holds at most {MAX_LINE} objects, not {n}")
-        group = f"line{next(self._names)}"
         points = [{"along": side, "index": k, "count": n} for k in range(n)]
+        if order is not None:
+            in_order = self._line_order(terms, side, order)
+            for k, obj in enumerate(in_order):
+                self._add({"relation": "at", "object": obj, "place": points[k]}, obj)
+            return
+        group = f"line{next(self._names)}"
         for term, mover in terms:
             place: Any = points[0] if n == 1 else {"one_of": points, "distinct": group}
             self._add({"relation": "at", "object": term, "place": place}, mover)
+
+    def _line_order(self, terms: list[tuple[Any, str]], side: str, order: _LineOrder) -> list[str]:
+        """The line's objects from point 0 (the side's bottom or right end: goal language)
+        to its last, as `order` says them."""
+        along = ("bottom", "top") if side in ("left side", "right side") else ("right", "left")
+        if {order.start, order.end} != set(along):
+            raise GroundingError(f"a line along the {side} runs {along[0]} to {along[1]} or back, not "
+                                 f"{order.start} to {order.end}")
+        if any(not mover for _, mover in terms):
+            raise GroundingError("in which order? name the objects of the line")
+        ids = [mover for _, mover in terms]
+        if order.listed is not None:
+            listed = self._pick(order.listed, "mover")
+            if listed.open or sorted(listed.fixed) != sorted(ids):
+                raise GroundingError(f"the order '{order.listed.words()}' should name each object of the line once")
+            ids = list(listed.fixed)
+        return ids if order.start == along[0] else ids[::-1]
 
     def _chain(self, step: Step) -> None:
         ids = []
@@ -2077,18 +2158,43 @@ class Interpreter:
             raise GroundingError("a tower needs at least two objects")
         self.towers.append((tower, members, base))
 
+    def _top_said_or_seen(self) -> str | None:
+        """What "on top" means without a tower of the command's own: the top of the stack
+        the command's `on` goals build ("put red on green and the blue one on top"), else
+        of the one tower that stood when the command was given; None when neither is one."""
+        on = [g.data for g in self.goals if g.data["relation"] == "on"]
+        supports = {g["support"] for g in on if isinstance(g["support"], str)}
+        tops = {g["object"] for g in on if isinstance(g["object"], str) and g["object"] not in supports}
+        if on:
+            return tops.pop() if len(tops) == 1 else None
+        towers = self._towers()
+        return towers[0][-1] if len(towers) == 1 else None
+
     def _finish_towers(self) -> None:
         """Each tower as a chain of `on` goals, top first: named levels fixed (top, bottom,
         middle), the others open over the remaining members, one var per level and the
         levels one distinct group; then `at` for its base when the tower has a place."""
         if self.positions and not self.towers:
-            obj, pos = self.positions[0]
-            raise GroundingError(f"{pos} of what? there is no tower in the command (say e.g. 'on the green block')")
+            for obj, pos in self.positions:
+                if any(pos in ("top", "bottom") and stack[-1 if pos == "top" else 0] == obj
+                       for stack in self.reversed):
+                    continue  # "reverse the tower, so that red is at the bottom": it says so already
+                top = self._top_said_or_seen() if pos == "top" else None
+                if top is None or top == obj:
+                    raise GroundingError(f"{pos} of what? there is no tower in the command (say e.g. 'on the "
+                                         f"green block')")
+                self._add({"relation": "on", "object": obj, "support": top}, obj)
+            return
         for k, (tower, members, base) in enumerate(self.towers):
             pool = members.ids()
             n = members.count
             levels: list[Any] = [None] * n
-            named = list(self.positions) + [(self._one(np_, "tower level"), pos) for np_, pos in tower.positions]
+            # "put the two green blocks on top of each other and then the red one on top": an
+            # object said to go on top of the command's only tower, not among its own, grows it
+            grown = [obj for obj, pos in self.positions if pos == "top" and obj not in pool and obj != base] \
+                if len(self.towers) == 1 else []
+            named = [(obj, pos) for obj, pos in self.positions if obj not in grown]
+            named += [(self._one(np_, "tower level"), pos) for np_, pos in tower.positions]
             named += [(self._one(np_, "tower level"), f"up {j + 1}") for j, np_ in enumerate(tower.above)]
             if len(tower.above) >= n:
                 raise GroundingError(f"a tower of {n} has {n} levels, not {len(tower.above) + 1}")
@@ -2121,6 +2227,8 @@ class Interpreter:
             for upper, lower in zip(levels[:-1], levels[1:]):
                 self._add({"relation": "on", "object": upper, "support": lower},
                           upper if isinstance(upper, str) else "")
+            for upper, lower in zip(grown, [levels[0], *grown]):
+                self._add({"relation": "on", "object": upper, "support": lower}, upper)
             if tower.place:
                 if tower.place == "pyramid area":
                     raise GroundingError("the pyramid area is for the pyramid")
@@ -2213,6 +2321,23 @@ class Interpreter:
                 value = other
             self._add({"relation": relation, "object": obj, PLACEMENT_ROLE[relation]: value}, obj)
 
+    def _reverse(self, step: Step) -> None:
+        """"reverse the tower": the same objects stacked the other way up, the top one at the
+        bottom (where it stands is the composer's choice). The tower is the one that stood
+        when the command was given, so a replan half-way asks for the same order."""
+        members = set(self._pick(step.np, "mover").fixed) if step.np is not None else set()
+        towers = [t for t in self._towers() if members and members <= set(t) and len(members) > 1]
+        if len(towers) != 1:
+            raise GroundingError(f"reverse which tower? {self._words(step.np)} should name one tower of two or "
+                                 f"more objects")
+        upside_down = towers[0][::-1]
+        self.reversed.append(upside_down)
+        self._check_movable(Pick(upside_down))
+        self._mention(Pick(upside_down))
+        self._set_antecedent(Pick(upside_down), None)
+        for lower, upper in zip(upside_down, upside_down[1:]):
+            self._add({"relation": "on", "object": upper, "support": lower}, upper)
+
     def _unstack(self, step: Step) -> None:
         if step.np is None:
             movers = Pick([b for t in self._towers() for b in t[1:]])
@@ -2288,6 +2413,12 @@ class Interpreter:
                 raise Incomplete("where should it go? say where to put it, e.g. 'in the bowl' (holding an object "
                                  "is not a goal)")
             raise GroundingError("nothing to do: the command asks for no change")
+        for k, pair in enumerate(dict.fromkeys(self.other_of_two)):
+            # "one of the red blocks in the bowl and the blue one on the other": one group
+            for g in self.goals:
+                for role, term in g.data.items():
+                    if isinstance(term, dict) and frozenset(term.get("one_of", ())) == pair:
+                        g.data[role] = dict(term, distinct=f"pair{k + 1}")
         relations = {g.data["relation"] for g in self.goals}
         families = {"at_slot": "the pyramid", "clean": "cleaning the board"}
         kinds = {families.get(r, "placing objects") for r in relations}

@@ -292,6 +292,26 @@ def _line_along_side(rng: np.random.Generator, seed: int) -> Made:
     return _scene(_shuffled(rng, blocks)), command, goals
 
 
+@_category("line_in_order", "3-4 blocks in a line along one side in a named order ('from left to right: red, "
+                           "green, blue'), either way along the side", target=False)
+def _line_in_order(rng: np.random.Generator, seed: int) -> Made:
+    side = LINE_SIDES[seed % len(LINE_SIDES)]
+    n = int(rng.integers(3, 5))
+    blocks = _colors(rng, n)  # in the order said
+    # Point 0 of a line is its bottom end (left / right side) or its right end (top / bottom
+    # side): docs/goal-language.md. The order said runs from `start`.
+    ends = ("bottom", "top") if side in ("left side", "right side") else ("right", "left")
+    start, end = ends if rng.integers(2) else ends[::-1]
+    listed = ", ".join(blocks[:-1]) + " and " + blocks[-1]
+    command = _pick(rng, ("line up the {l} blocks along the {s} from {a} to {b}",
+                          "put the blocks in a row along the {s}, from {a} to {b}: {c}",
+                          "arrange the blocks in a line on the {s} of the table from the {a} to the {b}: {c}"))
+    command = command.format(l=listed, s=side, a=start, b=end, c=", ".join(blocks))
+    from_zero = blocks if start == ends[0] else blocks[::-1]
+    goals = [_at(_block(c), {"along": side, "index": k, "count": n}) for k, c in enumerate(from_zero)]
+    return _scene(_shuffled(rng, blocks)), command, goals
+
+
 @_category("sussman", "the Sussman anomaly: C starts on A; the goal is A on B on C")
 def _sussman(rng: np.random.Generator, seed: int) -> Made:
     a, b, c = _colors(rng, 3)
@@ -399,6 +419,20 @@ def _move_tower(rng: np.random.Generator, seed: int) -> Made:
     scene = _scene(_shuffled(rng, blocks), _colors(rng, int(rng.integers(0, 2))), stacks="/".join(tower),
                    free=_free(place))
     return scene, command, goals
+
+
+@_category("reverse_tower", "a tower of 2-3 blocks rebuilt upside down (the top block at the bottom), 1-2 more "
+                           "blocks, 0-1 bowls", target=False)
+def _reverse_tower(rng: np.random.Generator, seed: int) -> Made:
+    n = 2 + seed % 2
+    blocks = _colors(rng, n + int(rng.integers(1, 3)))
+    tower = blocks[:n]  # top first
+    noun = _pick(rng, ("tower", "stack"))
+    command = _pick(rng, ("reverse the {t}", "turn the {t} upside down", "flip the {t}",
+                          "rebuild the {t} in reverse order", "reverse the order of the blocks in the {t}"))
+    goals = _tower([_block(c) for c in reversed(tower)])  # the old bottom on top
+    scene = _scene(_shuffled(rng, blocks), _colors(rng, int(rng.integers(0, 2))), stacks="/".join(tower))
+    return scene, command.format(t=noun), goals
 
 
 #: Points (m) a swapped block may be pinned to: a 5 cm grid inside the place rectangle.

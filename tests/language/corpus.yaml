@@ -1511,3 +1511,170 @@ groups:
   - which block is closest to you?
   - can I see the blocks?
   - does the bowl have a block in it?
+
+# ======================================================================================
+# Round 5: spoken forms (contractions typed without the apostrophe, greetings, "if that's
+# ok", "doesn't matter which", a long word one typo off), "all but", "the reds", "that
+# same bowl", "the one on top", "on top" of the stack being built or standing, "so (that)"
+# states, and reversing a tower
+# ======================================================================================
+- scene: tower
+  expect: [[on, green_block, red_block], [on, blue_block, green_block]]
+  say:
+  - reverse the tower
+  - flip the tower upside down
+  - turn the tower upside down
+  - rebuild the tower in reverse order
+  - reverse the order of the blocks in the tower
+  - could you flip the tower upside down, so the red one's at the bottom and blue's on top
+  - reverse the tower so that red is at the bottom
+- scene: tower
+  refuse: "cannot both go on"
+  say:
+  - reverse the tower so that green is on top
+- scene: four
+  refuse: "no tower"
+  say:
+  - reverse the tower
+- scene: stack
+  refuse: "reverse which tower"
+  say:
+  - invert the red block
+- scene: tower
+  expect: [[at, green_block, {one_of: *free_stack, distinct: p}], [at, red_block, {one_of: *free_stack, distinct: p}]]
+  say:
+  - take the whole tower apart so every block is sitting on the table
+  - Take the tower apart so every block sits directly on the table.
+- scene: stack
+  expect: [[in, red_block, blue_bowl]]
+  say:
+  - go ahead and put the one on top in the blue bowl
+  - put the block on top in the blue bowl
+- scene: stack
+  expect: [[on, yellow_block, red_block]]
+  say:
+  - put the yellow block on top
+- scene: four
+  expect: [[on, red_block, green_block], [on, blue_block, red_block]]
+  say:
+  - put the red block on top of the green block and the blue one on top
+  - put the red block on the green block, then put the blue one on top
+- scene: three
+  refuse: "top of what"
+  say:
+  - put the red block on top
+- scene: matching
+  expect: [[in, red_block, blue_bowl], [in, green_block, blue_bowl]]
+  say:
+  - put the red block in the bowl at the bottom left corner, then move the green one into that same bowl
+  - put the red block in the blue bowl and the green block in the same bowl
+- scene: six
+  expect: [[in, red_block, red_bowl], [in, green_block, red_bowl], [in, blue_block, red_bowl], [in, orange_block, red_bowl]]
+  say:
+  - put all but the purple and the yellow block into the red bowl
+  - put all except the purple and the yellow block into the red bowl
+- scene: pick-place-dupes
+  expect: [[in, blue_block, bowl]]
+  say:
+  - just the blue block in the bowl, leave the reds where they are
+- scene: in-bowls
+  expect: [[on, red_block, yellow_block]]
+  say:
+  - take out whatever's in the red bowl and put it on the yellow block
+  - take out whatever is in the red bowl and put it on the yellow block
+- scene: sussman
+  expect: [[on, red_block, blue_block], [on, blue_block, green_block]]
+  say:
+  - I want red sitting on blue and blue sitting on green
+  - I would like the red block resting on the blue one and the blue one standing on the green one
+- scene: pick-place
+  expect: [[on, green_block, blue_block], [on, red_block, green_block]]
+  say:
+  - I'd love it if the green block ended up sitting on the blue one, and after that put the red one on top of the green
+- scene: pick-place-5
+  expect: [[on, orange_block, yellow_block], [on, red_block, orange_block]]
+  say:
+  - could ya stack the orange block on the yellow one and then put the red on top of the orange
+- scene: three
+  expect: [[on, green_block, red_block], [on, red_block, blue_block]]
+  say:
+  - hiya, could you grab all three blocks and stack them, blue on the botom, red in the middle and green on top
+- scene: three
+  expect: [[in, green_block, yellow_bowl]]
+  say:
+  - put the block thats closest to the bowl into the bowl
+- scene: four
+  expect: [[at, green_block, bottom right corner], [at, red_block, top left corner]]
+  say:
+  - I'd like the green block in the bottom right corner and the red one in the top left corner, if thats ok
+  - I'd like the green block in the bottom right corner and the red one in the top left corner if you don't mind
+- scene: no-bowls
+  expect: [[on, {one_of: *rgby, var: a, distinct: t}, {one_of: *rgby, var: b, distinct: t}], [on, {one_of: *rgby, var: b, distinct: t}, {one_of: *rgby, var: c, distinct: t}], [on, {one_of: *rgby, var: c, distinct: t}, {one_of: *rgby, var: d, distinct: t}]]
+  say:
+  - stack all four blocks, doesnt matter the order
+- scene: mixed
+  expect: [[in, brick_0, red_bowl], [in, brick_1, red_bowl], [in, red_block, red_bowl]]
+  say:
+  - pop both of the flat bricks into the bowl, and after that the red block too
+- scene: in-bowls
+  expect: [[at, blue_block, {one_of: *free_inbowls, distinct: p}], [at, red_block, {one_of: *free_inbowls, distinct: p}]]
+  say:
+  - empty both bowls onto the table, cheers
+- scene: pick-place-5
+  expect: [[in, red_block, bowl], [in, orange_block, bowl], [in, yellow_block, bowl]]
+  say:
+  - Place the warm-coloured blocks in the bowl and leave the cool-coloured ones where they are.
+- scene: pick-place-5
+  expect: [[in, red_block, bowl], [in, yellow_block, bowl], [in, blue_block, bowl]]
+  say:
+  - Move only the primary-coloured boxes into the container.
+- scene: six
+  expect: [[in, green_block, blue_bowl], [in, orange_block, blue_bowl], [in, purple_block, blue_bowl]]
+  say:
+  - Transfer the secondary-coloured blocks into the dish at the top right.
+- scene: six
+  expect: [[in, red_block, green_bowl], [in, orange_block, green_bowl], [in, yellow_block, green_bowl]]
+  say:
+  - put every block that is not cool in the green bowl
+- scene: pick-place
+  refuse: "there is no warm bowl"
+  say:
+  - put the red block in the warm bowl
+- scene: pick-place-5
+  expect: [[at, blue_block, {along: bottom side, index: 0, count: 5}], [at, green_block, {along: bottom side, index: 1, count: 5}], [at, yellow_block, {along: bottom side, index: 2, count: 5}], [at, orange_block, {along: bottom side, index: 3, count: 5}], [at, red_block, {along: bottom side, index: 4, count: 5}]]
+  say:
+  - line up the red, orange, yellow, green and blue blocks along the bottom side from left to right
+  - Arrange all five cubes in a line along the bottom edge of the table, from left to right, red, orange, yellow, green, blue.
+  - put the blocks in a row along the bottom side, from right to left, blue, green, yellow, orange, red
+- scene: three
+  refuse: "runs bottom to top"
+  say:
+  - line up the red, green and blue blocks along the right side from left to right
+- scene: matching
+  expect: [[at, green_block, bottom right corner]]
+  say:
+  - move the green block to the free corner
+  - Move the green block to the only corner that has no bowl.
+  - move the green block to the corner without a bowl
+- scene: two-greens
+  expect: [[at, {one_of: [green_block, green_block_2], distinct: g}, top left corner], [at, {one_of: [green_block, green_block_2], distinct: g}, top right corner], [at, red_block, middle]]
+  say:
+  - Place one green cube in the top left corner and the other in the top right corner, with the red cube in the middle of the table.
+- scene: pick-place-dupes
+  expect: [[in, {one_of: [red_block, red_block_2], distinct: r}, bowl], [on, blue_block, {one_of: [red_block, red_block_2], distinct: r}]]
+  say:
+  - Drop one of the red cubes into the bowl and put the blue cube on top of the other red cube.
+- scene: two-greens
+  expect: [[on, {one_of: [green_block, green_block_2], var: a, distinct: t}, {one_of: [green_block, green_block_2], var: b, distinct: t}], [on, red_block, {one_of: [green_block, green_block_2], var: a, distinct: t}]]
+  say:
+  - put the two green blocks on top of each other and then the red one on top
+  - stack the green blocks and put the red one on top
+- scene: four
+  expect: [[in, yellow_block, yellow_bowl]]
+  say:
+  - Put the block that matches the bowl's colour into the bowl.
+- scene: pyramid-flat
+  expect: pyramid
+  say:
+  - Build a pyramid out of the six bricks at the marked spot.
+  - build a pyramid with three bricks on the bottom, two in the middle and one at the peak

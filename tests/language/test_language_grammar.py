@@ -14,7 +14,7 @@ from bt_arbrain.eval.bench_planning import block, stacked, tabletop
 from bt_arbrain.goal_language import parse_task, task_to_json
 from bt_arbrain.grounding import GroundingError, RulesGrounder, grammar
 from bt_arbrain.grounding import lexicon as lx
-from bt_arbrain.grounding.equivalence import normal_form, same_task
+from bt_arbrain.grounding.equivalence import describe, normal_form, same_task
 from bt_arbrain.grounding.semantics import Discourse
 
 G = RulesGrounder()
@@ -47,8 +47,19 @@ def test_words_are_classified_with_their_meaning():
                                            ("put it in the sun-coloured bowl", "sun-coloured"),
                                            ("kindly juggle everything", "juggle")])
 def test_an_unknown_word_is_refused_by_name(command, word):
-    with pytest.raises(GroundingError, match=f"unknown word '{word}'"):
-        lx.tokenize(command)
+    """"crate" is one edit from "create": read so, the command makes no sense, so the word
+    is refused as written."""
+    assert f"unknown word '{word}'" in refused(command, THREE)
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("stack the blocks with blue on the botom and red on top",
+     "on(red_block, green_block), on(green_block, blue_block)"),
+    ("put the red block in the yelow bowl", "in(red_block, yellow_bowl)"),
+])
+def test_a_long_word_one_typo_from_one_known_word_is_read_as_it(command, expected):
+    assert [w.typo for w in lx.tokenize(command) if w.typo]
+    assert describe(G.to_spec(command, THREE)) == expected
 
 
 @pytest.mark.parametrize("command, suggested", [("put the red blok in the bowl", "block"),
@@ -64,7 +75,7 @@ def test_a_misspelt_word_is_refused_with_the_word_it_is_one_edit_from(command, s
 
 @pytest.mark.parametrize("command", ["put the red block in the basket", "gather the blocks",
                                      "put the gren block in the bowl",  # gren: green or grey
-                                     "put the warm blocks in the bowl"])  # not "arm": a first letter kept
+                                     "put the harm blocks in the bowl"])  # not "arm": a first letter kept
 def test_no_suggestion_when_no_one_word_is_one_edit_away(command):
     with pytest.raises(lx.UnknownWord) as info:
         lx.tokenize(command)

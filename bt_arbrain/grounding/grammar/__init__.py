@@ -46,7 +46,11 @@ MAX_READINGS = 24
 #: than to the verb ("put the block in the bowl on the left"), and one more step. The
 #: classic preference for minimal attachment; readings are kept simplest first.
 COSTS = {"f_in": 1, "f_on": 1, "f_under": 1, "f_rel": 1, "f_table": 1, "f_place": 1, "relclause": 1, "has": 1,
-         "has_not": 1, "ordinal_on": 1, "ref_tail": 1, "part_of": 1, "step": 1, "elided": 1}
+         "has_not": 1, "ordinal_on": 1, "ref_tail": 1, "part_of": 1, "step": 1, "elided": 1,
+         # "the one on top" only where "on top" cannot be where the step puts it
+         "on_top": 2,
+         # "stack the blocks so that red is on green": the tower's states before steps of their own
+         "so_states": 1}
 #: Word classes that only ever join steps: a command is split there.
 STEP_BREAKS = ("_THEN",)
 #: Word classes dropped at either end of a part (", then" leaves a comma behind).
