@@ -108,7 +108,8 @@ VERBS: dict[str, tuple[str, ...]] = {
     "REVERSE": ("reverse", "invert", "flip"),
 }
 #: Superlatives -> what they order by (phrases.SUPERLATIVES).
-SUPERLATIVES = {"closest": "near", "nearest": "near", "farthest": "far", "furthest": "far", "leftmost": "left",
+SUPERLATIVES = {"closest": "near", "nearest": "near", "farthest": "far", "furthest": "far", "farther": "far",
+                "further": "far", "leftmost": "left",
                 "rightmost": "right", "topmost": "top", "uppermost": "top", "bottommost": "bottom",
                 "lowermost": "bottom", "highest": "high", "lowest": "low"}
 #: Size words: every block has the same size, so an order by size is refused (semantics).
@@ -223,6 +224,7 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "_THERE": ("there",),
     "SEE": ("see", "notice"),
     "SOTHAT": ("so",),
+    "IF": ("if",),
     "QWORD": ("what", "why", "when", "how", "does", "do", "did", "whats", "can", "will", "am", "who"),
     "WHERE": ("where",),
     "WAS": ("was", "were", "stood", "sat", "lay", "started"),
@@ -411,6 +413,19 @@ _SPELLING = (
     # "the corner that has no bowl", "a corner without anything on it": a free one
     (r"\b(corners?|sides?|places?|spots?) (?:that (?:has|have|is|are) no |with no |without (?:a |an |any )?)"
      r"(?:bowls?|objects?|things?|blocks?|anything|nothing)(?: (?:in|on|at) (?:it|them))?\b", r"free \1"),
+    # "if there is nothing in the red bowl": if it is empty
+    (r"\bif there (?:is|are) (?:nothing|no \w+) (?:in|inside) (the \w+(?: \w+)?)\b", r"if \1 is empty"),
+    # "its blocks" (of a tower named before): the blocks of it
+    (r"\b(?:its|their) (blocks|cubes|boxes|bricks|pieces|objects)\b", r"the \1 of them"),
+    # "its own bowl": the bowl of its colour; "the loose blocks": those on the table
+    (r"\b(its|their) own (bowls?|dish(?:es)?|containers?)\b", r"\1 matching \2"),
+    (r"\bloose (blocks?|cubes?|boxes|ones?|objects?)\b", r"\1 on the table"),
+    # "every block that has no matching bowl": that does not have one
+    (r"\b(that|which) (?:has|have) no\b", r"\1 dont have a"),
+    # more ways to ask politely
+    (r"\bwould it be possible (?:for you )?to\b", ""), (r"\bwould you be so kind as to\b", ""),
+    (r"\bwhenever you are ready\b,?", ""), (r",?\s*(?:would|will|could|can) you\s*\?", ","),
+    (r"\bi would rather (?:have|see)\b", "i would like"), (r"\bi would love it if you could\b", ""),
     # "all but the purple one": all except it
     (r"\ball but\b", "all except"), (r"\beverything but\b", "everything except"),
     # "whatever is in the red bowl": its contents
@@ -517,10 +532,14 @@ def _spelled(command: str) -> str:
 
 def _raw_words(text: str) -> list[tuple[str, str]]:
     """(word, as written) pairs: hyphenated words split ("top-left" -> "top", "left")
-    except a level spec ("3-2-1"); "." and "!" dropped, ";" a comma."""
+    except a level spec ("3-2-1"); "." and "!" a comma between sentences and dropped at the
+    end, ";" a comma."""
     out: list[tuple[str, str]] = []
-    for tok in _TOKEN.findall(text):
+    tokens = _TOKEN.findall(text)
+    for k, tok in enumerate(tokens):
         if tok in (".", "!"):
+            if any(t not in (".", "!", "?") for t in tokens[k + 1:]):
+                out.append((",", tok))  # "Put the red one in its bowl. Same with the blue."
             continue
         if tok == ";":
             out.append((",", tok))

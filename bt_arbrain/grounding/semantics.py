@@ -38,7 +38,7 @@ import numpy as np
 from lark import Token, Transformer, v_args
 
 from bt_arbrain.catalog import NOT_GRASPABLE, PYRAMID
-from bt_arbrain.goal_language import DIRECTIONS, PLACE_NAMES
+from bt_arbrain.goal_language import DIRECTIONS, LINE_SIDES, PLACE_NAMES
 from bt_arbrain.places import WORKSPACE
 from bt_arbrain.types import SceneState
 
@@ -159,7 +159,8 @@ class Step:
     """One step of a command. kind: "put" (movers to dest; verb "take" without a dest
     only picks up), "elided" (verb and maybe dest from the step before), "chain", "tower",
     "pyramid", "line", "sort", "fill", "clean", "leave", "unstack", "swap" (np's two objects,
-    or np's one and other's one, each where the other is), "reverse" (np's tower upside down)."""
+    or np's one and other's one, each where the other is), "reverse" (np's tower upside down),
+    "many_towers" ("build two towers": the steps after it build them)."""
 
     kind: str
     np: NP | None = None
@@ -174,7 +175,20 @@ class Step:
     containers: NP | None = None
     other: NP | None = None  # swap: the second object ("swap the red block with the blue one")
     clean: Clean | None = None
+    towers: tuple[int, int] = (0, 0)  # "build two towers of three": how many, of how many each (0: unsaid)
+    condition: "Condition | None" = None  # "if the bowl is empty, ...": done only when it holds
     after_then: bool = False  # the step follows "then" / "after that" (not just "and" or a comma)
+
+
+@dataclass
+class Condition:
+    """"if there is a block in the green bowl", "if the bowl is empty": `np` (with what is
+    said of it among its items' filters) names something in the scene as it was when the
+    command was given, or (`negated`) names nothing."""
+
+    np: NP
+    words: str
+    negated: bool = False
 
 
 @dataclass
@@ -290,17 +304,38 @@ class Reader(Transformer):
     def sequence(self, c: list) -> Command:
         steps: list[Step] = []
         after_then = False
+        condition: Condition | None = None
         for x in c:
             if isinstance(x, _Break):
-                after_then = True
+                after_then, condition = True, None  # a condition holds up to the next "then"
             for step in x if isinstance(x, list) else [x]:
                 if isinstance(step, Step):
                     step.after_then, after_then = after_then, False
+                    condition = step.condition = step.condition or condition
                     steps.append(step)
         return Command(steps)
 
     def so_states(self, c: list) -> list[Step]:
         return _of(c, Step)
+
+    @v_args(meta=True)
+    def condition(self, meta: Any, c: list) -> Condition:
+        nps = _of(c, NP)
+        words = self._span(meta)
+        if _tokens(c, "HAS"):  # "if the bowl has a block in it": the bowl that has one
+            kind = "has_on" if any(isinstance(x, _OnIt) for x in c) else "has_in"
+            said = [Filter(kind, nps[1], negated=bool(_tokens(c, "DONT")))]
+        else:
+            said = [x for x in c if isinstance(x, Filter)]
+            said += [f for x in c if isinstance(x, list) for f in x if isinstance(f, Filter)]
+            if any(isinstance(x, Order) for x in c):
+                raise GroundingError(f"'{words}': a condition on an order is not one I can check")
+        negated = bool(_tokens(c, "NOT")) and not _tokens(c, "HAS")
+        np_ = nps[0]
+        if said:
+            items = [replace(i, filters=[*i.filters, *said]) for i in np_.items]
+            np_ = NP(items, np_.excluded)
+        return Condition(np_, words, negated)
 
     def part_break(self, c: list) -> "_Break":
         return _Break()
@@ -309,7 +344,11 @@ class Reader(Transformer):
         return Command([], question=c[0])
 
     def step(self, c: list) -> Step:
-        return _first(c, Step)
+        step = _first(c, Step)
+        condition = _first(c, Condition)
+        if condition is not None:
+            step.condition = condition
+        return step
 
     def _with_mods(self, step: Step, c: list) -> Step:
         step.excepts += [e.np for e in _of(c, _Except)]
@@ -345,6 +384,10 @@ class Reader(Transformer):
     def swap(self, c: list) -> Step:
         nps = _of(c, NP)
         return Step("swap", nps[0], other=nps[1] if len(nps) > 1 else None)
+
+    def towers_said(self, c: list) -> Step:
+        count, *size = (int(float(t.value)) for t in _tokens(c, "NUMBER"))
+        return Step("many_towers", towers=(count, size[0] if size else 0))
 
     def reverse(self, c: list) -> Step:
         return Step("reverse", _first(c, NP))
@@ -1217,6 +1260,8 @@ class Interpreter:
         self.towers: list[tuple[Tower, Pick, str | None]] = []  # a tower, its members, what it stands on
         self.positions: list[tuple[str, str]] = []
         self.reversed: list[list[str]] = []  # the stacks "reverse the tower" asks for, bottom first
+        self.towers_said: tuple[int, int] | None = None  # "build two towers (of two)": (count, size)
+        self.skipped: list[str] = []  # the conditions that did not hold: their steps are not done
         self.one_of_two: list[list[str]] = []  # the candidates of each "one of the two" moved, in order
         self.other_of_two: list[frozenset[str]] = []  # those that "the other" then named: the two differ
         self.grown: dict[str, str] = {}  # a tower's top block -> what this command stacked on it last
@@ -1323,12 +1368,47 @@ class Interpreter:
         return step.np is not None and any(i.kind == "rest" or i.other for i in step.np.items)
 
     def _step(self, step: Step) -> None:
+        if step.condition is not None and not self._holds(step.condition):
+            self.skipped.append(step.condition.words)
+            return
         if step.kind in ("elided", "again"):
             step = self._inherit(step)
         handler = getattr(self, f"_{step.kind}")
         handler(step)
-        if step.kind in ("put", "chain", "tower", "line", "sort") or step.kind == "elided":
+        if step.kind in ("put", "chain", "tower", "line", "sort", "many_towers") or step.kind == "elided":
             self.last = step
+
+    def _holds(self, condition: Condition) -> bool:
+        """Whether a condition holds of the scene the command was first grounded in (a
+        replan half-way must not find "the bowl is empty" false because of its own work);
+        what "there is a block in the bowl" finds is what a later "it" means."""
+        with self._as_first_seen():
+            try:
+                found = self._pick(condition.np, "condition")
+            except GroundingError:  # "if there is a purple block in the bowl": there is none
+                found = Pick()
+            if found.open:
+                raise GroundingError(f"'{condition.words}': a condition names what it is about")
+            # "if there is a block in the green bowl, ... to the right of that bowl": named too
+            said = [f.np for i in condition.np.items for f in i.filters if f.np is not None]
+            for np_ in said:
+                try:
+                    ref = self._pick(np_, "condition")
+                except GroundingError:
+                    continue
+                if len(ref.fixed) == 1 and not ref.open:
+                    self._mention(Pick(self._seen_now_ids(ref.fixed)))
+        found = Pick(self._seen_now_ids(found.ids()))
+        if found.fixed and not condition.negated:
+            self._set_antecedent(found, condition.np)
+            self._mention(found)
+        return bool(found.fixed) != condition.negated
+
+    def _seen_now_ids(self, ids: list[str]) -> list[str]:
+        if self.first_res is None or self.res is self.first_res:
+            return ids
+        alias = self._seen_now(ids) or {}
+        return [alias.get(i, i) for i in ids]
 
     def _inherit(self, step: Step) -> Step:
         """A step without a verb takes the previous step's verb, and its destination when it
@@ -1339,6 +1419,8 @@ class Interpreter:
         prev = self.last or self._previous_step()
         if prev is not None and prev.kind == "tower" and prev.tower is not None and prev.tower.base is not None \
                 and step.dest is not None:
+            return replace(step, kind="put", verb="put")
+        if prev is not None and prev.kind == "many_towers" and step.dest is not None:  # "..., green on red"
             return replace(step, kind="put", verb="put")
         if step.kind == "again" and (prev is None or prev.kind != "put" or prev.dest is None):
             raise Incomplete("do what? the same as which command? say it in full")
@@ -1461,6 +1543,12 @@ class Interpreter:
         if item.other and not self.mentioned and not self.discourse.objects and role == "mover" and \
                 item.kind == "noun" and item.det in ("", "the", "all") and item.plural:
             mentioned = []  # "the remaining blocks" with nothing named before: all of them
+        if item.kind == "noun" and item.det == "the" and not item.plural and item.order is None and self.mentioned:
+            # "... the green bowl, ... to the right of that bowl": of several, the one named before
+            found = [o.id for o in self.res.matches(item, mover, mentioned)]
+            named = [i for i in found if i in self.mentioned and i != mover and i not in self._movers_now()]
+            if len(found) > 1 and len(named) == 1:
+                return Pick(named)
         try:
             pick = self.res.pick(item, mover, mentioned)
         except GroundingError:
@@ -1469,11 +1557,20 @@ class Interpreter:
             return Pick()
         if item.concept and item.kind in ("noun", "elided") and item.concept != "thing" and role == "mover":
             self.noun = item.concept
+        elif role == "mover" and item.kind in ("noun", "elided") and self.noun is None and pick.ids():
+            # "put the red one in its bowl, same with the blue": "one" was a block, so is "the blue"
+            concepts = {self.scene.objects[i].concept for i in pick.ids() if i in self.scene.objects}
+            if len(concepts) == 1:
+                self.noun = concepts.pop()
         elif item.concept and item.kind in ("noun", "elided") and item.concept != "thing" and self.noun is None:
             self.noun = item.concept
         if pick.open and len(pick.open) == 1 and pick.open[0][1] == 1:
             pick.var = f"o{next(self._names)}"
         return pick
+
+    def _movers_now(self) -> list[str]:
+        """The objects of the step being read ("put the red block in the box": not its box)."""
+        return self.current.ids() if self.current is not None else []
 
     def _one_of_two(self) -> list[str] | None:
         """The candidates of the latest "one of the two" this command moves: of the step
@@ -1548,7 +1645,10 @@ class Interpreter:
 
     # ---- steps ------------------------------------------------------------------------------------------
     def _put(self, step: Step) -> None:
-        movers = self._pick(step.np, "mover")
+        try:
+            movers = self._pick(step.np, "mover")
+        except GroundingError:
+            movers = self._from_source(step.np, step.dest)  # or the refusal above
         included = self._complete(step.np.items, "mover")[-1] if step.np is not None else None
         for ex in step.excepts:
             ex = NP([replace(i, det="all") if i.det in ("", "the") and i.kind in ("noun", "elided") else i
@@ -1585,6 +1685,26 @@ class Interpreter:
         step.dest = dest
         self._send(movers, dest, step)
         self._set_antecedent(movers, step.np)  # after the destination: "put the green block on it" is not itself
+
+    def _from_source(self, np_: NP | None, dest: Dest | None) -> Pick:
+        """"take the block out of the red bowl", "take the block off the green one": of the
+        objects the phrase could mean, the one in (on) what it is taken from. Re-raises the
+        phrase's own refusal when that does not make it one."""
+        try:
+            if np_ is None or dest is None or dest.kind != "out" or dest.np is None or len(np_.items) != 1:
+                raise LookupError
+            item = np_.items[0]
+            source = self._pick(dest.np, "container")
+            if item.kind not in ("noun", "elided") or item.plural or len(source.fixed) != 1 or source.open:
+                raise LookupError
+            held = {o for o in self.scene.objects
+                    if source.fixed[0] in (self.res.container(o), self.res.support(o))}
+            found = [o.id for o in self.res.matches(item, None, self.mentioned) if o.id in held]
+            if len(found) != 1:
+                raise LookupError
+            return Pick(found)
+        except (LookupError, GroundingError):
+            return self._pick(np_, "mover")
 
     def _same_as_before(self, dest: Dest) -> bool:
         """Whether `dest` is "the same bowl" (or block) with nothing saying the same as what:
@@ -1885,6 +2005,9 @@ class Interpreter:
         if dest.bare and (self.towers or self.reversed):
             raise GroundingError(f"'the {name.split()[0]}' of the tower or of the table? say 'on top' or 'the "
                                  f"{name}'")
+        if len(terms) > 1 and name in LINE_SIDES:  # "move all the blocks to the right side": a line along it
+            self._line(terms, name)
+            return
         if len(terms) > 1:
             raise GroundingError(f"{len(terms)} objects cannot all stand at the {name}: one place holds one object")
         self._check_place(name)
@@ -2321,6 +2444,9 @@ class Interpreter:
                 value = other
             self._add({"relation": relation, "object": obj, PLACEMENT_ROLE[relation]: value}, obj)
 
+    def _many_towers(self, step: Step) -> None:
+        self.towers_said = step.towers
+
     def _reverse(self, step: Step) -> None:
         """"reverse the tower": the same objects stacked the other way up, the top one at the
         bottom (where it stands is the composer's choice). The tower is the one that stood
@@ -2340,17 +2466,20 @@ class Interpreter:
 
     def _unstack(self, step: Step) -> None:
         if step.np is None:
+            whole = [b for t in self._towers() for b in t]
             movers = Pick([b for t in self._towers() for b in t[1:]])
         else:
             pick = self._pick(step.np, "mover")
             movers = Pick([i for i in pick.fixed if self.res.support(i) is not None])
+            whole = pick.fixed if pick.var == "tower" else movers.fixed
             if pick.open:
                 raise GroundingError("unstack which objects? name them")
         if not movers.fixed:
             raise GroundingError("nothing is stacked: there is no tower to take apart")
         self._check_movable(movers)
         self._mention(movers)
-        self.antecedent = movers
+        # "take the tower apart and put them in a row": them are all of its blocks
+        self.antecedent = Pick(whole)
         if step.dest is None:  # off the stack, onto the table: gives way to where a later step puts it
             self._to_table(self._terms(movers), weak=True)
         else:
@@ -2405,13 +2534,35 @@ class Interpreter:
         return f"there {verb} {len(ids)} {singular}: {listing(ids)} (a question: nothing was moved)"
 
     # ---- the goals together ------------------------------------------------------------------------------
+    def _check_towers_said(self, count: int, size: int) -> None:
+        """"build two towers of two: green on red, and yellow on blue": the steps after it
+        must build that many stacks (of that many objects) of fixed objects."""
+        on = [g.data for g in self.goals if g.data["relation"] == "on"]
+        if not on or any(not isinstance(g["object"], str) or not isinstance(g["support"], str) for g in on):
+            raise GroundingError(f"{count} towers of which objects? say what goes on what, e.g. 'green on red'")
+        above = {g["support"]: g["object"] for g in on}
+        bottoms = [s for s in above if s not in above.values()]
+        heights = []
+        for bottom in bottoms:
+            n, obj = 1, bottom
+            while obj in above:
+                n, obj = n + 1, above[obj]
+            heights.append(n)
+        if len(bottoms) != count or size and any(h != size for h in heights):
+            raise GroundingError(f"{count} towers{f' of {size}' if size else ''} were asked for; what goes on what "
+                                 f"builds {len(bottoms)} of {', '.join(map(str, sorted(heights)))}")
+
     def _finish(self) -> dict[str, Any]:
         """The goals as a task: one goal per object, open objects never an object that has
         a goal of its own, vars used once and groups of one dropped."""
+        if self.towers_said is not None:
+            self._check_towers_said(*self.towers_said)
         if not self.goals:
             if self.antecedent is not None:  # "pick up the red block" and nothing after
                 raise Incomplete("where should it go? say where to put it, e.g. 'in the bowl' (holding an object "
                                  "is not a goal)")
+            if self.skipped:
+                raise GroundingError(f"nothing to do: '{self.skipped[0]}' does not hold")
             raise GroundingError("nothing to do: the command asks for no change")
         for k, pair in enumerate(dict.fromkeys(self.other_of_two)):
             # "one of the red blocks in the bowl and the blue one on the other": one group

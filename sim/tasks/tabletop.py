@@ -435,6 +435,22 @@ def _reverse_tower(rng: np.random.Generator, seed: int) -> Made:
     return scene, command.format(t=noun), goals
 
 
+@_category("conditional", "'if the X bowl is empty, put the A block in it, then put C on D': one bowl holds a "
+                         "block, the other not; the condition is about either (so it holds on half the seeds)",
+           target=False)
+def _conditional(rng: np.random.Generator, seed: int) -> Made:
+    a, held, c, d = _colors(rng, 4)
+    empty, full = _colors(rng, 2)
+    asked = empty if seed % 2 == 0 else full
+    command = _pick(rng, ("if the {b} bowl is empty, put the {a} block in it, then put the {c} block on the {d} block",
+                          "if there is nothing in the {b} bowl, put the {a} block in it; after that, stack the {c} "
+                          "block on the {d} block"))
+    goals = [_in(_block(a), _bowl(asked))] if asked == empty else []
+    goals.append(_on(_block(c), _block(d)))
+    scene = _scene(_shuffled(rng, [a, held, c, d]), _shuffled(rng, [empty, full]), inbowl=f"{held}/{full}")
+    return scene, command.format(a=a, b=asked, c=c, d=d), goals
+
+
 #: Points (m) a swapped block may be pinned to: a 5 cm grid inside the place rectangle.
 _SWAP_GRID = [(x, y) for x in (0.42, 0.47, 0.52, 0.57, 0.62) for y in (-0.20, -0.15, -0.10, -0.05, 0.0, 0.05, 0.10,
                                                                         0.15, 0.20)]

@@ -1678,3 +1678,84 @@ groups:
   say:
   - Build a pyramid out of the six bricks at the marked spot.
   - build a pyramid with three bricks on the bottom, two in the middle and one at the peak
+- scene: no-bowls
+  expect: [[on, green_block, red_block], [on, yellow_block, blue_block]]
+  say:
+  - "Build two towers of two: green on red, and yellow on blue."
+  - build two towers, green on red and yellow on blue
+  - "make two stacks: the green block on the red one and the yellow block on the blue one"
+- scene: no-bowls
+  refuse: "2 towers of 3 were asked for"
+  say:
+  - "build two towers of three: green on red, and yellow on blue"
+- scene: no-bowls
+  refuse: "towers of which objects"
+  say:
+  - build two towers
+- scene: four
+  expect: [[in, red_block, yellow_bowl], [at, blue_block, {of: yellow_bowl, direction: below}]]
+  say:
+  - If the bowl is empty, put the red block in it; after that, set the blue block in front of the bowl.
+- scene: in-bowls
+  expect: [[at, blue_block, {of: green_bowl, direction: right}]]
+  say:
+  - If there is a block in the green bowl, take it out and put it to the right of that bowl.
+- scene: in-bowls
+  refuse: "'if the red bowl is empty' does not hold"
+  say:
+  - if the red bowl is empty, put the green block in it
+- scene: in-bowls
+  expect: [[on, green_block, yellow_block]]
+  say:
+  - if there is nothing in the red bowl, put the yellow block in it, then put the green block on the yellow block
+  - if the red bowl is empty, put the yellow block in it, then put the green block on the yellow block
+- scene: in-bowls
+  expect: [[in, yellow_block, green_bowl]]
+  say:
+  - if the red block is in the red bowl, put the yellow block in the green bowl
+- scene: in-bowls
+  refuse: "does not hold"
+  say:
+  - if the red block is not in the red bowl, put the yellow block in the green bowl
+  - if there is a purple block in a bowl, put it on the table
+- scene: in-bowls
+  expect: [[at, red_block, top side]]
+  say:
+  - take the block out of the red bowl and put it on the top side of the table
+- scene: stack
+  expect: [[in, red_block, blue_bowl]]
+  say:
+  - take the block off the green block and put it in the bowl
+- scene: four
+  expect: [[at, red_block, {one_of: *line_right4, distinct: l}], [at, green_block, {one_of: *line_right4, distinct: l}], [at, blue_block, {one_of: *line_right4, distinct: l}], [at, yellow_block, {one_of: *line_right4, distinct: l}]]
+  say:
+  - move all blocks to the right side of the table
+- scene: tower
+  expect: [[at, red_block, {one_of: *line_bottom_3, distinct: l}], [at, green_block, {one_of: *line_bottom_3, distinct: l}], [at, blue_block, {one_of: *line_bottom_3, distinct: l}]]
+  say:
+  - unstack the tower and place its blocks in a row along the bottom edge
+  - take the tower apart and put them in a row along the bottom edge
+- scene: matching
+  expect: [[in, red_block, red_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - Put the red one in its own bowl. Same with the blue.
+- scene: in-bowls
+  expect: [[in, green_block, red_bowl], [in, yellow_block, red_bowl]]
+  say:
+  - put the loose blocks in the red bowl
+- scene: pick-place
+  expect: [[in, red_block, bowl]]
+  say:
+  - Would it be possible to pop the red block into the bowl for me, please?
+- scene: pick-place-5
+  expect: [[in, yellow_block, bowl], [in, orange_block, bowl]]
+  say:
+  - I'd rather have the yellow and orange cubes sitting in the bowl, if you don't mind.
+- scene: tower
+  expect: [[on, green_block, red_block], [on, blue_block, green_block]]
+  say:
+  - Reverse the tower for me, would you? Red should end up at the bottom.
+- scene: two-greens
+  expect: [[at, green_block, top left corner]]
+  say:
+  - move the green block that's farther from the red block to the top left corner
