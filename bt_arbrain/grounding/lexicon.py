@@ -225,6 +225,8 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "SEE": ("see", "notice"),
     "SOTHAT": ("so",),
     "IF": ("if",),
+    "OTHERWISE": ("otherwise", "else"),
+    "_ONCE": ("once",),
     "QWORD": ("what", "why", "when", "how", "does", "do", "did", "whats", "can", "will", "am", "who"),
     "WHERE": ("where",),
     "WAS": ("was", "were", "stood", "sat", "lay", "started"),
@@ -354,6 +356,7 @@ _phrases("WHEREITIS", "in place", "where it is", "where they are", "where it sta
          "in its current position", "where it currently is", "where they currently are", "in position",
          "where it is now", "where they are now", "as is")
 _phrases("SOTHAT", "so that", "so that", "such that", "in such a way that", "in a way that", "so as to have")
+_phrases("OTHERWISE", "otherwise", "if not", "or else", "and if not", "and otherwise", "but otherwise", "or otherwise")
 _phrases("EACHOTHER", "each other", "each other", "one another")
 _phrases("NUMBER", "2", "a couple of", "a pair of", "couple of", "pair of")
 _phrases("NUMBER", "3", "a trio of")
@@ -389,6 +392,7 @@ _PHRASE_NOUNS = {"board": "board", "white board": "board", "dry erase board": "b
 #: Spelling normalisation before words are looked up: (pattern, replacement), in order.
 _SPELLING = (
     (r"[\u2019`\u2018]", "'"),
+    (r"\b(left|right)[- ]hand\b", r"\1"),
     # "the red block's left": the left of the red block (before "'s" is dropped)
     (r"\b(?:the )?((?:\w+ )?(?:block|cube|box|bowl|dish|brick|one))'s (left|right)( side)?\b", r"the \2 of the \1"),
     (r"\b(do|does|did)\s+not\b", "dont"), (r"\b(do|does|did)n'?t\b", "dont"),
@@ -426,10 +430,32 @@ _SPELLING = (
     (r"\bwould it be possible (?:for you )?to\b", ""), (r"\bwould you be so kind as to\b", ""),
     (r"\bwhenever you are ready\b,?", ""), (r",?\s*(?:would|will|could|can) you\s*\?", ","),
     (r"\bi would rather (?:have|see)\b", "i would like"), (r"\bi would love it if you could\b", ""),
+    # "the green block that's closer to the red one" (of two): the closest
+    (r"\b(that|which) (is|are) (closer|nearer) to\b", r"\1 \2 closest to"),
+    # "..., but before that / but first, take the blue one out": one more step (the goals
+    # are a state; the composer orders what must come first)
+    (r",?\s*\b(?:but )?(?:before (?:that|this|doing that|you do that|doing so)|first of all|first)\s*,?\s*"
+     r"(?=(?:put|place|move|take|get|set|stack|grab|pick|lift|remove|drop|bring)\b)", ", "),
+    # a label before the command: "Test: blue block -> middle", "Goal: ..."
+    (r"^\s*(?:test|goal|task|command|instruction|objective|request)\s*:\s*", ""),
+    # "switch where the red and blue blocks are": swap them
+    (r"\b(swap|switch|exchange) where (the [\w ]+?) (?:are|sit|stand|lie)\b", r"\1 \2"),
+    # "clear off the red block": everything off it; "clear the red bowl": empty it
+    (r"\bclear (?:off )?(the (?:\w+ )?(?:block|cube|box|brick))\b", r"take everything off \1"),
+    (r"\bclear (?:out )?(the (?:\w+ )?(?:bowl|dish|container))\b", r"empty \1"),
+    # "get the blue one out of there": out of what holds it
+    (r"\bout of there\b", "off"),
+    # "put green on its left": on the left of it
+    (r"\b(on|to|at) its (left|right)\b", r"\1 the \2 of it"),
+    # "a 3 2 1 pyramid"
+    (r"\b3 2 1\b", "3-2-1"),
     # "all but the purple one": all except it
     (r"\ball but\b", "all except"), (r"\beverything but\b", "everything except"),
     # "whatever is in the red bowl": its contents
     (r"\b(?:whatever|what)(?:'s| is| are) (?:in|inside)\b", r"the contents of"),
+    # "stack blocks: blue bottom, red top": at the bottom, on top
+    (r"\b(red|green|blue|yellow|orange|purple|pink|cyan|brown|gray|grey|white|black) (top|bottom)"
+     r"(?=\s*(?:[,;.!]|and\b|$))", r"\1 at the \2"),
     # "the reds": the red ones
     (r"\b(red|green|blue|yellow|orange|purple|pink|cyan|brown|gray|grey|white|black)s\b", r"\1 ones"),
     # "the block that matches the bowl's colour": the block that matches the bowl
@@ -452,7 +478,7 @@ _SPELLING = (
     (r":", ","),  # "build a tower: red at the bottom, ..."
     # corners said from the robot's seat: back / far = top, front / near = bottom
     (r"\b(back|far) (left|right)\b", r"top \2"), (r"\b(front|near) (left|right)\b", r"bottom \2"),
-    (r"\b(top|bottom) (middle|centre|center)\b", r"\1 side"), (r"\b(left|right)[- ]hand\b", r"\1"),
+    (r"\b(top|bottom) (middle|centre|center)\b", r"\1 side"),
     (r"\bthe corner (?:at|in|on) the (top|bottom) (left|right)\b", r"the \1 \2 corner"),
     (r"\bdown the (left|right|top|bottom) (side|edge)\b", r"along the \1 \2"),  # "in a line down the right side"
     (r"\bto the top of the (tower|stack|pile)\b", r"on top of the \1"),  # "add X to the top of the tower"
@@ -586,6 +612,9 @@ def tokenize(command: str, scene_nouns: Iterable[str] = ()) -> list[Word]:
         i += 1
     if out and out[0].text == "so":  # "so, put ...": a start, not "so that"
         out = out[1:]
+    end = len(out) - (1 if out and out[-1].terminal == "QMARK" else 0)
+    if end > 1 and out[end - 1].terminal == "_THEN":  # "..., could you move it afterwards?": no later step
+        out = out[:end - 1] + out[end:]
     return _without_loose_commas(out)
 
 

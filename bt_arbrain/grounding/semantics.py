@@ -308,6 +308,11 @@ class Reader(Transformer):
         for x in c:
             if isinstance(x, _Break):
                 after_then, condition = True, None  # a condition holds up to the next "then"
+            if isinstance(x, _Otherwise):
+                if condition is None:
+                    raise GroundingError("otherwise than what? 'otherwise' follows an 'if ...'")
+                condition = replace(condition, negated=not condition.negated,
+                                    words=f"otherwise than {condition.words}")
             for step in x if isinstance(x, list) else [x]:
                 if isinstance(step, Step):
                     step.after_then, after_then = after_then, False
@@ -336,6 +341,9 @@ class Reader(Transformer):
             items = [replace(i, filters=[*i.filters, *said]) for i in np_.items]
             np_ = NP(items, np_.excluded)
         return Condition(np_, words, negated)
+
+    def otherwise(self, c: list) -> "_Otherwise":
+        return _Otherwise()
 
     def part_break(self, c: list) -> "_Break":
         return _Break()
@@ -1110,6 +1118,11 @@ class _Break:
     """Where "then" / "after that" joined two parts of the command."""
 
 
+class _Otherwise:
+    """Where "otherwise" turned the condition before round: the steps after it are done
+    when it does not hold."""
+
+
 class _InIt:
     pass
 
@@ -1370,6 +1383,11 @@ class Interpreter:
     def _step(self, step: Step) -> None:
         if step.condition is not None and not self._holds(step.condition):
             self.skipped.append(step.condition.words)
+            if step.np is not None and step.kind == "put":  # "..., otherwise put it in the red bowl"
+                try:
+                    self._set_antecedent(self._pick(step.np, "mover"), step.np)
+                except GroundingError:
+                    pass
             return
         if step.kind in ("elided", "again"):
             step = self._inherit(step)
@@ -1767,7 +1785,7 @@ class Interpreter:
                 terms = self._out_of(movers, dest.np)
             self._to_table(terms, weak=kind == "out")
         elif kind == "place":
-            self._at_place(terms, dest)
+            self._at_place(terms, dest, step.np)
         elif kind == "places":
             assert dest.places is not None
             self._at_places(terms, dest.places, movers)
@@ -1994,7 +2012,7 @@ class Interpreter:
         if covered is not None:
             raise GroundingError(f"the {name} is covered by {covered}: choose another place")
 
-    def _at_place(self, terms: list[tuple[Any, str]], dest: Dest) -> None:
+    def _at_place(self, terms: list[tuple[Any, str]], dest: Dest, np_: NP | None = None) -> None:
         if dest.side:
             raise GroundingError(f"which {dest.side} corner? say e.g. "
                                  + (f"the {dest.side} left corner" if dest.side in ("top", "bottom")
@@ -2005,7 +2023,9 @@ class Interpreter:
         if dest.bare and (self.towers or self.reversed):
             raise GroundingError(f"'the {name.split()[0]}' of the tower or of the table? say 'on top' or 'the "
                                  f"{name}'")
-        if len(terms) > 1 and name in LINE_SIDES:  # "move all the blocks to the right side": a line along it
+        if len(terms) > 1 and name in LINE_SIDES and np_ is not None and len(np_.items) == 1:
+            # "move all the blocks to the right side": a line along it (not a list of named
+            # ones: "the green block on the left side and the red one" is one on each)
             self._line(terms, name)
             return
         if len(terms) > 1:

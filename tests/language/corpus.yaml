@@ -1759,3 +1759,53 @@ groups:
   expect: [[at, green_block, top left corner]]
   say:
   - move the green block that's farther from the red block to the top left corner
+- scene: in-bowls
+  expect: [[at, yellow_block, top left corner]]
+  say:
+  - if the red bowl is empty put the yellow block in it otherwise put the yellow block in the top left corner
+- scene: in-bowls
+  expect: [[in, yellow_block, red_bowl]]
+  say:
+  - if the green bowl is empty, put the yellow block in it, otherwise put it in the red bowl
+- scene: in-bowls
+  expect: [[on, yellow_block, red_block]]
+  say:
+  - if the red block is in the red bowl, put the yellow block on it, otherwise put the yellow block in the red bowl
+- scene: pick-place
+  refuse: "otherwise than what"
+  say:
+  - put the red block in the bowl, otherwise put it in the bottom right corner
+- scene: mixed
+  expect: [[in, red_block, red_bowl], [at, yellow_cylinder, top left corner]]
+  say:
+  - Once the red block is in the bowl, could you move the cylinder to the top left corner afterwards?
+- scene: pick-place
+  expect: [[in, blue_block, bowl], [on, red_block, green_block]]
+  say:
+  - put the blue block in the bowl but before that put the red block on the green one
+- scene: in-bowls
+  expect: [[in, green_block, green_bowl], [at, blue_block, {one_of: *free_inbowls, distinct: p}]]
+  say:
+  - put the green block in its matching bowl, but first get the blue one out of there
+- scene: four
+  expect: [[at, green_block, {of: yellow_bowl, direction: right}]]
+  say:
+  - "Goal: green block adjacent to the yellow bowl, on the bowl's right-hand side."
+  - put the green block on the right-hand side of the bowl
+- scene: pick-place-5
+  expect: [[on, red_block, green_block], [on, green_block, blue_block], [on, blue_block, yellow_block], [on, yellow_block, orange_block]]
+  say:
+  - "stack all five blocks: orange bottom, then yellow, blue, green, red top"
+  - stack all five blocks with orange at the bottom, then yellow, blue, green and red
+- scene: pick-place-dupes
+  expect: [[in, red_block, bowl]]
+  say:
+  - Could you take the red block that's closer to the blue one and drop it in the bowl?
+- scene: pyramid-flat
+  expect: pyramid
+  say:
+  - make a 3 2 1 pyramid with the six bricks in the marked area pls
+- scene: no-bowls
+  expect: [[at, red_block, {one_of: *line_left_4, distinct: l}], [at, green_block, {one_of: *line_left_4, distinct: l}], [at, blue_block, {one_of: *line_left_4, distinct: l}], [at, yellow_block, {one_of: *line_left_4, distinct: l}]]
+  say:
+  - make a line along the left side of the table with all the blocks
