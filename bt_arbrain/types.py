@@ -229,7 +229,7 @@ class ExecutionRecord:
     bindings: dict[str, dict[str, str]] = field(default_factory=dict)  # verified goal -> its open roles' values
     #: S_0, the scene the command was first grounded in: what a command defined by where
     #: things were when it was given ("swap the red and blue blocks") is read against on
-    #: every replan (grounding/semantics.py, Interpreter._swap). None until the first plan.
+    #: every replan (grounding/interpreter.py, Interpreter._swap). None until the first plan.
     first_scene: SceneState | None = None
 
     def is_verified(self, goal_id: str) -> bool:

@@ -37,7 +37,9 @@ from bt_arbrain.control.margin import MarginWatch
 from bt_arbrain.goal_language import GoalLanguageError, parse_task
 from bt_arbrain.grounding import GroundingError, RulesGrounder, make_grounder, task_to_json
 from bt_arbrain.grounding.equivalence import describe, same_task
-from bt_arbrain.grounding.semantics import Answer, Discourse, last_put
+from bt_arbrain.grounding.interpreter import Discourse
+from bt_arbrain.grounding.meaning import Answer
+from bt_arbrain.grounding.reader import last_put
 from bt_arbrain.sim.goal_referee import GoalReferee, default_goals
 from bt_arbrain.sim.truth import placements
 from bt_arbrain.types import SceneState

@@ -10,7 +10,8 @@ A command is read in three steps, each in its own place:
    A long word one typo away from exactly one known word is read as that word; any other
    word the lexicon does not know is a refusal that names it, before any parsing;
 2. the grammar arranges word classes into constructions (`grammar/commands.lark`);
-3. the semantics (`semantics.py`, with `phrases.py` for object phrases) turns a parse
+3. the reader (`reader.py`) turns a parse into the command's meaning (`meaning.py`), and
+   the interpreter (`interpreter.py`, with `phrases.py` for object phrases) turns that
    into goals of the goal language, against the scene.
 
 To add a word, add it to the table of its class below (a synonym takes the meaning of the
@@ -112,7 +113,7 @@ SUPERLATIVES = {"closest": "near", "nearest": "near", "farthest": "far", "furthe
                 "further": "far", "leftmost": "left",
                 "rightmost": "right", "topmost": "top", "uppermost": "top", "bottommost": "bottom",
                 "lowermost": "bottom", "highest": "high", "lowest": "low"}
-#: Size words: every block has the same size, so an order by size is refused (semantics).
+#: Size words: every block has the same size, so an order by size is refused (interpreter).
 SIZES = ("largest", "biggest", "smallest", "tallest", "shortest", "heaviest", "lightest", "big", "small", "large",
          "little", "tiny", "huge", "bigger", "smaller", "larger")
 NUMBERS = {w: i for i, w in enumerate(("zero", "one", "two", "three", "four", "five", "six", "seven", "eight",

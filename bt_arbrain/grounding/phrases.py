@@ -1,4 +1,4 @@
-"""Object phrases: what a noun phrase means (`NP`, built by `semantics.Reader` from the
+"""Object phrases: what a noun phrase means (`NP`, built by `reader.Reader` from the
 parse) and which objects of a scene it picks (`Resolver`).
 
 A phrase is a list of items ("the red block and the blue one"), less an exclusion

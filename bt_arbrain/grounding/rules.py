@@ -3,8 +3,8 @@ declared grammar into the goal language.
 
     words   = lexicon.tokenize(command)           # word classes; unknown words refused by name
     trees   = grammar.parse(words)                 # every reading (lark's Earley parser)
-    meaning = semantics.Reader(words).transform(t) # per reading: steps, phrases, destinations
-    spec    = semantics.Interpreter(scene).task()  # per reading: goals against the scene
+    meaning = reader.Reader(words).transform(t)    # per reading: steps, phrases, destinations
+    spec    = interpreter.Interpreter(scene).task()  # per reading: goals against the scene
     task    = resolve_task(spec) -> validate_task -> drop_verified
 
 Readings that fail are dropped; readings that succeed must agree (same goals up to order
@@ -27,8 +27,10 @@ from . import lexicon as lx
 from .base import GroundingError, drop_verified
 from .equivalence import describe, same_task
 from .goals import pyramid_slots
+from .interpreter import Discourse, Interpreter
+from .meaning import Answer, Incomplete
+from .reader import Reader
 from .resolve import resolve_task
-from .semantics import Answer, Discourse, Incomplete, Interpreter, Reader
 from .validate import validate_task
 
 #: Words that open a question ("how many" is answered; the others are refused).

@@ -15,7 +15,7 @@ from bt_arbrain.goal_language import parse_task, task_to_json
 from bt_arbrain.grounding import GroundingError, RulesGrounder, grammar
 from bt_arbrain.grounding import lexicon as lx
 from bt_arbrain.grounding.equivalence import describe, normal_form, same_task
-from bt_arbrain.grounding.semantics import Discourse
+from bt_arbrain.grounding.interpreter import Discourse
 
 G = RulesGrounder()
 
