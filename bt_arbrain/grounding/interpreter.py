@@ -471,6 +471,9 @@ class Interpreter:
         if item.det == "all":
             return Pick(ids)
         if item.det == "both":
+            taken_from = list(dict.fromkeys([*ids, *self.last_source]))
+            if len(ids) != 2 and len(taken_from) == 2:  # "move green off red, then put both in the bowl"
+                ids = taken_from
             if len(ids) != 2:
                 raise GroundingError(f"'both of them': they are {len(ids)}")
             return Pick(ids)

@@ -603,6 +603,8 @@ def tokenize(command: str, scene_nouns: Iterable[str] = ()) -> list[Word]:
             i += n
             continue
         word = _word(words[i], nouns)
+        if word is None and re.search(r"([a-z])\1\1", words[i]):  # "pleeease", "sooo": drawn out
+            word = _word(re.sub(r"([a-z])\1{2,}", r"\1", words[i]), nouns)
         if word is None:
             like = _known_like(words[i], nouns)
             if len(words[i]) < MIN_CORRECTED or not like:

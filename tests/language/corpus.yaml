@@ -1809,3 +1809,15 @@ groups:
   expect: [[at, red_block, {one_of: *line_left_4, distinct: l}], [at, green_block, {one_of: *line_left_4, distinct: l}], [at, blue_block, {one_of: *line_left_4, distinct: l}], [at, yellow_block, {one_of: *line_left_4, distinct: l}]]
   say:
   - make a line along the left side of the table with all the blocks
+- scene: sussman
+  expect: [[in, green_block, blue_bowl], [in, red_block, blue_bowl]]
+  say:
+  - move green off red, then put both in the blue bowl
+- scene: matching
+  expect: [[in, red_block, green_bowl], [in, blue_block, green_bowl]]
+  say:
+  - pick up the red and the blue block and put both in the green bowl
+- scene: pick-place
+  expect: [[in, red_block, bowl]]
+  say:
+  - put the red one in the bowl pleeease
