@@ -14,6 +14,7 @@ import hashlib
 import json
 import multiprocessing as mp
 import multiprocessing.connection
+import signal
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -187,6 +188,9 @@ def validate_real_trials(keys: Iterable[TrialKey]) -> None:
 
 
 def _child(conn: mp.connection.Connection, run_trial: TrialFn, key: TrialKey, stamp: dict[str, str]) -> None:
+    # Ctrl-C reaches the whole process group: the parent stops the campaign (and terminates
+    # this process), so the trial must not die here with a traceback of its own.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         conn.send(execute_trial(run_trial, key, stamp))
     finally:

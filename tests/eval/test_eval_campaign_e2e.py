@@ -33,3 +33,32 @@ def test_real_two_trial_campaign(tmp_path):
     assert (cond["scene"], cond["n"]) == ("pick-place", 2)
     assert summary["calibration"] is not None and summary["calibration"]["n"] > 0
     assert "bt_arbrain [Full, planner=rules]" in paths["markdown"].read_text()
+
+
+@pytest.mark.slow
+def test_ctrl_c_stops_a_campaign_on_one_line_with_no_trial_left_running(tmp_path):
+    """Ctrl-C reaches the whole process group: the campaign says so on one line (exit 130),
+    the trial processes print no traceback of their own and none outlives the campaign."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-m", "bt_arbrain.cli", "eval", "--scene", "pick-place", "--trials", "2",
+                             "--workers", "2", "--out", str(tmp_path / "run")], start_new_session=True,
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    time.sleep(6.0)  # both trials are under way (each takes about 12 s)
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 130 and "Traceback" not in err and err.strip().endswith("arbrain: interrupted"), err
+    deadline = time.monotonic() + 10.0
+    while time.monotonic() < deadline:  # the group empties: no trial process left behind
+        try:
+            os.killpg(proc.pid, 0)
+        except ProcessLookupError:
+            break
+        time.sleep(0.2)
+    else:
+        pytest.fail("a process of the campaign outlived it")
