@@ -477,6 +477,9 @@ _SPELLING = (
     (r"\b(top|left|right|bottom|up|upper|lower)\s*-\s*most\b", r"\1most"),
     (r"\bup\s*most\b", "uppermost"), (r"\bupmost\b", "uppermost"),
     (r":", ","),  # "build a tower: red at the bottom, ..."
+    # "the corner of up right", "the up left corner": the top right / top left corner
+    (r"\bthe corner (?:of|at|in|on) (?:the )?(up|upper|top|down|lower|bottom) (left|right)\b", r"the \1 \2 corner"),
+    (r"\b(?:up|upper) (left|right) corner\b", r"top \1 corner"), (r"\bdown (left|right) corner\b", r"bottom \1 corner"),
     # corners said from the robot's seat: back / far = top, front / near = bottom
     (r"\b(back|far) (left|right)\b", r"top \2"), (r"\b(front|near) (left|right)\b", r"bottom \2"),
     (r"\b(top|bottom) (middle|centre|center)\b", r"\1 side"),

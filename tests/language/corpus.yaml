@@ -1821,3 +1821,8 @@ groups:
   expect: [[in, red_block, bowl]]
   say:
   - put the red one in the bowl pleeease
+- scene: pick-place
+  expect: [[at, blue_block, top right corner]]
+  say:
+  - Please you put blue block at the corner of up right.
+  - put the blue block in the up right corner
