@@ -220,7 +220,7 @@ class Interpreter:
             step = self._inherit(step)
         handler = getattr(self, f"_{step.kind}")
         handler(step)
-        if step.kind in ("put", "chain", "tower", "line", "sort", "many_towers") or step.kind == "elided":
+        if step.kind in ("put", "chain", "tower", "line", "sort", "many_towers", "reverse") or step.kind == "elided":
             self.last = step
 
     def _holds(self, condition: Condition) -> bool:
@@ -267,6 +267,8 @@ class Interpreter:
             return replace(step, kind="put", verb="put")
         if prev is not None and prev.kind == "many_towers" and step.dest is not None:  # "..., green on red"
             return replace(step, kind="put", verb="put")
+        if prev is not None and prev.kind == "reverse" and step.dest is not None and step.dest.kind == "position":
+            return replace(step, kind="put", verb="put")  # "flip the tower: red at the bottom, ...": a check
         if step.kind == "again" and (prev is None or prev.kind != "put" or prev.dest is None):
             raise Incomplete("do what? the same as which command? say it in full")
         if prev is None or prev.kind not in ("put",):
@@ -1149,8 +1151,9 @@ class Interpreter:
         levels one distinct group; then `at` for its base when the tower has a place."""
         if self.positions and not self.towers:
             for obj, pos in self.positions:
-                if any(pos in ("top", "bottom") and stack[-1 if pos == "top" else 0] == obj
-                       for stack in self.reversed):
+                ends = {"top": -1, "bottom": 0, "middle": None}
+                if pos in ends and any(stack[len(stack) // 2 if ends[pos] is None else ends[pos]] == obj
+                                       and (pos != "middle" or len(stack) % 2) for stack in self.reversed):
                     continue  # "reverse the tower, so that red is at the bottom": it says so already
                 top = self._top_said_or_seen() if pos == "top" else None
                 if top is None or top == obj:

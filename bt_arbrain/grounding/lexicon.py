@@ -213,7 +213,8 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "PYRAMID": ("pyramid",),
     "ROW": ("row", "line"),
     "ROWS": ("rows", "lines"),
-    "IS": ("is", "are", "be", "sits", "sit", "sitting", "lies", "lie", "lying", "rests", "resting", "stands",
+    "IS": ("is", "are", "be", "sits", "sit", "sitting", "balanced", "lies", "lie", "lying", "rests", "resting",
+           "stands",
            "standing", "located", "placed", "positioned", "currently",
            # "I'd like the green block moved to the corner": the state a move leaves
            "moved", "dropped", "brought", "carried", "shifted", "relocated", "transferred"),
@@ -450,6 +451,62 @@ _SPELLING = (
     (r"\b(on|to|at) its (left|right)\b", r"\1 the \2 of it"),
     # "a 3 2 1 pyramid"
     (r"\b3 2 1\b", "3-2-1"),
+    # orders left open, said aloud: "in either order", "the order below it doesn't matter"
+    (r",?\s*\bin (?:either|any) order\b", ""), (r",\s*(?:either|any) order(?=\s*(?:[,;.!?]|$))", ""),
+    (r"[,;]?\s*\b(?:and )?the order(?: (?:of|below|above|under|in between|between|beneath)(?: \w+){0,3})?"
+     r" (?:dont|does not|do not|is not important|is up to you)(?: matter)?\b", ""),
+    # "a tower whose bottom block is the blue one": with the blue one at the bottom
+    (r"\bwhose (top|bottom|base) (?:block|cube|box|one|level)? ?is (the \w+(?: one| block| cube| box)?)\b",
+     r"with \2 at the \1"),
+    # "on the bowl, rather than in it", "without putting it inside": where it should not be, again
+    (r",?\s*\b(?:rather than|instead of) (?:in|inside|into) (?:it|the \w+(?: \w+)?)\b", ""),
+    (r",?\s*\bwithout putting it (?:in|inside|into)(?: it)?\b", ""),
+    # "the middle of the left edge", "the table's left side": the left side
+    (r"\bthe table'?s (left|right|top|bottom|far|near|back|front) (side|edge|end)\b", r"the \1 \2 of the table"),
+    (r"\bthe (?:middle|centre|center) of the (left|right|top|bottom) (?:side|edge)(?: of the table)?\b",
+     r"the \1 side"),
+    (r",?\s*in the (?:middle|centre|center) of (?:that|this|the) (?:edge|side)\b", ""),
+    # "one block per corner" (no verb), "..., one to each corner": one in each
+    (r"^\s*one (block|cube|box) (?:per|in each|in every|to each|for each) corner\b", r"put one \1 in every corner"),
+    (r",\s*one (?:to|in|for) (?:each|every) (corner|bowl|side)\b", r", one per \1"),
+    # "a bowl of a colour other than its own": of a different colour
+    (r"\bof a colou?r other than its own\b", "of a different colour"),
+    # "all the blocks piled into one tower": stacked
+    (r"\b(stacked|piled)(?: up)? (?:into|in|as) (?:one|a|a single) (?:tower|stack|pile|column)\b", r"\1"),
+    # "a pair of the blocks": two of them
+    (r"\ba (?:pair|couple) of the\b", "two of the"),
+    # "the same colour as it": as the object (each)
+    (r"\b(same colou?r) as (?:it|them|itself|themselves|the block|the cube)\b", r"\1"),
+    # "with only one cube in each dish", "with no two blocks sharing a bowl": one per bowl
+    (r"(?:,\s*|\s+with\s+)(?:with )?(?:only |just )?one (?:block|cube|box|object)? ?(?:in|per|to) (?:each|every|a) "
+     r"(?:bowl|dish|container)\b", ", one block per bowl"),
+    (r",?\s*\bwith no two (?:blocks|cubes|boxes|objects) (?:sharing|in) (?:a|one|the same) (?:bowl|dish|container)\b",
+     ", one block per bowl"),
+    # "each of the four blocks": each of the blocks
+    (r"\b(each|all|both|every one) of the (?:two|three|four|five|six|seven|eight|\d+) ", r"\1 of the "),
+    # left to the robot, said aloud: "whichever two", "you can pick which ones", "any block in any corner"
+    (r",?\s*\b(?:whichever|whatever) (?:one|ones|two|three|four|\d)(?=\s*(?:[,;.!?]|$))", ""),
+    (r"[,;]?\s*\byou (?:can|may) (?:pick|choose|decide)(?: which(?: ones?| \w+)?)?(?=\s*(?:[,;.!?]|$))", ""),
+    (r",?\s*\byour choice(?: of which \w+)?(?=\s*(?:[,;.!?]|$))", ""),
+    (r",\s*any (?:block|cube|one) (?:in|to|at) any (?:corner|bowl|place)(?=\s*(?:[,;.!?]|$))", ""),
+    # "to make one tower", "make two separate stacks": a tower is what stacking makes
+    (r",?\s*\bto (?:make|form|build|create) (?:one|a|a single) (?:tower|stack|column|pile)\b", ""),
+    (r"\bseparate (towers|stacks|piles|columns)\b", r"\1"), (r"\bseparately\b", ""),
+    # "keeping red on green on blue", "without changing its order": how a tower moves anyway
+    (r",?\s*\b(?:while )?(?:keeping|still) (?:it |them |the blocks |the order |the same order |its order |"
+     r"their order )?(?:\w+ on \w+(?: on \w+)*|in (?:the same|their current|its current|the current) order)"
+     r"(?=\s*(?:[,;.!?]|$))", ""),
+    (r",?\s*\bwithout changing (?:its|their|the) order\b", ""), (r",?\s*\bjust like now\b", ""),
+    # "the red and blue blocks should end up in each other's spots": they trade places
+    (r"\b(?:end up |be |go )?(?:in|into|to|at) each other'?s? (?:spots?|places?|positions?|locations?)\b",
+     "swap places"),
+    # "move the red block to the blue block's place": where the blue block was
+    (r"\bto the (\w+ (?:block|cube|box))'s (?:place|position|spot|location)\b", r"to where the \1 was"),
+    # "I want the tower reversed", "the tower should end up in reverse order": reverse it
+    (r"\b(?:i want|i would like|i need) (the (?:tower|stack|pile)) (?:reversed|flipped|inverted|upside down)\b",
+     r"reverse \1"),
+    (r"\b(the (?:tower|stack|pile)) should (?:end up |be )?(?:in (?:the )?(?:reversed?|opposite) order|reversed|"
+     r"flipped|upside down)\b", r"reverse \1"),
     # "all but the purple one": all except it
     (r"\ball but\b", "all except"), (r"\beverything but\b", "everything except"),
     # "whatever is in the red bowl": its contents
@@ -457,6 +514,8 @@ _SPELLING = (
     # "stack blocks: blue bottom, red top": at the bottom, on top
     (r"\b(red|green|blue|yellow|orange|purple|pink|cyan|brown|gray|grey|white|black) (top|bottom)"
      r"(?=\s*(?:[,;.!]|and\b|$))", r"\1 at the \2"),
+    (r"\b(red|green|blue|yellow|orange|purple|pink|cyan|brown|gray|grey|white|black) middle"
+     r"(?=\s*(?:[,;.!]|and\b|$))", r"\1 in the middle"),
     # "the reds": the red ones
     (r"\b(red|green|blue|yellow|orange|purple|pink|cyan|brown|gray|grey|white|black)s\b", r"\1 ones"),
     # "the block that matches the bowl's colour": the block that matches the bowl

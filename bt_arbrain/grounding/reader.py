@@ -170,12 +170,35 @@ class Reader(Transformer):
     def ask(self, c: list) -> Command:
         return Command([], question=c[0])
 
-    def step(self, c: list) -> Step:
+    def step(self, c: list) -> Step | list[Step]:
         step = _first(c, Step)
         condition = _first(c, Condition)
         if condition is not None:
             step.condition = condition
-        return step
+        fronted = _first(c, _Fronted)
+        return step if fronted is None else self._with_fronted(step, fronted)
+
+    def _with_fronted(self, step: Step, fronted: "_Fronted") -> Step | list[Step]:
+        """"Onto the red block, move the green block": the destination said first is the
+        step's; "with the blue block at the bottom, stack the blocks": the levels are its
+        tower's (or, for a tower reversed, what it should come to)."""
+        if fronted.dest is not None:
+            if step.dest is not None and step.dest.kind == fronted.dest.kind == "line" and not step.dest.side:
+                step.dest.side = fronted.dest.side  # "along the right side, arrange the blocks in a line"
+                return step
+            if step.dest is not None or step.kind != "put":
+                raise GroundingError("where should it go: the place said first, or the one after the verb?")
+            step.dest = fronted.dest
+            return step
+        tower = step.tower if step.kind == "tower" else step.dest.tower if step.dest is not None else None
+        if tower is not None:
+            tower.positions += fronted.positions
+            return step
+        return [step, *(Step("put", np_, Dest("position", position=pos)) for np_, pos in fronted.positions)]
+
+    def fronted(self, c: list) -> "_Fronted":
+        dest = _first(c, Dest)
+        return _Fronted(dest, [] if dest is not None else [x for x in c if isinstance(x, tuple)])
 
     def _with_mods(self, step: Step, c: list) -> Step:
         step.excepts += [e.np for e in _of(c, _Except)]
@@ -746,6 +769,14 @@ class Reader(Transformer):
             elif isinstance(x, _Base):
                 tower.base = x.np
                 tower.bases += 1
+            elif isinstance(x, _Order):
+                listed = x.listed or members
+                if listed is None or len(listed.items) < 2:
+                    raise GroundingError("in which order? name the tower's objects, e.g. 'green, blue, red'")
+                items = [NP([i]) for i in listed.items]
+                items = items if x.start == "bottom" else items[::-1]  # bottom first
+                tower.positions.append((items[0], "bottom"))
+                tower.above += items[1:]
         return tower
 
     def stack(self, c: list) -> Step:
@@ -767,6 +798,12 @@ class Reader(Transformer):
         return Step("tower", tower=tower)
 
     stack_bare = stack
+
+    def m_order(self, c: list) -> "_Order":
+        ends = [t.value for t in _tokens(c, "TOP", "BOTTOM")]
+        if len(ends) == 2 and ends[0] == ends[1]:
+            raise GroundingError(f"from the {ends[0]} to the {ends[1]}? say 'from bottom to top'")
+        return _Order(ends[0], _first(c, NP))
 
     def m_positions(self, c: list) -> "_Positions":
         return _Positions([x for x in c if isinstance(x, tuple)])
@@ -919,6 +956,15 @@ class _Positions:
 
 
 @dataclass
+class _Order:
+    """"from bottom to top: green, blue, red": the end the list starts at, and the list
+    (None: the tower's own phrase lists them)."""
+
+    start: str
+    listed: NP | None
+
+
+@dataclass
 class _States:
     steps: list[Step]
 
@@ -931,6 +977,14 @@ class _SizeOrder:
 @dataclass
 class _Base:
     np: NP
+
+
+@dataclass
+class _Fronted:
+    """What is said before a step's verb: its destination, or its tower's levels."""
+
+    dest: Dest | None
+    positions: list[tuple[NP, str]]
 
 
 class _Break:

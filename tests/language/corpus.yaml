@@ -1826,3 +1826,94 @@ groups:
   say:
   - Please you put blue block at the corner of up right.
   - put the blue block in the up right corner
+# ======================================================================================
+# Round 6: a destination or a tower's levels said first ("Onto the red block, move the
+# green block"), orders left open said aloud, "whose bottom block is", "the middle of the
+# left edge", "the table's right side", "each of the four", "one per bowl" said several
+# ways, "in each other's spots", "the blue block's place", "where the blue block is",
+# towers in a listed order ("from bottom to top: ..."), a reversal's levels as a check
+# ======================================================================================
+- scene: four
+  expect: [[on, green_block, red_block]]
+  say:
+  - Onto the red block, move the green block, if you don't mind.
+- scene: four
+  expect: [[in, blue_block, yellow_bowl]]
+  say:
+  - Into the yellow bowl, please put the blue block.
+- scene: no-bowls
+  expect: [[at, red_block, left side]]
+  say:
+  - To the center of the left edge of the table, move the red block, please.
+  - the red block should end up at the middle of the table's left edge
+  - Could you please put the red cube at the left side of the table, in the middle of that edge?
+- scene: three
+  expect: [[on, {one_of: [red_block, green_block], var: a, distinct: t}, {one_of: [red_block, green_block], var: b, distinct: t}], [on, {one_of: [red_block, green_block], var: b, distinct: t}, blue_block]]
+  say:
+  - With the blue block at the bottom, stack up all three blocks in a single column.
+  - the three blocks should end up in a single tower whose bottom block is the blue one
+  - pile the red and green blocks on top of the blue block to make one tower, in either order
+- scene: three
+  expect: [[on, red_block, {one_of: [green_block, blue_block], var: a, distinct: t}], [on, {one_of: [green_block, blue_block], var: a, distinct: t}, {one_of: [green_block, blue_block], var: b, distinct: t}]]
+  say:
+  - I want all the blocks piled into one tower with red at the top; the order below it doesn't matter.
+  - the three blocks should end up in a single tower whose top block is the red one
+- scene: three
+  expect: [[on, red_block, blue_block], [on, blue_block, green_block]]
+  say:
+  - "stack the blocks from bottom to top: green, blue, red"
+  - stack the green, blue and red blocks from bottom to top
+  - "build a tower from the top down: red, blue, green"
+- scene: matching
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - Could you please place every cube into the dish that has the same colour as it?
+  - Into the bowl of the same colour, drop each of the blocks.
+- scene: no-bowls
+  expect: [[at, red_block, {one_of: *corners_all, distinct: c}], [at, green_block, {one_of: *corners_all, distinct: c}], [at, blue_block, {one_of: *corners_all, distinct: c}], [at, yellow_block, {one_of: *corners_all, distinct: c}]]
+  say:
+  - put each of the four blocks in a different corner of the table
+  - one block per corner
+  - place a block in every corner of the table, any block in any corner
+  - Into the four corners of the table, move the four blocks, one to each corner.
+- scene: no-bowls
+  expect: [[at, red_block, {one_of: *line_right4, distinct: l}], [at, green_block, {one_of: *line_right4, distinct: l}], [at, blue_block, {one_of: *line_right4, distinct: l}], [at, yellow_block, {one_of: *line_right4, distinct: l}]]
+  say:
+  - I want the four blocks lined up along the table's right side.
+  - Along the right side of the table, arrange all four blocks in a line.
+- scene: three
+  expect: [[in, {one_of: [red_block, green_block, blue_block], distinct: p}, yellow_bowl], [in, {one_of: [red_block, green_block, blue_block], distinct: p}, yellow_bowl]]
+  say:
+  - two blocks into the yellow bowl, whichever two
+  - I want two of the blocks inside the yellow bowl; you can pick which ones.
+  - place a pair of the blocks in the yellow container
+- scene: no-bowls
+  expect: [[on, green_block, red_block], [on, yellow_block, blue_block]]
+  say:
+  - "Could you please make two separate stacks: the green cube on the red cube, and the yellow cube on the blue cube?"
+  - stack green onto red, and separately stack yellow onto blue
+- scene: tower
+  expect: [[at, blue_block, bottom right corner], [on, green_block, blue_block], [on, red_block, green_block]]
+  say:
+  - Could you please relocate the stack to the bottom right corner of the table, keeping red on green on blue?
+  - the tower should end up in the bottom right corner, still red on green on blue
+  - To the bottom right corner of the table, move the entire tower, keeping the blocks in their current order.
+- scene: no-bowls
+  expect: [[at, red_block, [0.60, -0.10]], [at, blue_block, [0.47, -0.08]]]
+  say:
+  - the red and blue blocks should end up in each other's spots
+  - move the red block to the blue block's place and the blue block to the red block's place
+  - I want the red block where the blue block is and the blue block where the red block is.
+- scene: tower
+  expect: [[on, green_block, red_block], [on, blue_block, green_block]]
+  say:
+  - rebuild the tower upside down, with blue on top and red at the bottom
+  - "flip the tower: red bottom, green middle, blue top"
+  - the tower should end up in reverse order, red at the bottom and blue at the top
+  - With red at the bottom and blue at the top, rebuild the tower upside down.
+- scene: four
+  expect: [[on, red_block, yellow_bowl]]
+  say:
+  - Could you place the red cube on the top of the yellow dish without putting it inside?
+  - the red block should end up resting on top of the yellow bowl rather than inside it
+  - I want the red block balanced on top of the yellow bowl, not in the bowl.
