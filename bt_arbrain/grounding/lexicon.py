@@ -321,7 +321,7 @@ _phrases("_THEN", "then", "and then", "after that", "after this", "once that is 
          "and finally", "and lastly", "and next", "when done", "to finish", "and also", "and afterwards")
 _phrases("FIRST", "first", "to begin with", "to start", "to start with", "start by", "begin by", "first of all",
          "before anything else", "at first")
-_phrases("REMOVE", "remove", "get rid of", "take away", "take off", "do away with")
+_phrases("REMOVE", "remove", "get rid of", "getting rid of", "take away", "take off", "do away with")
 _phrases("UNSTACK", "unstack", "take apart", "break up", "pull apart", "tear down")
 _phrases("LINE", "line", "line up")
 _phrases("TAKE", "take", "pick up", "take hold of", "get hold of")
@@ -621,12 +621,12 @@ def _spelled(command: str) -> str:
 
 def _raw_words(text: str) -> list[tuple[str, str]]:
     """(word, as written) pairs: hyphenated words split ("top-left" -> "top", "left")
-    except a level spec ("3-2-1"); "." and "!" a comma between sentences and dropped at the
-    end, ";" a comma."""
+    except a level spec ("3-2-1"); ".", "!" and "?" a comma between sentences ("." and "!"
+    dropped at the end), ";" a comma."""
     out: list[tuple[str, str]] = []
     tokens = _TOKEN.findall(text)
     for k, tok in enumerate(tokens):
-        if tok in (".", "!"):
+        if tok in (".", "!") or tok == "?" and any(t not in (".", "!", "?") for t in tokens[k + 1:]):
             if any(t not in (".", "!", "?") for t in tokens[k + 1:]):
                 out.append((",", tok))  # "Put the red one in its bowl. Same with the blue."
             continue

@@ -1917,3 +1917,7 @@ groups:
   - Could you place the red cube on the top of the yellow dish without putting it inside?
   - the red block should end up resting on top of the yellow bowl rather than inside it
   - I want the red block balanced on top of the yellow bowl, not in the bowl.
+- scene: clean-board
+  expect: [[clean, board, eraser]]
+  say:
+  - Would you mind getting rid of those scribbles on the whiteboard?
