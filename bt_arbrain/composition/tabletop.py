@@ -143,6 +143,14 @@ def _holds(condition: Condition, scene: SceneState) -> bool:
 def _base_candidates(tower: Chain, scene: SceneState, moved: set[str]) -> list[str]:
     """The bases to compose a tower on: its named base, or each candidate of a free base
     that no goal moves by name (a free base stays where it stands)."""
+    if not tower.free_base and tower.base.startswith("$") and tower.base_goal is not None:
+        # an open base with a place of its own ("a tower of the blocks at the top left corner,
+        # red on top"): each of its candidates, moved there
+        choice = tower.base_goal.choices.get("object")
+        options = [o for o in (choice.options if choice is not None else []) if o not in moved]
+        if not options:
+            raise CompositionError(f"{tower.base_goal.id}: no object is left to be the tower's base")
+        return sorted(options, key=lambda o: (_on_top(scene, o) != [], o))
     if not tower.free_base:
         return [tower.base]
     choice = tower.levels[0].choices["support"]  # the base is what the first level rests on
@@ -197,7 +205,9 @@ class _Composer:
         self.start = start
         self.objects = dict(scene.objects)
         self.by_id = {g.id: g for g in goals}
-        self.fixed = {b for t, b in bases.items() if t.startswith("$")}  # chosen free bases stay where they are
+        placed = {t.base for t in towers if t.base_goal is not None}
+        # chosen free bases stay where they are (a base with a place of its own goes there)
+        self.fixed = {b for t, b in bases.items() if t.startswith("$") and t not in placed}
         self.prefix: list = []
         self.movers: list[str] = []  # every object some goal may move (problem() fills it)
         self.hand = start

@@ -213,6 +213,24 @@ def test_a_three_way_ring_also_sets_one_aside_and_a_stack_swapped_is_inverted():
     assert released(result, "red_block")[:2] == pytest.approx((0.45, 0.1))
 
 
+def test_a_tower_whose_open_base_has_a_place_is_built_there_on_one_of_its_candidates():
+    """"Build a tower of the blocks at the top left corner, red on top": the base is open and
+    has a place of its own; each candidate is tried as the base, moved there, the others on
+    it (the composer used to take the base's var for an object id)."""
+    scene = three_blocks(bowls=())
+    rest = ["green_block", "blue_block"]
+    x = {"one_of": rest, "var": "x", "distinct": "t"}
+    y = {"one_of": rest, "var": "y", "distinct": "t"}
+    result = planned(scene, on("red_block", x), on(x, y), at(y, "top left corner"))
+    bindings = result.sequence.bindings
+    _, middle, base_goal = result.task.goals
+    base = bindings[base_goal.id]["object"]
+    assert base in rest and bindings[middle.id] == {"object": next(b for b in rest if b != base), "support": base}
+    assert picks(result)[0] == base and picks(result)[-1] == "red_block" and len(picks(result)) == 3
+    assert released(result, base)[:2] == pytest.approx((0.65, 0.23))
+    assert released(result, "red_block")[:2] == pytest.approx((0.65, 0.23))
+
+
 def test_a_tower_moved_is_taken_down_from_the_top_and_rebuilt_at_its_place():
     blue = scenes.block("blue", 0.45, 0.1)
     green = scenes.stacked("green", blue)
