@@ -262,7 +262,7 @@ FILLER = frozenset((
     "colored", "coloured", "colorful", "colourful",  # "the coloured blocks": every block has a colour
     "properly", "completely", "fully", "thoroughly", "very", "individually", "respectively", "somewhere",
     "instead", "alright", "quick", "anymore", "exactly", "precisely", "whole", "directly", "yo",
-    "hi", "hiya", "hello", "cheers", "already", "flat",
+    "hi", "hiya", "hello", "cheers", "already", "flat", "immediately", "anywhere",
 ))
 
 #: Multi-word expressions, matched before single words (longest first): words -> (terminal,
@@ -322,7 +322,7 @@ _phrases("_THEN", "then", "and then", "after that", "after this", "once that is 
 _phrases("FIRST", "first", "to begin with", "to start", "to start with", "start by", "begin by", "first of all",
          "before anything else", "at first")
 _phrases("REMOVE", "remove", "get rid of", "getting rid of", "take away", "take off", "do away with")
-_phrases("UNSTACK", "unstack", "take apart", "break up", "pull apart", "tear down")
+_phrases("UNSTACK", "unstack", "take apart", "break up", "pull apart", "tear down", "break down", "knock down")
 _phrases("LINE", "line", "line up")
 _phrases("TAKE", "take", "pick up", "take hold of", "get hold of")
 _phrases("DOSAME", "same", "do the same", "do the same thing", "do that", "do the same again")
@@ -391,6 +391,8 @@ _PHRASE_NOUNS = {"board": "board", "white board": "board", "dry erase board": "b
                  "whiteboard eraser": "eraser", "board wiper": "eraser", "sponge eraser": "eraser", "bowl": "bowl",
                  "mixing bowl": "bowl"}
 
+#: The colour words as a regular expression's alternatives (the spelling rules' "COLOUR").
+_COLOR_WORDS = "|".join((*COLORS, "grey"))
 #: Spelling normalisation before words are looked up: (pattern, replacement), in order.
 _SPELLING = (
     (r"[\u2019`\u2018]", "'"),
@@ -507,17 +509,63 @@ _SPELLING = (
      r"reverse \1"),
     (r"\b(the (?:tower|stack|pile)) should (?:end up |be )?(?:in (?:the )?(?:reversed?|opposite) order|reversed|"
      r"flipped|upside down)\b", r"reverse \1"),
+    # "orange block -> green bowl": to it (or with the preposition said after the arrow)
+    (r"\s*(?:->|=>|\u2192)\s*(?=(?:in|on|into|onto|at|inside|next|beside|left|right|behind)\b)", " "),
+    (r"\s*(?:->|=>|\u2192)\s*", " to "),
+    # "to both end up", "should all be": the quantifier floats off its phrase
+    (r"\b(to|should|must) (?:both|all) (end up|be)\b", r"\1 \2"),
+    (r"\b(blocks|cubes|boxes|ones) each (sit|sits|stand|stands|rest|rests|end up|go|goes)\b", r"\1 \2"),
+    # "red green and blue blocks" (commas left out): a list of colours
+    (r"\b(" + _COLOR_WORDS + r") (?=(?:" + _COLOR_WORDS + r")\b)", r"\1, "),
+    # "with the yellow block left out / untouched", "without moving the other blocks",
+    # "while the remaining blocks stay in place", "... dont touch the others": left alone
+    (r",?\s*\bwith (the [\w ,]+?) (?:left out|left alone|left untouched|left where (?:it is|they are)|untouched|"
+     r"unmoved|staying put)(?=\s*(?:[.;!?]|$))", r", leave \1 alone"),
+    (r",?\s*\bwithout (?:moving|touching|disturbing) (the (?:other|remaining|rest)[\w ]*?)(?=\s*(?:[,.;!?]|$))",
+     r", dont touch \1"),
+    (r",?\s*\bwhile (the [\w ]+? (?:stay|stays|remain|remains|are left|is left)\b)", r", and \1"),
+    (r"\b(?!(?:but|and|please|so|then|just|i|you|we)\b)(\w+) (dont|do not) (touch|move|disturb)\b", r"\1, \2 \3"),
+    # restating "in front of": "on the side nearer the robot", "between it and the robot"
+    (r",?\s*\b(?:on the side )?(?:nearer|closer) (?:to )?(?:the robot|you|me)(?: than it)?(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\bbetween it and (?:the robot|you|me)(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\bon (?:the )?(?:robot|robots|robot's) side(?=\s*(?:[,.;!?]|$))", ""),
+    # "in the gap between", "in the middle of the red and blue blocks": between them
+    (r"\bin the (?:gap|space) between\b", "between"),
+    (r"\bin the (?:middle|centre|center) (?:of|between) (the \w+,? and (?:the )?\w+ (?:blocks|cubes|boxes|ones))\b",
+     r"between \1"),
+    (r"\bso its\b", "so it is"),
+    # a state restated: "instead of on the green block", "no longer on it", "making the tower four high"
+    (r",?\s*\binstead of (?:on|in|at|inside) [\w ]+?(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\bno longer (?:on|in|at|inside) [\w ]+?(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\bmaking (?:the tower|the stack|it) \w+ (?:high|tall|levels? high)(?=\s*(?:[,.;!?]|$))", ""),
+    (r"\bon (?:their|its) own\b", ""),
+    # "the tower should be fully disassembled", "break down the stack": unstack it
+    (r"\b(the (?:tower|stack|pile)) should be (?:fully |completely )?"
+     r"(?:disassembled|dismantled|unstacked|taken apart)\b", r"unstack \1"),
+    # "empty both bowls by setting their blocks on the table": onto the table
+    (r"\bby (?:setting|putting|placing) (?:their|the|its) (?:blocks|contents|cubes|things) (?:on|onto) the table\b",
+     "onto the table"),
+    (r"\bleave (it|them) (?:on|onto) the table\b", r"put \1 on the table"),
+    # "whichever bowl the red block is sitting in": the bowl that has it in it
+    (r"\bwhichever (bowl|dish|container) (the \w+ (?:block|cube|box)) (?:is )?(?:sitting |lying )?in\b",
+     r"the \1 that has \2 in it"),
+    # "the top-right bowl": the bowl in the top right corner
+    (r"\bthe (top|bottom) (left|right) (bowl|dish|container)\b", r"the \3 in the \1 \2 corner"),
+    # "... and drop it in": in there
+    (r"\b(drop|put|place|pop|set) (it|them) in(?=\s*(?:[,.;!?]|$))", r"\1 \2 in there"),
+    # "ordered left to right as red, green, blue": from left to right
+    (r"\bordered (?:from )?(left|right|top|bottom) to (left|right|top|bottom)(?: as)?\b", r"from \1 to \2,"),
     # "all but the purple one": all except it
     (r"\ball but\b", "all except"), (r"\beverything but\b", "everything except"),
     # "whatever is in the red bowl": its contents
     (r"\b(?:whatever|what)(?:'s| is| are) (?:in|inside)\b", r"the contents of"),
     # "stack blocks: blue bottom, red top": at the bottom, on top
-    (r"\b(red|green|blue|yellow|orange|purple|pink|cyan|brown|gray|grey|white|black) (top|bottom)"
+    (r"\b(" + _COLOR_WORDS + r") (top|bottom)"
      r"(?=\s*(?:[,;.!]|and\b|$))", r"\1 at the \2"),
-    (r"\b(red|green|blue|yellow|orange|purple|pink|cyan|brown|gray|grey|white|black) middle"
+    (r"\b(" + _COLOR_WORDS + r") middle"
      r"(?=\s*(?:[,;.!]|and\b|$))", r"\1 in the middle"),
     # "the reds": the red ones
-    (r"\b(red|green|blue|yellow|orange|purple|pink|cyan|brown|gray|grey|white|black)s\b", r"\1 ones"),
+    (r"\b(" + _COLOR_WORDS + r")s\b", r"\1 ones"),
     # "the block that matches the bowl's colour": the block that matches the bowl
     (r"\b(match(?:es)?) (the \w+(?: \w+)?)'s colou?r\b", r"\1 \2"),
     # "at the marked spot", "at the target location": the pyramid's area, the only marked one

@@ -1921,3 +1921,49 @@ groups:
   expect: [[clean, board, eraser]]
   say:
   - Would you mind getting rid of those scribbles on the whiteboard?
+- scene: six
+  expect: [[in, orange_block, green_bowl]]
+  say:
+  - orange block -> green bowl
+- scene: six
+  expect: [[in, yellow_block, blue_bowl], [in, purple_block, blue_bowl]]
+  say:
+  - I'd like the yellow and purple blocks to both end up inside the blue bowl.
+- scene: four
+  expect: [[in, red_block, yellow_bowl], [in, green_block, yellow_bowl], [in, blue_block, yellow_bowl]]
+  say:
+  - The red, green, and blue blocks should all end up in the yellow bowl, with the yellow block left out.
+- scene: no-bowls
+  expect: [[at, red_block, {of: blue_block, direction: below}]]
+  say:
+  - Could you place the red cube in front of the blue cube, on the side nearer the robot?
+  - The red cube should end up in front of the blue one, between it and the robot.
+- scene: stack
+  expect: [[at, red_block, {one_of: *free_stack}]]
+  say:
+  - I want the red block sitting on the table instead of on top of the green block.
+  - The red block should end up on the table, no longer on the green block.
+- scene: tower
+  expect: [[at, red_block, {one_of: *free_stack, distinct: p}], [at, green_block, {one_of: *free_stack, distinct: p}]]
+  say:
+  - take the tower apart so the red, green and blue blocks each sit on the table
+  - break down the stack of red green and blue blocks and put each one on the table separately
+- scene: in-bowls
+  expect: [[in, yellow_block, red_bowl]]
+  say:
+  - drop the yellow block into whichever bowl the red block is sitting in
+- scene: matching
+  expect: [[in, green_block, green_bowl]]
+  say:
+  - move the green block over to the top right bowl and drop it in
+- scene: pick-place-5
+  expect: [[in, blue_block, bowl], [in, orange_block, bowl]]
+  say:
+  - Could you place only the blue and orange cubes into the white bowl, without moving the other blocks?
+  - move the orange cube and the blue cube into the white container dont touch the others
+- scene: no-bowls
+  expect: [[at, yellow_block, {along: top side, index: 0, count: 4}], [at, blue_block, {along: top side, index: 1, count: 4}], [at, green_block, {along: top side, index: 2, count: 4}], [at, red_block, {along: top side, index: 3, count: 4}]]
+  say:
+  - line up the four blocks along the top edge of the table, red, green, blue, yellow from left to right
+  - The four cubes should end up in a single row along the top side of the table, ordered left to right as red, green, blue, yellow.
+  - put all four blocks in a line at the top of the table left to right red green blue yellow
