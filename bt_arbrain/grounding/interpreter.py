@@ -490,6 +490,11 @@ class Interpreter:
             raise GroundingError("there is no tower (no stack) in the scene")
         if not item.plural and item.det in ("", "the") and len(towers) > 1:
             raise GroundingError(f"'{item.words}' is ambiguous: {len(towers)} towers stand on the table")
+        if item.filters:  # "the tower in the yellow bowl": of the towers, those whose bottom is so
+            towers = [t for t in towers if all(self.res.holds(f, self.scene.objects[t[0]]) != f.negated
+                                              for f in item.filters)]
+            if not towers:
+                raise GroundingError(f"no tower is {' and '.join(f.describe() for f in item.filters)}")
         members = [b for t in towers for b in t]
         return Pick(members, var="tower")
 
@@ -498,7 +503,10 @@ class Interpreter:
         try:
             movers = self._pick(step.np, "mover")
         except GroundingError:
-            movers = self._from_source(step.np, step.dest)  # or the refusal above
+            source = Dest("out", step.source) if step.source is not None else step.dest
+            movers = self._from_source(step.np, source)  # or the refusal above
+        if step.source is not None:
+            self._check_taken_from(movers, step.source)
         included = self._complete(step.np.items, "mover")[-1] if step.np is not None else None
         for ex in step.excepts:
             ex = NP([replace(i, det="all") if i.det in ("", "the") and i.kind in ("noun", "elided") else i
@@ -555,6 +563,14 @@ class Interpreter:
             return Pick(found)
         except (LookupError, GroundingError):
             return self._pick(np_, "mover")
+
+    def _check_taken_from(self, movers: Pick, source: NP) -> None:
+        """"Pop the red cube off the tower into the bowl": it must be on (in) what it is
+        taken from."""
+        holders = set(self._pick(source, "source").ids())
+        for obj in movers.fixed:
+            if not holders & {self.res.container(obj), self.res.support(obj), obj}:
+                raise GroundingError(f"{obj} is not in or on {self._words(source)}")
 
     def _same_as_before(self, dest: Dest) -> bool:
         """Whether `dest` is "the same bowl" (or block) with nothing saying the same as what:

@@ -192,6 +192,7 @@ _CLOSED: dict[str, tuple[str, ...]] = {
     "_BY": ("by",),
     "_ALONG": ("along", "alongside"),
     "BEHIND": ("behind", "beyond"),
+    "STAY": ("stay", "stays", "remain", "remains"),
     "ABOVE": ("above",),
     "BELOW": ("below",),
     "UNDER": ("under", "underneath", "beneath"),
@@ -485,7 +486,7 @@ _SPELLING = (
     (r",?\s*\bwith no two (?:blocks|cubes|boxes|objects) (?:sharing|in) (?:a|one|the same) (?:bowl|dish|container)\b",
      ", one block per bowl"),
     # "each of the four blocks": each of the blocks
-    (r"\b(each|all|both|every one) of the (?:two|three|four|five|six|seven|eight|\d+) ", r"\1 of the "),
+    (r"\b(each|all|both|every one|either|any) of the (?:two|three|four|five|six|seven|eight|\d+) ", r"\1 of the "),
     # left to the robot, said aloud: "whichever two", "you can pick which ones", "any block in any corner"
     (r",?\s*\b(?:whichever|whatever) (?:one|ones|two|three|four|\d)(?=\s*(?:[,;.!?]|$))", ""),
     (r"[,;]?\s*\byou (?:can|may) (?:pick|choose|decide)(?: which(?: ones?| \w+)?)?(?=\s*(?:[,;.!?]|$))", ""),
@@ -555,6 +556,54 @@ _SPELLING = (
     (r"\b(drop|put|place|pop|set) (it|them) in(?=\s*(?:[,.;!?]|$))", r"\1 \2 in there"),
     # "ordered left to right as red, green, blue": from left to right
     (r"\bordered (?:from )?(left|right|top|bottom) to (left|right|top|bottom)(?: as)?\b", r"from \1 to \2,"),
+    # "everything else / nothing else (should move)", "the red and blue blocks left where they are"
+    (r"\b(?:everything|anything) else\b", "the rest"),
+    (r",?\s*\bnothing else(?: should| must| is to| may| can)?(?: move| be moved| change| be touched)?"
+     r"(?=\s*(?:[,.;!?]|$))", ", leave the rest alone"),
+    (r"\b(the (?:\w+,? ){0,5}?(?:blocks?|cubes?|boxes|ones?)) left (?:exactly )?(?:where (?:it is|they are)|"
+     r"as (?:it is|they are))\b", r"leave \1 where they are"),
+    (r"\b(?:marker|pen) (scribbles|marks|writing|drawings?|doodles|ink)\b", r"\1"),
+    (r",?\s*\b(?:and )?(?:leaving|keeping|leave|keep) (the [\w ,]+?) (?:stacked |standing |sitting )?"
+     r"(?:as (?:they are|it is)|exactly as (?:they are|it is)|where they are|in place|unchanged|like now)"
+     r"(?=\s*(?:[,.;!?]|$))", r", leave \1 alone"),
+    (r",?\s*\b(?:the )?rest of (?:the )?(tower|stack) (?:unchanged|untouched|as it is)(?=\s*(?:[,.;!?]|$))",
+     r", leave the rest of the \1 alone"),
+    # "em": them; "by the end, ...": the state the command asks for anyway
+    (r"\bem\b", "them"), (r"^\s*by the end\s*,?\s*", ""),
+    # "the red, green and blue blocks each into the bowl": each floats off its phrase
+    (r"\b(blocks|cubes|boxes|ones) each (?=(?:in|into|on|onto|to)\b)", r"\1 "),
+    # "their own colour bowls": their matching bowls
+    (r"\b(its|their) own colou?r(?:ed)? (bowls?|dish(?:es)?|containers?)\b", r"\1 matching \2"),
+    # "(from) bottom to top in the order yellow, red": the order said
+    (r"\bgoing (?=(?:from|left|right|top|bottom)\b)", ""), (r",?\s*\bin (?:the|this) order\b", ","),
+    # "at corner bottom left": the bottom left corner; "right in the middle": in the middle
+    (r"\bcorner (top|bottom|upper|lower) (left|right)\b", r"\1 \2 corner"),
+    (r"(?<!\bthe )(?<!\bfrom )(?<!\bon )(?<!\bto )(?<!\bat )(?<!\bthe far )\bright "
+     r"(?=(?:in|behind|next|beside|on top|at|above|below|under|in front|inside|into)\b)", ""),
+    # behind, restated: "on the side farther from you", "on the far side from the robot", "past"
+    (r",?\s*\bon the (?:side )?(?:farther|further|far side|away) (?:away )?from (?:you|the robot|me)"
+     r"(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\bon the far side(?: from (?:you|the robot|me))?(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\bso (?:that )?it is (?:a little |slightly |a bit )?(?:farther|further) (?:away )?from (?:you|the robot|me)"
+     r"(?: than [\w ]+?)?(?=\s*(?:[,.;!?]|$))", ""),
+    (r"\bjust past\b", "behind"), (r"\bpast the\b", "behind the"),
+    # "set it down anywhere", "put it any place": on the table
+    (r"\b(?:set|put|place|leave) (it|them) (?:down )?(?:anywhere|any place|anyplace|wherever you like)"
+     r"(?: on the table)?\b", r"put \1 on the table"),
+    (r",?\s*\bwherever you (?:like|want)\b", ""),
+    # "into the red bowl alongside the red one (that is already in it)", "..., where the red block is"
+    (r"(bowl|dish|container),?\s*(?:alongside|together with|next to|beside) the \w+ (?:one|block|cube)"
+     r"(?: that is already (?:in )?(?:it|there)| already in it)?(?=\s*(?:[,.;!?]|$))", r"\1"),
+    (r"(bowl|dish|container),?\s*where (?:the )?\w+ (?:block|cube|one) is\b", r"\1"),
+    (r"\b(?:off|from) the table\b", ""),
+    # "either one is fine", "whichever you prefer", "any one of the two is ok"
+    (r"[,;]?\s*\b(?:either|any) one(?: of the \w+)? (?:is fine|will do|is ok|works)(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\bwhichever (?:you prefer|you like|you want)(?=\s*(?:[,.;!?]|$))", ""),
+    # "use the eraser to get all the scribbles off", "so there are no marks left", "with every scribble wiped away"
+    (r"\bget (all )?(the )?((?:marker |pen )?(?:scribbles|marks|ink|writing|drawings?|doodles))\b", r"wipe \1\2\3"),
+    (r",?\s*\bso (?:that )?there (?:are|is) no (?:marks?|ink|writing|scribbles?|drawings?)(?: left)?(?: on it)?\b", ""),
+    (r",?\s*\bwith (?:every|all the|each) (?:scribble|mark|drawing)s? (?:wiped|erased|gone|removed)(?: away| off)?\b",
+     ""),
     # "all but the purple one": all except it
     (r"\ball but\b", "all except"), (r"\beverything but\b", "everything except"),
     # "whatever is in the red bowl": its contents

@@ -132,6 +132,7 @@ class Step:
     clean: Clean | None = None
     towers: tuple[int, int] = (0, 0)  # "build two towers of three": how many, of how many each (0: unsaid)
     condition: "Condition | None" = None  # "if the bowl is empty, ...": done only when it holds
+    source: NP | None = None  # "off the tower into the bowl": what the objects are taken from
     after_then: bool = False  # the step follows "then" / "after that" (not just "and" or a comma)
 
 

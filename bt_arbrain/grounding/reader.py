@@ -210,6 +210,12 @@ class Reader(Transformer):
 
     def put(self, c: list) -> Step:
         verb = _tokens(c)[0].type.lower()
+        dests = _of(c, Dest)
+        if len(dests) == 2:  # "off the tower into the bowl": where from says which, where to where
+            source, dest = dests
+            step = self._with_mods(Step("put", _first(c, NP), dest, verb), c)
+            step.source = source.np
+            return step
         return self._with_mods(Step("put", _first(c, NP), _first(c, Dest), verb), c)
 
     def elided(self, c: list) -> Step:

@@ -1967,3 +1967,59 @@ groups:
   - line up the four blocks along the top edge of the table, red, green, blue, yellow from left to right
   - The four cubes should end up in a single row along the top side of the table, ordered left to right as red, green, blue, yellow.
   - put all four blocks in a line at the top of the table left to right red green blue yellow
+- scene: tower
+  expect: [[in, red_block, yellow_bowl]]
+  say:
+  - pop the red cube off the tower into the yellow bowl and leave the rest of the tower alone
+  - red block -> yellow bowl, rest of tower unchanged
+- scene: tower
+  refuse: "not in or on"
+  say:
+  - move the yellow block off the tower into the bowl
+- scene: pick-place
+  expect: [[in, green_block, bowl]]
+  say:
+  - Put the green block in the bowl and leave everything else where it is.
+  - Could you place just the green block into the white bowl? Nothing else should move.
+  - I need the green one dropped in the dish, and the red and blue blocks left exactly where they are.
+- scene: matching
+  expect: [[in, red_block, blue_bowl], [in, blue_block, red_bowl]]
+  say:
+  - By the end, the red block should be sitting in the blue dish and the blue block should be sitting in the red one.
+- scene: six
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - Put the red, green and blue blocks each into the bowl of the same colour, and leave the other blocks alone.
+  - red->red bowl, green->green bowl, blue->blue bowl; rest stay
+- scene: no-bowls
+  expect: [[on, blue_block, green_block], [on, green_block, red_block], [on, red_block, yellow_block]]
+  say:
+  - I want all four cubes piled into one tower, going from bottom to top in the order yellow, red, green, blue.
+- scene: no-bowls
+  expect: [[at, red_block, bottom left corner], [at, green_block, bottom right corner]]
+  say:
+  - please you put red block at corner bottom left and green block at corner bottom right
+- scene: three
+  expect: [[at, blue_block, {of: yellow_bowl, direction: above}]]
+  say:
+  - Put the blue block just behind the yellow bowl, on the side farther from you.
+  - The blue block should end up just past the yellow dish, on the side away from the robot.
+- scene: stack
+  expect: [[at, red_block, {one_of: *free_stack}], [in, green_block, blue_bowl]]
+  say:
+  - Could you lift the red block off the green block, set it down anywhere, and then place the green block in the blue bowl?
+- scene: in-bowls
+  expect: [[in, green_block, red_bowl]]
+  say:
+  - drop the green cube into the red bowl alongside the red one
+  - please move green block into red bowl, where red block is
+- scene: two-greens
+  expect: [[on, red_block, {one_of: [green_block, green_block_2]}]]
+  say:
+  - Put the red block on top of one of the green blocks; either one is fine.
+  - Could you set the red block on top of either of the two green blocks?
+- scene: clean-board
+  expect: [[clean, board, eraser]]
+  say:
+  - use the eraser to get all the marker scribbles off the whiteboard
+  - Could you please erase the whiteboard so there are no marks left on it?
