@@ -15,6 +15,10 @@ from typing import Any
 
 import numpy as np
 
+#: The colour of an object whose colour perception did not see (a block hidden in a tower):
+#: its id is "unknown_block", tracking may match it to a previous object of any colour, and
+#: grounding may take it for a colour named that nothing seen has.
+UNKNOWN_COLOR = "unknown"
 #: Brick states z of the paper (object-state descriptor), plus "unknown".
 BRICK_STATES = ("flat", "side", "vertical", "stacked", "unknown")
 #: Block states used by pick-and-place and the tabletop ("stacked": on a block or a brick).

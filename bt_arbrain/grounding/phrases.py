@@ -33,7 +33,7 @@ import numpy as np
 from bt_arbrain.catalog import BOWL
 from bt_arbrain.goal_language import PLACE_NAMES
 from bt_arbrain.places import WORKSPACE
-from bt_arbrain.types import ObjectDescriptor, SceneState
+from bt_arbrain.types import UNKNOWN_COLOR, ObjectDescriptor, SceneState
 
 from . import lexicon as lx
 from .base import GroundingError
@@ -236,7 +236,11 @@ class Resolver:
             raise GroundingError("I cannot tell objects apart by size: the blocks are all the same size")
         out = self.of_concept(item.concept)
         if item.colors:
-            out = [o for o in out if color_of(o) in _colors_meant(item.colors)]
+            seen = [o for o in out if color_of(o) in _colors_meant(item.colors)]
+            unseen = [o for o in out if color_of(o) == UNKNOWN_COLOR]
+            # "gray is on blue" with the gray block hidden under another: the one block whose
+            # colour was not seen is it, when no object of that colour is seen anywhere
+            out = seen if seen or len(unseen) != 1 or self._seen_in_any(item.colors) else unseen
         if item.not_colors:
             out = [o for o in out if color_of(o) not in _colors_meant(item.not_colors)]
         for f in item.filters:
@@ -255,6 +259,11 @@ class Resolver:
                 raise GroundingError("of the same colour as what? name the object")
             out = [o for o in out if (color_of(o) == reference) == (item.color_rel == "same")]
         return out
+
+    def _seen_in_any(self, colors: tuple[str, ...]) -> bool:
+        """Whether some object of the scene, of any concept, has one of these colours."""
+        meant = _colors_meant(colors)
+        return any(color_of(o) in meant for o in self.scene.objects.values())
 
     # ---- the determiner --------------------------------------------------------------------------
     def pick(self, item: Item, mover: str | None = None, mentioned: Iterable[str] = ()) -> Pick:

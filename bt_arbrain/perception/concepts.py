@@ -13,9 +13,6 @@ from .errors import PerceptionError
 
 CONCEPTS_FILE = Path(__file__).with_name("concepts.yaml")
 KINDS = ("box", "bowl", "board", "ink", "area", "round")
-#: The colour of an object whose colour was not seen (a block hidden in a tower): its id
-#: is "unknown_block", and tracking may match it to a previous object of any colour.
-UNKNOWN_COLOR = "unknown"
 
 
 @dataclass(frozen=True)

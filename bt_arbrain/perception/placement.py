@@ -23,10 +23,10 @@ import numpy as np
 
 from .. import catalog
 from ..geometry import object_pose
-from ..types import ObjectDescriptor
+from ..types import UNKNOWN_COLOR, ObjectDescriptor
 from .backprojection import FrameGeometry, pixels
 from .bowls import inside
-from .concepts import UNKNOWN_COLOR, ConceptModel
+from .concepts import ConceptModel
 from .hidden import fit_hidden_box, side_color
 from .occlusion import Rect, complete_fragment, unsupported_part
 from .relations import overlap_fraction, vertical_span

@@ -18,8 +18,8 @@ from dataclasses import replace
 
 import numpy as np
 
-from ..types import RGBD, ObjectDescriptor
-from .concepts import UNKNOWN_COLOR, ConceptModel
+from ..types import RGBD, UNKNOWN_COLOR, ObjectDescriptor
+from .concepts import ConceptModel
 
 #: attrs key: the ids an object had before (an "unknown_block" of a tower renamed once its
 #: colour was seen), oldest first, so a command read against an earlier scene finds it.

@@ -65,7 +65,7 @@ def test_a_long_word_one_typo_from_one_known_word_is_read_as_it(command, expecte
 @pytest.mark.parametrize("command, suggested", [("put the red blok in the bowl", "block"),
                                                 ("put the rde block in the bowl", "red"),
                                                 ("puut the red block in the bowl", "put"),
-                                                ("stak the blocks", "stack"),
+                                                ("put it in the bwl", "bowl"),
                                                 ("put the red block in the bwol", "bowl")])
 def test_a_misspelt_word_is_refused_with_the_word_it_is_one_edit_from(command, suggested):
     with pytest.raises(lx.UnknownWord) as info:
@@ -356,3 +356,16 @@ def test_back_and_undo_return_objects_where_the_command_before_found_them(comman
 def test_back_with_nothing_to_return_to_is_refused(discourse, command, reason):
     with pytest.raises(GroundingError, match=reason):
         RulesGrounder(discourse).ground(command, THREE)
+
+
+def test_a_colour_nothing_seen_has_is_the_one_block_whose_colour_was_not_seen():
+    """A block hidden under another is perceived without its colour ("unknown_block"): "gray
+    is on blue" with no gray object seen means that block; with a gray one in view, or two
+    blocks unseen, it does not."""
+    hidden = block("unknown", 0.55, 0.05)
+    scene = tabletop([hidden, stacked("yellow", hidden), block("blue", 0.45, -0.12)])
+    assert describe(G.to_spec("put the gray block on the blue block", scene)) == "on(unknown_block, blue_block)"
+    assert "no red block" in refused("put the red block on the blue block", tabletop(
+        [hidden, stacked("yellow", hidden), block("blue", 0.45, -0.12), block("unknown", 0.62, 0.1, suffix="_2")]))
+    in_view = tabletop([hidden, stacked("yellow", hidden), block("blue", 0.45, -0.12), block("gray", 0.62, 0.1)])
+    assert describe(G.to_spec("put the gray block on the blue block", in_view)) == "on(gray_block, blue_block)"
