@@ -642,7 +642,7 @@ class Interpreter:
         elif kind == "shift":
             self._shift(terms, dest)
         elif kind == "line":
-            self._line(terms, dest.side, dest.order)
+            self._line(terms, dest.side, dest.order, dest.ends)
         elif kind == "tower":
             assert dest.tower is not None
             self._tower(Step("tower", tower=replace(dest.tower, np=step.np)), movers)
@@ -1035,7 +1035,8 @@ class Interpreter:
             x, y = (float(v) for v in self.scene.objects[mover].position[:2])
             self._add({"relation": "at", "object": term, "place": [round(x, 3), round(y + dy, 3)]}, mover)
 
-    def _line(self, terms: list[tuple[Any, str]], side: str, order: LineOrder | None = None) -> None:
+    def _line(self, terms: list[tuple[Any, str]], side: str, order: LineOrder | None = None,
+              ends: list[tuple[NP, str]] = ()) -> None:
         """n objects at the n points along `side`, each at a distinct one; with `order`, the
         objects in the order said (the line's own phrase, or the list after the order) from
         its start: "from left to right: red, green, blue"."""
@@ -1050,10 +1051,37 @@ class Interpreter:
             for k, obj in enumerate(in_order):
                 self._add({"relation": "at", "object": obj, "place": points[k]}, obj)
             return
+        fixed = self._line_ends(terms, side, ends, n) if ends else {}
+        for obj, k in fixed.items():
+            self._add({"relation": "at", "object": obj, "place": points[k]}, obj)
+        terms = [(t, m) for t, m in terms if m not in fixed]
+        points = [p for k, p in enumerate(points) if k not in fixed.values()]
+        n = len(points)
         group = f"line{next(self._names)}"
         for term, mover in terms:
             place: Any = points[0] if n == 1 else {"one_of": points, "distinct": group}
             self._add({"relation": "at", "object": term, "place": place}, mover)
+
+    def _line_ends(self, terms: list[tuple[Any, str]], side: str, ends: list[tuple[NP, str]], n: int) -> dict[str, int]:
+        """{object: point index} of the objects said to be at an end or the middle of the
+        line ("red on the left": the left end; index 0 is the side's bottom or right end)."""
+        vertical = side in ("left side", "right side")
+        index = {"bottom": 0, "top": n - 1} if vertical else {"right": 0, "left": n - 1}
+        if n % 2:
+            index["middle"] = n // 2
+        movers = {m for _, m in terms if m}
+        out: dict[str, int] = {}
+        for np_, end in ends:
+            if end not in index:
+                raise GroundingError(f"a line along the {side} has no {end} end" if end != "middle"
+                                     else f"a line of {n} has no middle point")
+            obj = self._one(np_, "a line's end")
+            if obj not in movers:
+                raise GroundingError(f"{obj} is not one of the line's objects")
+            if index[end] in out.values() or obj in out:
+                raise GroundingError(f"the {end} of the line cannot hold two objects, nor one object two ends")
+            out[obj] = index[end]
+        return out
 
     def _line_order(self, terms: list[tuple[Any, str]], side: str, order: LineOrder) -> list[str]:
         """The line's objects from point 0 (the side's bottom or right end: goal language)

@@ -66,6 +66,7 @@ class Dest:
     distance: float | str | None = None
     side: str = ""
     order: "LineOrder | None" = None  # a line's: from which end to which, the objects listed in order
+    ends: list[tuple[NP, str]] = field(default_factory=list)  # a line's objects at named ends ("left", "middle")
     position: str = ""
     tower: "Tower | None" = None
     pyramid: "Pyramid | None" = None

@@ -319,7 +319,16 @@ class Reader(Transformer):
 
     def d_line(self, c: list) -> Dest:
         side = _first(c, _Side)
-        return Dest("line", side=side.name if side else "", order=_first(c, LineOrder))
+        ends = _first(c, _LineEnds)
+        return Dest("line", side=side.name if side else "", order=_first(c, LineOrder),
+                    ends=ends.items if ends else [])
+
+    def line_ends(self, c: list) -> "_LineEnds":
+        return _LineEnds([x for x in c if isinstance(x, tuple)])
+
+    def line_end(self, c: list) -> tuple[NP, str]:
+        end = _tokens(c, "LEFT", "RIGHT", "TOP", "BOTTOM", "MIDDLE")[0].value
+        return _first(c, NP), end
 
     def line_order(self, c: list) -> LineOrder:
         start, end = (t.value for t in _tokens(c, "LEFT", "RIGHT", "TOP", "BOTTOM"))
@@ -865,7 +874,9 @@ class Reader(Transformer):
         if side is None:
             pos = [x for x in c if isinstance(x, str) and not isinstance(x, Token)]
             side = _Side(f"{pos[0]} side") if pos else None
-        step = Step("put", _first(c, NP), Dest("line", side=side.name if side else "", order=_first(c, LineOrder)))
+        ends = _first(c, _LineEnds)
+        step = Step("put", _first(c, NP), Dest("line", side=side.name if side else "", order=_first(c, LineOrder),
+                                               ends=ends.items if ends else []))
         return self._with_mods(step, c)
 
     def sort(self, c: list) -> Step:
@@ -983,6 +994,13 @@ class _SizeOrder:
 @dataclass
 class _Base:
     np: NP
+
+
+@dataclass
+class _LineEnds:
+    """"..., red on the left and yellow on the right": objects at named ends of a line."""
+
+    items: list[tuple[NP, str]]
 
 
 @dataclass

@@ -2023,3 +2023,12 @@ groups:
   say:
   - use the eraser to get all the marker scribbles off the whiteboard
   - Could you please erase the whiteboard so there are no marks left on it?
+- scene: no-bowls
+  expect: [[at, red_block, {along: bottom side, index: 3, count: 4}], [at, yellow_block, {along: bottom side, index: 0, count: 4}], [at, green_block, {one_of: [{along: bottom side, index: 1, count: 4}, {along: bottom side, index: 2, count: 4}], distinct: l}], [at, blue_block, {one_of: [{along: bottom side, index: 1, count: 4}, {along: bottom side, index: 2, count: 4}], distinct: l}]]
+  say:
+  - line the blocks up along the bottom edge, red on the left and yellow on the right
+  - line the blocks up along the bottom edge red on the left and yellow on the right
+- scene: three
+  expect: [[at, red_block, {along: right side, index: 2, count: 3}], [at, green_block, {one_of: [{along: right side, index: 0, count: 3}, {along: right side, index: 1, count: 3}], distinct: l}], [at, blue_block, {one_of: [{along: right side, index: 0, count: 3}, {along: right side, index: 1, count: 3}], distinct: l}]]
+  say:
+  - line up the blocks along the right side with the red block at the top
