@@ -58,7 +58,8 @@ class Tolerances:
     max_tracking: largest |q_cmd - q_measured| (rad) the arm may lag its command;
     tracking_grace: how long (s of robot time) the lag may stay above max_tracking before
     the tracking-fault stop: an arm blocked or pushed away stays away, while a stream that
-    was late for a few periods (a loaded host in front of franky-sim) catches up;
+    was late for a few periods (a loaded host in front of franky-sim) catches up; a lag
+    above twice max_tracking stops at once;
     max_force: bound on |contact force| (N) in free motion (None: unchecked)."""
 
     pos: float = 5e-4
@@ -136,7 +137,8 @@ class MotionExecutor:
         q_meas = self.robot.joint_positions()
         lag = float(np.max(np.abs(self.q_command - q_meas)))
         self._lagging = self._lagging + 1 if lag > self.tol.max_tracking else 0
-        if self._lagging * self.controller.dt > self.tol.tracking_grace:
+        # far beyond the bound (a collision, the arm pushed) there is no grace
+        if self._lagging * self.controller.dt > self.tol.tracking_grace or lag > 2.0 * self.tol.max_tracking:
             raise ControlError(f"tracking fault: the arm is {lag:.3f} rad from its command")
         T, twist = self.trajectory.sample(self.time)
         force = self.robot.contact_force()

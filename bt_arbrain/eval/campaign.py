@@ -209,7 +209,13 @@ def _run_in_processes(keys: list[TrialKey], run_trial: TrialFn, workers: int,
                 key = pending.pop(0)
                 receiver, sender = ctx.Pipe(duplex=False)
                 proc = ctx.Process(target=_child, args=(sender, run_trial, key, stamps[key]), name=f"trial-{key.seed}")
-                proc.start()
+                # the child inherits "ignore Ctrl-C" from its first instruction on (its imports
+                # included); the parent keeps its own handler
+                before = signal.signal(signal.SIGINT, signal.SIG_IGN)
+                try:
+                    proc.start()
+                finally:
+                    signal.signal(signal.SIGINT, before)
                 sender.close()  # the child holds the only write end: its exit makes recv() see EOF
                 running[receiver] = (proc, key, time.monotonic())
             for conn in mp.connection.wait(list(running)):

@@ -914,7 +914,13 @@ class Interpreter:
         if places.empty:
             names = [n for n in names if not self._occupied(n)]
         if places.other:
-            used = {g.data.get("place") for g in self.goals}
+            used = set()
+            for g in self.goals:  # a place named, or an open one left a single option
+                place = g.data.get("place")
+                options = [place] if isinstance(place, str) else \
+                    place.get("one_of", []) if isinstance(place, dict) else []
+                if len(options) == 1 and isinstance(options[0], str):
+                    used.add(options[0])
             names = [n for n in names if n not in used]
         kind = places.kind
         if places.order is not None:  # "the corner nearest to it": the one place that is

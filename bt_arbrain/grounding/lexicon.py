@@ -423,7 +423,8 @@ _SPELLING = (
     (r"\b(corners?|sides?|places?|spots?) (?:that (?:has|have|is|are) no |with no |without (?:a |an |any )?)"
      r"(?:bowls?|objects?|things?|blocks?|anything|nothing)(?: (?:in|on|at) (?:it|them))?\b", r"free \1"),
     # "if there is nothing in the red bowl": if it is empty
-    (r"\bif there (?:is|are) (?:nothing|no \w+) (?:in|inside) (the \w+(?: \w+)?)\b", r"if \1 is empty"),
+    (r"\bif there (?:is|are) (?:nothing|no \w+) (?:in|inside) (the (?:\w+ )?(?:bowl|dish|container|box))\b",
+     r"if \1 is empty"),
     # "its blocks" (of a tower named before): the blocks of it
     (r"\b(?:its|their) (blocks|cubes|boxes|bricks|pieces|objects)\b", r"the \1 of them"),
     # "its own bowl": the bowl of its colour; "the loose blocks": those on the table
@@ -446,7 +447,7 @@ _SPELLING = (
     # "switch where the red and blue blocks are": swap them
     (r"\b(swap|switch|exchange) where (the [\w ]+?) (?:are|sit|stand|lie)\b", r"\1 \2"),
     # "clear off the red block": everything off it; "clear the red bowl": empty it
-    (r"\bclear (?:off )?(the (?:\w+ )?(?:block|cube|box|brick))\b", r"take everything off \1"),
+    (r"\bclear (?:off )?(the (?:\w+ )?(?:block|cube|box|brick))\b(?!\s+(?:off|from)\b)", r"take everything off \1"),
     (r"\bclear (?:out )?(the (?:\w+ )?(?:bowl|dish|container))\b", r"empty \1"),
     # "get the blue one out of there": out of what holds it
     (r"\bout of there\b", "off"),
@@ -493,7 +494,8 @@ _SPELLING = (
     (r",?\s*\byour choice(?: of which \w+)?(?=\s*(?:[,;.!?]|$))", ""),
     (r",\s*any (?:block|cube|one) (?:in|to|at) any (?:corner|bowl|place)(?=\s*(?:[,;.!?]|$))", ""),
     # "to make one tower", "make two separate stacks": a tower is what stacking makes
-    (r",?\s*\bto (?:make|form|build|create) (?:one|a|a single) (?:tower|stack|column|pile)\b", ""),
+    (r"(?:,\s*|(?<=\bblock ))to (?:make|form|build|create) (?:one|a|a single) (?:tower|stack|column|pile)"
+     r"(?=\s*(?:[,.;!?]|$))", ""),
     (r"\bseparate (towers|stacks|piles|columns)\b", r"\1"), (r"\bseparately\b", ""),
     # "keeping red on green on blue", "without changing its order": how a tower moves anyway
     (r",?\s*\b(?:while )?(?:keeping|still) (?:it |them |the blocks |the order |the same order |its order |"
@@ -520,14 +522,15 @@ _SPELLING = (
     (r"\b(" + _COLOR_WORDS + r") (?=(?:" + _COLOR_WORDS + r")\b)", r"\1, "),
     # "with the yellow block left out / untouched", "without moving the other blocks",
     # "while the remaining blocks stay in place", "... dont touch the others": left alone
-    (r",?\s*\bwith (the [\w ,]+?) (?:left out|left alone|left untouched|left where (?:it is|they are)|untouched|"
-     r"unmoved|staying put)(?=\s*(?:[.;!?]|$))", r", leave \1 alone"),
+    (r",?\s*\bwith (the (?:(?!with\b)[\w ,])+?) (?:left out|left alone|left untouched|"
+     r"left where (?:it is|they are)|untouched|unmoved|staying put)(?=\s*(?:[.;!?]|$))", r", leave \1 alone"),
     (r",?\s*\bwithout (?:moving|touching|disturbing) (the (?:other|remaining|rest)[\w ]*?)(?=\s*(?:[,.;!?]|$))",
      r", dont touch \1"),
     (r",?\s*\bwhile (the [\w ]+? (?:stay|stays|remain|remains|are left|is left)\b)", r", and \1"),
-    (r"\b(?!(?:but|and|please|so|then|just|i|you|we)\b)(\w+) (dont|do not) (touch|move|disturb)\b", r"\1, \2 \3"),
+    (r"\b(?!(?:but|and|please|so|then|just|i|you|we|it|they|that|which|them)\b)(\w+) (dont|do not) "
+     r"(touch|move|disturb)\b", r"\1, \2 \3"),
     # restating "in front of": "on the side nearer the robot", "between it and the robot"
-    (r",?\s*\b(?:on the side )?(?:nearer|closer) (?:to )?(?:the robot|you|me)(?: than it)?(?=\s*(?:[,.;!?]|$))", ""),
+    (r",\s*(?:on the side )?(?:nearer|closer) (?:to )?(?:the robot|you|me)(?: than it)?(?=\s*(?:[,.;!?]|$))", ""),
     (r",?\s*\bbetween it and (?:the robot|you|me)(?=\s*(?:[,.;!?]|$))", ""),
     (r",?\s*\bon (?:the )?(?:robot|robots|robot's) side(?=\s*(?:[,.;!?]|$))", ""),
     # "in the gap between", "in the middle of the red and blue blocks": between them
@@ -536,8 +539,8 @@ _SPELLING = (
      r"between \1"),
     (r"\bso its\b", "so it is"),
     # a state restated: "instead of on the green block", "no longer on it", "making the tower four high"
-    (r",?\s*\binstead of (?:on|in|at|inside) [\w ]+?(?=\s*(?:[,.;!?]|$))", ""),
-    (r",?\s*\bno longer (?:on|in|at|inside) [\w ]+?(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\binstead of (?:on|in|at|inside) [\w ]+?(?=\s*(?:[,.;!?]|$|\b(?:and|then|after|but)\b))", ""),
+    (r",?\s*\bno longer (?:on|in|at|inside) [\w ]+?(?=\s*(?:[,.;!?]|$|\b(?:and|then|after|but)\b))", ""),
     (r",?\s*\bmaking (?:the tower|the stack|it) \w+ (?:high|tall|levels? high)(?=\s*(?:[,.;!?]|$))", ""),
     (r"\bon (?:their|its) own\b", ""),
     # "the tower should be fully disassembled", "break down the stack": unstack it
@@ -560,7 +563,7 @@ _SPELLING = (
     (r"\b(?:everything|anything) else\b", "the rest"),
     (r",?\s*\bnothing else(?: should| must| is to| may| can)?(?: move| be moved| change| be touched)?"
      r"(?=\s*(?:[,.;!?]|$))", ", leave the rest alone"),
-    (r"\b(the (?:\w+,? ){0,5}?(?:blocks?|cubes?|boxes|ones?)) left (?:exactly )?(?:where (?:it is|they are)|"
+    (r"\b(the (?:(?!the\b)\w+,? ){0,5}?(?:blocks?|cubes?|boxes|ones?)) left (?:exactly )?(?:where (?:it is|they are)|"
      r"as (?:it is|they are))\b", r"leave \1 where they are"),
     (r"\b(?:marker|pen) (scribbles|marks|writing|drawings?|doodles|ink)\b", r"\1"),
     (r",?\s*\b(?:and )?(?:leaving|keeping|leave|keep) (the [\w ,]+?) (?:stacked |standing |sitting )?"
@@ -578,7 +581,7 @@ _SPELLING = (
     (r"\bgoing (?=(?:from|left|right|top|bottom)\b)", ""), (r",?\s*\bin (?:the|this) order\b", ","),
     # "at corner bottom left": the bottom left corner; "right in the middle": in the middle
     (r"\bcorner (top|bottom|upper|lower) (left|right)\b", r"\1 \2 corner"),
-    (r"(?<!\bthe )(?<!\bfrom )(?<!\bon )(?<!\bto )(?<!\bat )(?<!\bthe far )\bright "
+    (r"(?<!\bthe )(?<!\bfrom )(?<!\bon )(?<!\bto )(?<!\bat )(?<!\bfar )(?<!\btop )(?<!\bbottom )\bright "
      r"(?=(?:in|behind|next|beside|on top|at|above|below|under|in front|inside|into)\b)", ""),
     # behind, restated: "on the side farther from you", "on the far side from the robot", "past"
     (r",?\s*\bon the (?:side )?(?:farther|further|far side|away) (?:away )?from (?:you|the robot|me)"
@@ -589,13 +592,12 @@ _SPELLING = (
     (r"\bjust past\b", "behind"), (r"\bpast the\b", "behind the"),
     # "set it down anywhere", "put it any place": on the table
     (r"\b(?:set|put|place|leave) (it|them) (?:down )?(?:anywhere|any place|anyplace|wherever you like)"
-     r"(?: on the table)?\b", r"put \1 on the table"),
+     r"(?: on the table)?(?=\s*(?:[,.;!?]|$|\b(?:and|then)\b))", r"put \1 on the table"),
     (r",?\s*\bwherever you (?:like|want)\b", ""),
     # "into the red bowl alongside the red one (that is already in it)", "..., where the red block is"
-    (r"(bowl|dish|container),?\s*(?:alongside|together with|next to|beside) the \w+ (?:one|block|cube)"
+    (r"(bowl|dish|container),?\s*(?:alongside|together with) the \w+ (?:one|block|cube)"
      r"(?: that is already (?:in )?(?:it|there)| already in it)?(?=\s*(?:[,.;!?]|$))", r"\1"),
-    (r"(bowl|dish|container),?\s*where (?:the )?\w+ (?:block|cube|one) is\b", r"\1"),
-    (r"\b(?:off|from) the table\b", ""),
+    (r"\b(?:off|from) the table(?=\s*(?:[,.;!?]|$|\b(?:and|then|to|into|in|on|onto)\b))", ""),
     # "either one is fine", "whichever you prefer", "any one of the two is ok"
     (r"[,;]?\s*\b(?:either|any) one(?: of the \w+)? (?:is fine|will do|is ok|works)(?=\s*(?:[,.;!?]|$))", ""),
     (r",?\s*\bwhichever (?:you prefer|you like|you want)(?=\s*(?:[,.;!?]|$))", ""),
@@ -637,7 +639,8 @@ _SPELLING = (
     (r"\bthe corner (?:of|at|in|on) (?:the )?(up|upper|top|down|lower|bottom) (left|right)\b", r"the \1 \2 corner"),
     (r"\b(?:up|upper) (left|right) corner\b", r"top \1 corner"), (r"\bdown (left|right) corner\b", r"bottom \1 corner"),
     # corners said from the robot's seat: back / far = top, front / near = bottom
-    (r"\b(back|far) (left|right)\b", r"top \2"), (r"\b(front|near) (left|right)\b", r"bottom \2"),
+    (r"\b(back|far) (left|right) corner\b", r"top \2 corner"),
+    (r"\b(front|near) (left|right) corner\b", r"bottom \2 corner"),
     (r"\b(top|bottom) (middle|centre|center)\b", r"\1 side"),
     (r"\bthe corner (?:at|in|on) the (top|bottom) (left|right)\b", r"the \1 \2 corner"),
     (r"\bdown the (left|right|top|bottom) (side|edge)\b", r"along the \1 \2"),  # "in a line down the right side"

@@ -33,6 +33,9 @@ from .reader import Reader
 from .resolve import resolve_task
 from .validate import validate_task
 
+#: How the grammar says it could not read a command (grammar._unexpected and the parts'
+#: parser): a refusal a misspelt word's correction may be behind.
+_UNREAD = ("cannot read", "the command stops too early", "cannot start a command")
 #: Words that open a question ("how many" is answered; the others are refused).
 _QUESTION_WORDS = frozenset(("what", "where", "which", "who", "whose", "why", "when", "how", "is", "are", "does",
                              "do", "did", "can", "could", "will", "would", "has", "have", "am", "whats"))
@@ -60,10 +63,10 @@ class RulesGrounder:
             return self._spec(words, command, scene, first)
         except Answer:
             raise
-        except GroundingError:
+        except GroundingError as exc:
             typo = next((w for w in words if w.typo), None)
-            if typo is None:
-                raise
+            if typo is None or not str(exc).startswith(_UNREAD) and typo is not words[0]:
+                raise  # a refusal about the scene says more than the word corrected (not the verb's)
             # the correction did not make sense ("crate" read as "create"): refuse the word as written
             raise lx.UnknownWord(typo.typo, first=False, like=typo.text) from None
 

@@ -2012,7 +2012,6 @@ groups:
   expect: [[in, green_block, red_bowl]]
   say:
   - drop the green cube into the red bowl alongside the red one
-  - please move green block into red bowl, where red block is
 - scene: two-greens
   expect: [[on, red_block, {one_of: [green_block, green_block_2]}]]
   say:
@@ -2032,3 +2031,15 @@ groups:
   expect: [[at, red_block, {along: right side, index: 2, count: 3}], [at, green_block, {one_of: [{along: right side, index: 0, count: 3}, {along: right side, index: 1, count: 3}], distinct: l}], [at, blue_block, {one_of: [{along: right side, index: 0, count: 3}, {along: right side, index: 1, count: 3}], distinct: l}]]
   say:
   - line up the blocks along the right side with the red block at the top
+- scene: pick-place
+  refuse: "there is no purple block"
+  say:
+  - put the purple blcok in the bowl
+- scene: four
+  expect: [[in, red_block, yellow_bowl], [on, blue_block, red_block]]
+  say:
+  - put the red block in the bowl instead of on the table then put the blue block on it
+- scene: no-bowls
+  refuse: "which corner"
+  say:
+  - put the red block in the top left corner and the blue block in the other corner
