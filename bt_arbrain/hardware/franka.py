@@ -352,19 +352,22 @@ class _StreamProcess:
 
     def wait_cycle(self, cycle: int, timeout: float) -> bool:
         """Block until `cycle` has streamed (True) or the stream failed or stalled (False)."""
-        while self._ticks.poll():  # wake-ups of periods already past, unread
-            self._ticks.recv_bytes()
-        with self._target.writing() as t:
-            t[_WAKE_AT] = float(cycle)
-        deadline = time.monotonic() + timeout
-        while self.read(_CYCLE)[0] < cycle:
-            if self._conn.poll() or not self._proc.is_alive():
-                return False
-            left = deadline - time.monotonic()
-            if left <= 0.0:
-                return False
-            if self._ticks.poll(min(left, 0.05)):
+        try:
+            while self._ticks.poll():  # wake-ups of periods already past, unread
                 self._ticks.recv_bytes()
+            with self._target.writing() as t:
+                t[_WAKE_AT] = float(cycle)
+            deadline = time.monotonic() + timeout
+            while self.read(_CYCLE)[0] < cycle:
+                if self._conn.poll() or not self._proc.is_alive():
+                    return False
+                left = deadline - time.monotonic()
+                if left <= 0.0:
+                    return False
+                if self._ticks.poll(min(left, 0.05)):
+                    self._ticks.recv_bytes()
+        except (EOFError, OSError):
+            return False  # the stream's process is gone (its end of the wake-up pipe closed): fault() says why
         return True
 
     def fault(self) -> str | None:
