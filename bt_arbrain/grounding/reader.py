@@ -209,17 +209,20 @@ class Reader(Transformer):
         return step
 
     def put(self, c: list) -> Step:
-        verb = _tokens(c)[0].type.lower()
+        return self._step_to(Step("put", _first(c, NP), verb=_tokens(c)[0].type.lower()), c)
+
+    def _step_to(self, step: Step, c: list) -> Step:
+        """The step's destination; with two, "off the tower into the bowl": where from says
+        which objects, where to where they go."""
         dests = _of(c, Dest)
-        if len(dests) == 2:  # "off the tower into the bowl": where from says which, where to where
-            source, dest = dests
-            step = self._with_mods(Step("put", _first(c, NP), dest, verb), c)
-            step.source = source.np
-            return step
-        return self._with_mods(Step("put", _first(c, NP), _first(c, Dest), verb), c)
+        if len(dests) == 2:
+            step.source, step.dest = dests[0].np, dests[1]
+        else:
+            step.dest = _first(c, Dest)
+        return self._with_mods(step, c)
 
     def elided(self, c: list) -> Step:
-        return self._with_mods(Step("elided", _first(c, NP), _first(c, Dest)), c)
+        return self._step_to(Step("elided", _first(c, NP)), c)
 
     def first_elided(self, c: list) -> Step:
         dest = _first(c, Dest)

@@ -2043,3 +2043,7 @@ groups:
   refuse: "which corner"
   say:
   - put the red block in the top left corner and the blue block in the other corner
+- scene: tower
+  expect: [[in, yellow_block, yellow_bowl], [in, red_block, yellow_bowl]]
+  say:
+  - put the yellow block in the bowl, then the red block off the tower into the bowl
