@@ -726,8 +726,9 @@ def _raw_words(text: str) -> list[tuple[str, str]]:
     out: list[tuple[str, str]] = []
     tokens = _TOKEN.findall(text)
     for k, tok in enumerate(tokens):
-        if tok in (".", "!") or tok == "?" and any(t not in (".", "!", "?") for t in tokens[k + 1:]):
-            if any(t not in (".", "!", "?") for t in tokens[k + 1:]):
+        more = tok in (".", "!", "?") and any(t not in (".", "!", "?") for t in tokens[k + 1:])
+        if tok in (".", "!") or more:
+            if more:
                 out.append((",", tok))  # "Put the red one in its bowl. Same with the blue."
             continue
         if tok == ";":

@@ -321,6 +321,7 @@ class Reader(Transformer):
         return Dest("shift", direction=_tokens(c, "LEFT", "RIGHT")[0].value, distance=_distance(distance))
 
     def d_line(self, c: list) -> Dest:
+        """A line along a side, in an order or with ends named (the `line` step's too)."""
         side = _first(c, _Side)
         ends = _first(c, _LineEnds)
         return Dest("line", side=side.name if side else "", order=_first(c, LineOrder),
@@ -877,10 +878,8 @@ class Reader(Transformer):
         if side is None:
             pos = [x for x in c if isinstance(x, str) and not isinstance(x, Token)]
             side = _Side(f"{pos[0]} side") if pos else None
-        ends = _first(c, _LineEnds)
-        step = Step("put", _first(c, NP), Dest("line", side=side.name if side else "", order=_first(c, LineOrder),
-                                               ends=ends.items if ends else []))
-        return self._with_mods(step, c)
+        dest = replace(self.d_line(c), side=side.name if side else "")
+        return self._with_mods(Step("put", _first(c, NP), dest), c)
 
     def sort(self, c: list) -> Step:
         nps = _of(c, NP)
