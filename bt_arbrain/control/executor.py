@@ -135,7 +135,7 @@ class MotionExecutor:
         if self.result is not None:
             return True
         q_meas = self.robot.joint_positions()
-        lag = float(np.max(np.abs(self.q_command - q_meas)))
+        lag = float(np.abs(self.q_command - q_meas).max())
         self._lagging = self._lagging + 1 if lag > self.tol.max_tracking else 0
         # far beyond the bound (a collision, the arm pushed) there is no grace
         if self._lagging * self.controller.dt > self.tol.tracking_grace or lag > 2.0 * self.tol.max_tracking:
@@ -145,7 +145,7 @@ class MotionExecutor:
         if self.contact is not None:
             q_next = self.contact.step(self.q_command, T, twist, force)
         else:
-            if self.tol.max_force is not None and float(np.linalg.norm(force)) > self.tol.max_force:
+            if self.tol.max_force is not None and float(force @ force) > self.tol.max_force ** 2:
                 # Yield: from now on hold where the arm is, not the command that was pressing
                 # into the obstacle (holding that would keep the force on).
                 self.q_command = q_meas.copy()

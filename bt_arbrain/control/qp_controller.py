@@ -90,14 +90,18 @@ class CartesianQPController:
         self.solver = make_solver(solver) if isinstance(solver, str) else solver
         self.q_nominal = kin.nominal if q_nominal is None else np.asarray(q_nominal, dtype=float)
         lim = kin.limits
-        self._lower_rate, self._upper_rate = lim.lower / self.dt, lim.upper / self.dt
+        self._rate_rows = np.stack([lim.lower / self.dt, lim.upper / self.dt])
         self._hard_lower, self._hard_upper = lim.hard_lower, lim.hard_upper
-        self._qd_max, self._qd_min = lim.velocity.copy(), -lim.velocity
+        zero = np.zeros(kin.nq)
+        self._rate_floor, self._rate_ceiling = np.stack([-lim.velocity, zero]), np.stack([zero, lim.velocity])
         self._W = np.diag([1.0, 1.0, 1.0, gains.w_rot, gains.w_rot, gains.w_rot])
         self._K = np.array([gains.kp_pos] * 3 + [gains.kp_rot] * 3)
         self._reg = (gains.damping + gains.posture_weight) * np.eye(kin.nq)
         self._posture = gains.posture_weight * gains.posture_gain
-        self._eye6, self._eye = np.eye(6), np.eye(kin.nq)
+        self._eye = np.eye(kin.nq)
+        self._nullspace_weight = gains.nullspace_weight
+        self._nullspace_damping = gains.nullspace_damping
+        self._nullspace_gain = gains.nullspace_gain
         #: Pose error [p* - p; log3(R* R^T)] (m, rad) at the q of the last step.
         self.last_error = np.zeros(6)
 
@@ -115,9 +119,10 @@ class CartesianQPController:
         """Joint-speed box (rad/s) for one period: |qd| <= v_max and q + qd dt within the
         limits. A joint already beyond a limit may hold or move back, never further out,
         so the box always contains 0 (the QP stays feasible and nothing jumps)."""
-        rate = q / self.dt
-        lo = np.maximum(self._qd_min, np.minimum(self._lower_rate - rate, 0.0))
-        hi = np.minimum(self._qd_max, np.maximum(self._upper_rate - rate, 0.0))
+        # Both rows at once: [lower / dt - q / dt; upper / dt - q / dt] clipped to
+        # [qd_min, 0] and [0, qd_max] (four numpy calls instead of seven).
+        rate = self._rate_rows - q / self.dt
+        lo, hi = np.minimum(np.maximum(rate, self._rate_floor), self._rate_ceiling)
         return lo, hi
 
     def step(self, q: np.ndarray, T_target: np.ndarray, v_ff: np.ndarray | None = None) -> np.ndarray:
@@ -129,15 +134,23 @@ class CartesianQPController:
             raise ControlError(f"joint positions beyond the robot's limits or not finite: {q.tolist()}")
         T, J = self.kin.fk_jacobian(q)
         v = self.desired_twist(T, T_target, v_ff)
+        # This runs every control period: each numpy call on these 6x7 arrays costs about a
+        # microsecond of overhead whatever its arithmetic, so the QP is assembled in few,
+        # in-place calls.
         JtW = J.T @ self._W
-        H = JtW @ J + self._reg
-        f = self._posture * (q - self.q_nominal) - JtW @ v
-        if self.gains.nullspace_weight > 0.0:
-            J_pinv = np.linalg.solve(J @ J.T + self.gains.nullspace_damping * self._eye6, J).T
-            N = self._eye - J_pinv @ J
-            P = self.gains.nullspace_weight * (N.T @ N)
-            H = H + P
-            f = f + P @ (self.gains.nullspace_gain * (q - self.q_nominal))
+        H = JtW @ J
+        H += self._reg
+        dq = q - self.q_nominal
+        f = self._posture * dq - JtW @ v
+        if self._nullspace_weight > 0.0:
+            # N = I - J+ J with the damped pseudo-inverse J+ = J^T (J J^T + d I)^-1.
+            A = J @ J.T
+            A.flat[::7] += self._nullspace_damping
+            N = self._eye - np.linalg.solve(A, J).T @ J
+            P = N.T @ N
+            P *= self._nullspace_weight
+            H += P
+            f += P @ (self._nullspace_gain * dq)
         lo, hi = self.qd_bounds(q)
         qd = self.solver.solve(H, f, lo, hi)
         if qd is None:
@@ -149,4 +162,6 @@ class CartesianQPController:
         off = float(np.abs(boxed - qd).max()) * self.dt
         if not off <= LIMIT_TOLERANCE:
             raise ControlError(f"QP answer leaves its joint bounds by {off:.2e} rad ({self.solver.name})")
-        return q + boxed * self.dt
+        boxed *= self.dt
+        boxed += q
+        return boxed

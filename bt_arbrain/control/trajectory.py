@@ -79,6 +79,8 @@ class LinearTrajectory:
         self._dp = self.T_goal[:3, 3] - self.T_start[:3, 3]
         # Rotation vector in base axes: R(s) = exp(s phi) R_start reaches R_goal at s = 1.
         self._phi = pin.log3(self.T_goal[:3, :3] @ self.T_start[:3, :3].T)
+        self._dp_phi = np.concatenate((self._dp, self._phi))  # d(pose)/ds: the twist per unit s'
+        self._R_start, self._p_start = self.T_start[:3, :3].copy(), self.T_start[:3, 3].copy()
         length, angle = float(np.linalg.norm(self._dp)), float(np.linalg.norm(self._phi))
         if length == 0.0 and angle == 0.0:
             self._profile: TrapezoidProfile | None = None
@@ -100,11 +102,10 @@ class LinearTrajectory:
         if t <= 0.0:
             return self.T_start.copy(), np.zeros(6)
         s, ds = self._profile.sample(t)
-        T = np.eye(4)
-        T[:3, :3] = pin.exp3(s * self._phi) @ self.T_start[:3, :3]
-        T[:3, 3] = self.T_start[:3, 3] + s * self._dp
-        return T, np.concatenate((ds * self._dp, ds * self._phi))
-
+        # Sampled every control period: one SE3 built by pinocchio is fewer numpy calls
+        # than filling a 4x4 piece by piece.
+        T = pin.SE3(pin.exp3(s * self._phi) @ self._R_start, self._p_start + s * self._dp).homogeneous
+        return T, ds * self._dp_phi
 
 class PathTrajectory:
     """Piecewise-linear path through waypoints (4x4 poses), stopping at each one: every
