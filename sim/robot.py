@@ -1,7 +1,9 @@
 """SimRobot: the Franka Panda of pybullet_data behind the `bt_arbrain.robot.Robot` protocol.
 
 Base frame = world frame (fixed base at the origin, table top z = 0). One `command` call is
-one 240 Hz physics step. The gripper grasps physically by friction (finger lateral
+one control period of `control_substeps` 240 Hz physics steps (default 1), the target
+ramped linearly across them as a real arm's joint interpolator ramps a slower external
+command. The gripper grasps physically by friction (finger lateral
 friction 1.5, a gear constraint keeps the fingers symmetric, force-limited position
 control); an optional `sticky_grasp` adds a fixed constraint once both fingers touch an
 object, for experiments that want to take grasp physics out of the picture.
@@ -37,9 +39,14 @@ ARM_FORCES = (87.0, 87.0, 87.0, 87.0, 12.0, 12.0, 12.0)
 #: step if the force allows). High because the brain streams a new target every step.
 POSITION_GAIN = 0.6
 VELOCITY_GAIN = 1.0
+_POSITION_GAINS, _VELOCITY_GAINS = (POSITION_GAIN,) * 7, (VELOCITY_GAIN,) * 7
 FINGER_FRICTION = 1.5
 #: Force (N per finger) used to drive the fingers open; closing uses the grasp force.
 OPEN_FORCE = 20.0
+#: Physics steps per control period by default: the brain controls at 240 Hz, as every
+#: figure in docs/ was measured. The scene option `control_substeps=2` makes it 120 Hz,
+#: for throughput (docs/evaluation.md, "The brain's share of a trial").
+CONTROL_SUBSTEPS = 1
 
 
 class SimRobot:
@@ -47,13 +54,17 @@ class SimRobot:
 
     joint_names: tuple[str, ...] = tuple(f"panda_joint{i}" for i in range(1, 8))
     ee_frame: str = "panda_grasptarget_hand"
-    control_period: float = DT
     arm_model: str = "fer"
 
     def __init__(self, world: SimWorld, q0: np.ndarray = HOME_Q, sticky_grasp: bool = False,
-                 rng: np.random.Generator | None = None) -> None:
+                 rng: np.random.Generator | None = None, control_substeps: int = CONTROL_SUBSTEPS) -> None:
+        if control_substeps < 1:
+            raise ValueError(f"control_substeps must be at least 1, got {control_substeps}")
         self.world = world
         self.cid = world.cid
+        self.control_substeps = int(control_substeps)
+        #: Seconds between the brain's commands (the `Robot` protocol's control period).
+        self.control_period = DT * self.control_substeps
         # Inertias come from the collision shapes, not the URDF: the URDF gives the massless
         # grasp-target link an inertia of 0.1 kg m^2, which makes the wrist ring for seconds.
         self.uid = p.loadURDF(URDF, [0.0, 0.0, 0.0], useFixedBase=True, physicsClientId=self.cid)
@@ -94,22 +105,33 @@ class SimRobot:
         return np.array([s[1] for s in p.getJointStates(self.uid, ARM_JOINTS, physicsClientId=self.cid)])
 
     def command(self, q_target: np.ndarray) -> None:
-        """Position-control the arm towards q_target (rad) for one physics step."""
+        """Position-control the arm towards q_target (rad) for one control period: the
+        motor target moves from the last command to q_target in equal parts, one per
+        physics step, so the arm sees the same smooth stream at any control rate."""
         q = np.asarray(q_target, dtype=float)
         if self.actuation_noise > 0.0:
             q = q + self._next_noise()
-        self._q_cmd = q
-        p.setJointMotorControlArray(self.uid, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=q.tolist(),
-                                    forces=ARM_FORCES, positionGains=[POSITION_GAIN] * 7,
-                                    velocityGains=[VELOCITY_GAIN] * 7, physicsClientId=self.cid)
+        q_last, self._q_cmd = self._q_cmd, q
+        n = self.control_substeps
+        for k in range(1, n):
+            self._drive_arm(q_last + (q - q_last) * (k / n))
+            self.world.step()
+        self._drive_arm(q)
         self.world.step()
         if self.sticky_grasp and self._closing and self._attach is None:
             self._try_attach()
 
+    def _drive_arm(self, q: np.ndarray) -> None:
+        """Set the arm's position motors' targets (rad) for the next physics step."""
+        self._q_motor = q
+        p.setJointMotorControlArray(self.uid, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=q.tolist(),
+                                    forces=ARM_FORCES, positionGains=_POSITION_GAINS,
+                                    velocityGains=_VELOCITY_GAINS, physicsClientId=self.cid)
+
     def _next_noise(self) -> np.ndarray:
         """The joint error (rad) of this step.
 
-        White noise redrawn every 1/240 s through a stiff position servo shakes the hand
+        White noise redrawn every control period through a stiff position servo shakes the hand
         at hundreds of m/s^2, far past what any arm can do, and so does a first-order
         (Ornstein-Uhlenbeck) error, whose increments are white. With tau > 0 the error is
         white noise through two first-order low-passes of time constant tau,
@@ -121,7 +143,7 @@ class SimRobot:
         w = self._rng.normal(0.0, sigma, 7)
         if tau <= 0.0:
             return w
-        a = float(np.exp(-DT / tau))
+        a = float(np.exp(-self.control_period / tau))
         if not self._noise_started:
             # Start in the stationary distribution: x1 ~ N(0, sigma), x2 from its own.
             self._noise_state = np.stack([w, self._rng.normal(0.0, sigma, 7) * np.sqrt((1 + a * a) / (1 + a) ** 2)])
@@ -191,14 +213,22 @@ class SimRobot:
         for j in FINGERS:
             p.resetJointState(self.uid, j, width / 2.0, 0.0, physicsClientId=self.cid)
         self._q_cmd = np.asarray(q, dtype=float).copy()
+        self._q_motor = self._q_cmd  # the motors' target of the current physics step (rad)
         p.setJointMotorControlArray(self.uid, ARM_JOINTS, p.POSITION_CONTROL, targetPositions=self._q_cmd.tolist(),
                                     forces=ARM_FORCES, physicsClientId=self.cid)
         self.gripper_open(width)
 
     def hold(self, steps: int) -> None:
-        """Keep commanding the last target for `steps` physics steps (the gripper moves on)."""
+        """Keep the arm at the last target as sent (noise included) for `steps` physics
+        steps; the gripper moves on. (Commanding it again each step would add fresh
+        actuation noise to noise already in it: a random walk, not a held arm.)"""
+        self._drive_arm(self._q_cmd)
         for _ in range(steps):
-            self.command(self._q_cmd)
+            self.world.step()
+            if self.sticky_grasp and self._closing and self._attach is None:
+                self._try_attach()
+            if self.sticky_grasp and self._closing and self._attach is None:
+                self._try_attach()
 
     def last_command(self) -> np.ndarray:
         """The last joint target sent (rad), noise included."""
@@ -227,22 +257,24 @@ class SimRobot:
     def _held_body(self) -> int | None:
         if self._attach is not None:
             return p.getConstraintInfo(self._attach, physicsClientId=self.cid)[2]
-        left, right = self._pad_normals(FINGERS[0]), self._pad_normals(FINGERS[1])
+        left, right = self._pad_normals()
         pinched = sorted(b for b in set(left) & set(right) - {self.uid, self.world.table_uid}
                          if _mean_normals_oppose(left[b], right[b]))
         return pinched[0] if pinched else None
 
-    def _pad_normals(self, finger: int) -> dict[int, tuple[float, float, float, int]]:
-        """Per body touching a finger's pad sideways, the sum of the contact normals and
-        their number. A grasp presses the two fingers from opposite sides (opposite
-        normals); closed fingers pushing a brick touch it from the same side, and a
-        fingertip pressing down touches with a near-vertical normal - neither is a grasp."""
-        sums: dict[int, tuple[float, float, float, int]] = {}
+    def _pad_normals(self) -> tuple[dict[int, tuple[float, float, float, int]], ...]:
+        """For each finger (left, right), per body touching its pad sideways, the sum of
+        the contact normals and their number, from one pass over this step's contacts. A
+        grasp presses the two fingers from opposite sides (opposite normals); closed
+        fingers pushing a brick touch it from the same side, and a fingertip pressing down
+        touches with a near-vertical normal - neither is a grasp."""
+        sums: tuple[dict[int, tuple[float, float, float, int]], ...] = ({}, {})
         for c in self._hand_contacts():
-            n = c[7]
-            if c[3] == finger and abs(n[2]) < PINCH_MAX_NORMAL_Z:
-                x, y, z, k = sums.get(c[2], (0.0, 0.0, 0.0, 0))
-                sums[c[2]] = (x + n[0], y + n[1], z + n[2], k + 1)
+            link, n = c[3], c[7]
+            if (link == FINGERS[0] or link == FINGERS[1]) and abs(n[2]) < PINCH_MAX_NORMAL_Z:
+                pad = sums[link != FINGERS[0]]
+                x, y, z, k = pad.get(c[2], (0.0, 0.0, 0.0, 0))
+                pad[c[2]] = (x + n[0], y + n[1], z + n[2], k + 1)
         return sums
 
     def _drive_fingers(self, width: float, force: float, speed: float) -> None:

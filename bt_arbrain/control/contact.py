@@ -20,6 +20,16 @@ from .errors import ControlError
 from .jitter import ForceWatch, Spread
 from .qp_controller import CartesianQPController
 
+#: Stiffness (N/m) of a surface pressed under position control: about 60 N per mm of
+#: depth (MEASURED.md), what the admittance loop's gain multiplies.
+PRESS_STIFFNESS = 60_000.0
+#: Largest admittance loop gain k * PRESS_STIFFNESS * dt per control period. The loop is
+#: a discrete integrator, e' = (1 - g) e: it rings at g near 1 and diverges past 2, sooner
+#: with the force filter's lag. The defaults at 240 Hz give 0.5; at 120 Hz the same k gives
+#: 1.0, and the wiping force was measured swinging 0-28 N around its 10 N target (40 % of
+#: periods without contact), so a longer period lowers k instead.
+MAX_LOOP_GAIN = 0.5
+
 
 @dataclass(frozen=True)
 class ContactParams:
@@ -35,6 +45,14 @@ class ContactParams:
     max_depth: float = 0.01
     max_speed: float = 0.05
     filter_tau: float = 0.01
+
+
+def admittance_for(admittance: float, dt: float) -> float:
+    """`admittance` ((m/s)/N), or the largest one whose loop gain per period of dt (s)
+    stays within MAX_LOOP_GAIN (with 0.2 % of slack, so that a period whose gain is at the bound
+    -- the defaults at 240 Hz -- keeps its own value exactly)."""
+    bound = MAX_LOOP_GAIN / (PRESS_STIFFNESS * dt)
+    return admittance if admittance <= bound * 1.002 else bound
 
 
 class ContactController:
@@ -60,6 +78,9 @@ class ContactController:
         # spread is the contact's noise.
         self.watch = ForceWatch(controller.dt, params.filter_tau, params.max_force - params.force, force_noise,
                                 pressing_at=0.5 * params.force)
+        #: The admittance k actually used ((m/s)/N): params.admittance, lowered where the
+        #: control period would make the loop ring (MAX_LOOP_GAIN).
+        self.admittance = admittance_for(params.admittance, controller.dt)
 
     @property
     def force_error(self) -> float:
@@ -75,7 +96,7 @@ class ContactController:
         if judged > p.max_force:
             raise ControlError(f"contact force {judged:.1f} N over its bound {p.max_force:.1f} N "
                                f"(averaged over {self.watch.tau * 1e3:.0f} ms)")
-        z_rate = float(np.clip(p.admittance * (self.force - p.force), -p.max_speed, p.max_speed))
+        z_rate = float(np.clip(self.admittance * (self.force - p.force), -p.max_speed, p.max_speed))
         self.z_ref += z_rate * self.controller.dt
         if self.z_ref < self.z_contact - p.max_depth:
             raise ControlError(

@@ -2,7 +2,8 @@
 
 Options common to every scene:
 sticky_grasp=0|1, camera=WxH, renderer=tiny|opengl, depth_noise=SIGMA_M,
-color_noise=SIGMA (0-255), actuation_noise=SIGMA_RAD.
+color_noise=SIGMA (0-255), actuation_noise=SIGMA_RAD, control_substeps=N (physics steps per
+control period: 1 = 240 Hz control, 2 = 120 Hz).
 """
 from __future__ import annotations
 
@@ -14,11 +15,11 @@ import numpy as np
 
 from ..camera import DEFAULT_HEIGHT, DEFAULT_WIDTH, RENDERERS, SimCamera
 from ..faults import Faults
-from ..robot import SimRobot
+from ..robot import CONTROL_SUBSTEPS, SimRobot
 from ..scene import Scene
 from ..world import SimWorld
 from . import clean_board, pick_place, pyramid, tabletop
-from .options import SceneOptionError, boolean, choice, parse_options, real, resolution
+from .options import SceneOptionError, boolean, choice, integer, parse_options, real, resolution
 
 COMMON_SPEC = {
     "sticky_grasp": (boolean, False),
@@ -27,6 +28,7 @@ COMMON_SPEC = {
     "depth_noise": (real(0.0, 0.05), 0.0),
     "color_noise": (real(0.0, 64.0), 0.0),
     "actuation_noise": (real(0.0, 0.05), 0.0),
+    "control_substeps": (integer(1, 4), CONTROL_SUBSTEPS),
 }
 
 
@@ -69,7 +71,8 @@ def make_scene(name: str, seed: int = 0, options: Mapping[str, str] | None = Non
     layout_rng, camera_rng, robot_rng = (np.random.default_rng(s) for s in np.random.SeedSequence(seed).spawn(3))
     world = SimWorld(gui=gui)
     try:
-        robot = SimRobot(world, sticky_grasp=opts["sticky_grasp"], rng=robot_rng)
+        robot = SimRobot(world, sticky_grasp=opts["sticky_grasp"], rng=robot_rng,
+                         control_substeps=opts["control_substeps"])
         robot.actuation_noise = opts["actuation_noise"]
         camera = SimCamera(world, *opts["camera"], renderer=opts["renderer"], rng=camera_rng)
         camera.set_noise(opts["depth_noise"], opts["color_noise"])

@@ -5,7 +5,8 @@ import pytest
 from control_helpers import URDF
 
 from bt_arbrain.control import CartesianQPController, PandaKinematics
-from bt_arbrain.sim import SimRobot, make_scene
+from bt_arbrain.sim import DT, SimRobot, make_scene
+from bt_arbrain.sim.robot import CONTROL_SUBSTEPS
 
 
 @pytest.fixture(scope="session")
@@ -15,7 +16,7 @@ def kin() -> PandaKinematics:
 
 @pytest.fixture
 def sim_ctrl(kin) -> CartesianQPController:
-    return CartesianQPController(kin, dt=SimRobot.control_period)
+    return CartesianQPController(kin, dt=DT * CONTROL_SUBSTEPS)  # a default scene's control period
 
 
 @pytest.fixture

@@ -15,6 +15,7 @@ from bt_arbrain.control import (
     PathTrajectory,
     execute,
 )
+from bt_arbrain.control.contact import MAX_LOOP_GAIN, PRESS_STIFFNESS, admittance_for
 from bt_arbrain.control.kinematics import wrist_friendly_yaw
 from bt_arbrain.geometry import pose_from_xyzyaw, yaw_of
 from bt_arbrain.sim import make_scene
@@ -71,6 +72,15 @@ def test_wipe_holds_the_normal_force(board_scene, kin, sim_ctrl):
     assert ex.result.converged
     assert np.all(np.abs(np.array(forces) - 10.0) <= 3.0), (min(forces), max(forces))
     assert board_scene.referee.progress() > 0.0  # the stroke erased ink
+
+
+def test_a_longer_control_period_lowers_the_admittance_to_keep_its_loop_gain():
+    default = ContactParams().admittance
+    assert admittance_for(default, 1 / 240) == default  # the defaults sit at the bound: unchanged
+    for dt in (2 / 240, 3 / 240, 0.01):
+        k = admittance_for(default, dt)
+        assert k < default and k * PRESS_STIFFNESS * dt == pytest.approx(MAX_LOOP_GAIN)
+    assert admittance_for(0.0005, 2 / 240) == 0.0005  # a gentle one is left alone
 
 
 def test_force_over_bound_is_a_safe_stop(board_scene, kin, sim_ctrl):

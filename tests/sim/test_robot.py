@@ -47,6 +47,32 @@ def test_command_tracks_and_advances_time(scene_factory):
     np.testing.assert_allclose(r.joint_positions(), q, atol=1e-3)
 
 
+def test_a_longer_control_period_steps_the_physics_several_times_and_ramps_the_target(scene_factory):
+    r = scene_factory("pick-place", 0, control_substeps=2).robot
+    assert r.control_period == pytest.approx(2 / 240)
+    q0 = r.last_command()
+    q = q0 + np.array([0.02, -0.02, 0.0, 0.02, 0.0, 0.01, -0.02])
+    steps, targets = r.world.steps, []
+    r.world.add_hook(lambda: targets.append(r._q_motor.copy()))
+    r.command(q)
+    assert r.world.steps - steps == 2 and r.time() == pytest.approx(steps / 240 + 2 / 240)
+    # halfway after the first physics step, the command itself after the second
+    np.testing.assert_allclose(targets[0], (q0 + q) / 2, atol=1e-12)
+    np.testing.assert_allclose(targets[1], q, atol=1e-12)
+    for _ in range(120):
+        r.command(q)
+    np.testing.assert_allclose(r.joint_positions(), q, atol=1e-3)
+
+
+def test_hold_keeps_the_target_as_sent_without_fresh_noise(scene_factory):
+    r = scene_factory("pick-place", 0, actuation_noise=0.01).robot
+    r.command(HOME_Q)
+    sent = r.last_command()
+    r.hold(60)
+    np.testing.assert_array_equal(r.last_command(), sent)  # once re-noised every step: a random walk
+    np.testing.assert_allclose(r.joint_positions(), sent, atol=2e-3)
+
+
 def test_gripper_open_and_close_in_air(scene_factory):
     r = scene_factory("pick-place", 0).robot
     r.gripper_grasp(0.0, 40.0)

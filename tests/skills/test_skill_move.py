@@ -61,15 +61,24 @@ def test_move_along_a_path_ends_at_its_last_waypoint(skill_bench):
     assert np.linalg.norm(run.state.ee_pose[:3, 3] - path[-1][:3]) < 0.002
 
 
-def test_contact_move_keeps_pressing_while_it_wipes(skill_bench):
-    bench = skill_bench("pick-place", blocks="1")
+@pytest.mark.parametrize("substeps", [1, 2])
+def test_contact_move_keeps_pressing_while_it_wipes(skill_bench, substeps):
+    """At 240 Hz control and at 120 Hz, where the admittance gain is lowered to keep its
+    loop gain (with the 240 Hz gain the fingers bounced: 0-28 N, no contact in 40 % of
+    the periods)."""
+    bench = skill_bench("pick-place", blocks="1", control_substeps=str(substeps))
     z = 0.0  # the fingertips reach ~1 cm below the grasp frame: contact is above the path's z
     setup = [act("move", xi={"pose": [0.45, 0.18, 0.05, 0.0]}), act("close", kappa={"width": 0.0}),
              act("descend", xi={"z": -0.02})]
     assert [r.status for r in bench.run_all(setup)] == [Status.SUCCESS] * 3
     wipe = act("move", xi={"path": [[0.45, 0.18, z, 0.0], [0.53, 0.18, z, 0.0], [0.53, 0.24, z, 0.0]], "speed": 0.05},
                kappa={"mode": "contact", "force": 10.0})
+    measure = bench.robot.contact_force
+    forces = []
+    bench.robot.contact_force = lambda: forces.append(measure()) or forces[-1]
     run = bench.run(wipe)
     assert run.status == Status.SUCCESS, run.message
     assert 4.0 < run.state.force[2] < 16.0
+    pressing = np.array(forces[len(forces) // 4:])[:, 2]  # once the stroke is under way
+    assert pressing.min() > 4.0 and pressing.std() < 1.5, (pressing.min(), pressing.std())
     assert all(bench.check(c)[0] for c in Move.verification(wipe)), [bench.check(c) for c in Move.verification(wipe)]
