@@ -161,6 +161,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="language: another corpus (default tests/language/corpus.yaml)")
     bench.add_argument("--robot-ip", metavar="ADDR",
                        help="franka: the arm, or a running franky-sim (`franky-sim` prints its address)")
+    bench.add_argument("--scene-opt", action="append", default=[], metavar="KEY=VALUE",
+                       help="trial: a scene option for every timed trial, e.g. control_substeps=2 (docs/sim.md)")
 
     ses = sub.add_parser("session", help="commands one after another on the same simulated world",
                          description="Read commands one per line (a prompt on a terminal, stdin otherwise, or "
@@ -384,7 +386,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
             result = module.run(args.robot_ip)
         except ValueError as exc:  # FrankaUnavailable
             raise CliError(str(exc)) from None
+    elif args.which == "trial":
+        result = module.run(scene_opts=_scene_opts(args.scene_opt))
     else:
+        if args.scene_opt:
+            raise CliError(f"--scene-opt is for bench trial, not bench {args.which}")
         result = module.run()
     print(json.dumps(result) if args.json else json.dumps(result, indent=2))
     return 0

@@ -20,3 +20,11 @@ def test_steps_and_frames_are_counted_and_timed():
         assert ENGINE.total_s <= wall  # the engine's share of what was timed, never more
         ENGINE.reset()
         assert ENGINE.total_s == 0.0 and ENGINE.steps == 0
+
+
+def test_bench_scene_options_are_for_the_trial_bench_only(capsys):
+    from bt_arbrain.cli import main
+
+    assert main(["bench", "planning", "--scene-opt", "control_substeps=2"]) == 2
+    assert "--scene-opt is for bench trial" in capsys.readouterr().err
+    assert main(["bench", "trial", "--scene-opt", "control_substeps"]) == 2  # not KEY=VALUE: nothing runs
