@@ -232,7 +232,7 @@ class Interpreter:
                 found = self._pick(condition.np, "condition")
             except GroundingError:  # "if there is a purple block in the bowl": there is none
                 found = Pick()
-            if found.open:
+            if found.open and condition.negated:
                 raise GroundingError(f"'{condition.words}': a condition names what it is about")
             # "if there is a block in the green bowl, ... to the right of that bowl": named too
             said = [f.np for i in condition.np.items for f in i.filters if f.np is not None]
@@ -243,6 +243,20 @@ class Interpreter:
                     continue
                 if len(ref.fixed) == 1 and not ref.open:
                     self._mention(Pick(self._seen_now_ids(ref.fixed)))
+        if found.open:
+            # "if there is a block on the table, put it in the bowl" with several there: it
+            # holds, and "it" is one of them, the same open choice; an object an earlier step
+            # named is not "a block" of the condition ("put the red block in the red bowl, and
+            # if there is a block on the table, put it in the green bowl").
+            choices = [(kept, n) for kept, n in
+                       (([i for i in self._seen_now_ids(c) if i not in self.mentioned], n) for c, n in found.open)
+                       if len(kept) >= n]
+            if not choices:
+                return False
+            found = Pick(self._seen_now_ids(found.fixed), choices, found.var)
+            self._set_antecedent(found, condition.np)
+            self._mention(found)
+            return True
         found = Pick(self._seen_now_ids(found.ids()))
         if found.fixed and not condition.negated:
             self._set_antecedent(found, condition.np)

@@ -1719,6 +1719,19 @@ groups:
   - if the red block is not in the red bowl, put the yellow block in the green bowl
   - if there is a purple block in a bowl, put it on the table
 - scene: in-bowls
+  expect: [[in, {one_of: [green_block, yellow_block]}, red_bowl]]
+  say:
+  - if there is a block on the table, put it in the red bowl
+  - if any block is on the table, put it in the red bowl
+- scene: matching
+  expect: [[in, red_block, red_bowl], [in, {one_of: [blue_block, green_block]}, green_bowl]]
+  say:
+  - put the red block in the red bowl, and if there is a block on the table, put it in the green bowl
+- scene: matching
+  expect: [[in, red_block, green_bowl]]
+  say:
+  - if there is a block on the table, put the red block in the green bowl
+- scene: in-bowls
   expect: [[at, red_block, top side]]
   say:
   - take the block out of the red bowl and put it on the top side of the table
