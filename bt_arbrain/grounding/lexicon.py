@@ -262,7 +262,7 @@ FILLER = frozenset((
     "together", "single", "whole", "entire", "well", "oh", "um", "uh", "actually", "really", "neatly", "nicely",
     "colored", "coloured", "colorful", "colourful",  # "the coloured blocks": every block has a colour
     "properly", "completely", "fully", "thoroughly", "very", "individually", "respectively", "somewhere",
-    "instead", "alright", "quick", "anymore", "exactly", "precisely", "whole", "directly", "yo",
+    "instead", "alright", "quick", "anymore", "exactly", "precisely", "directly", "yo",
     "hi", "hiya", "hello", "cheers", "already", "flat", "immediately", "anywhere",
 ))
 
@@ -400,6 +400,8 @@ _SPELLING = (
     (r"\b(left|right)[- ]hand\b", r"\1"),
     # "the red block's left": the left of the red block (before "'s" is dropped)
     (r"\b(?:the )?((?:\w+ )?(?:block|cube|box|bowl|dish|brick|one))'s (left|right)( side)?\b", r"the \2 of the \1"),
+    # Every "do not" / "doesn't" is "dont" from here on, and "that's" is "that is": the
+    # rules below spell only those forms.
     (r"\b(do|does|did)\s+not\b", "dont"), (r"\b(do|does|did)n'?t\b", "dont"),
     (r"\bcan't\b", "can not"), (r"\bwon't\b", "will not"), (r"\b(\w+)n't\b", r"\1 not"),
     (r"\bi'd\b", "i would"), (r"\bi'm\b", "i am"), (r"\bwe'd\b", "we would"), (r"\byou'd\b", "you would"),
@@ -458,7 +460,7 @@ _SPELLING = (
     # orders left open, said aloud: "in either order", "the order below it doesn't matter"
     (r",?\s*\bin (?:either|any) order\b", ""), (r",\s*(?:either|any) order(?=\s*(?:[,;.!?]|$))", ""),
     (r"[,;]?\s*\b(?:and )?the order(?: (?:of|below|above|under|in between|between|beneath)(?: \w+){0,3})?"
-     r" (?:dont|does not|do not|is not important|is up to you)(?: matter)?\b", ""),
+     r" (?:dont|is not important|is up to you)(?: matter)?\b", ""),
     # "a tower whose bottom block is the blue one": with the blue one at the bottom
     (r"\bwhose (top|bottom|base) (?:block|cube|box|one|level)? ?is (the \w+(?: one| block| cube| box)?)\b",
      r"with \2 at the \1"),
@@ -527,7 +529,7 @@ _SPELLING = (
     (r",?\s*\bwithout (?:moving|touching|disturbing) (the (?:other|remaining|rest)[\w ]*?)(?=\s*(?:[,.;!?]|$))",
      r", dont touch \1"),
     (r",?\s*\bwhile (the [\w ]+? (?:stay|stays|remain|remains|are left|is left)\b)", r", and \1"),
-    (r"\b(?!(?:but|and|please|so|then|just|i|you|we|it|they|that|which|them)\b)(\w+) (dont|do not) "
+    (r"\b(?!(?:but|and|please|so|then|just|i|you|we|it|they|that|which|them)\b)(\w+) (dont) "
      r"(touch|move|disturb)\b", r"\1, \2 \3"),
     # restating "in front of": "on the side nearer the robot", "between it and the robot"
     (r",\s*(?:on the side )?(?:nearer|closer) (?:to )?(?:the robot|you|me)(?: than it)?(?=\s*(?:[,.;!?]|$))", ""),
@@ -623,12 +625,12 @@ _SPELLING = (
     (r"\bthe (?:marked|target|designated|goal|assigned) (?:spot|location|area|position|place|site|zone)\b",
      "the pyramid area"),
     # indifference said aloud, at the end of a clause: leaves open what is open anyway
-    (r",?\s*(?:(?:it|the order|order|the order in between) )?(?:dont|does not|do not) matter"
+    (r",?\s*(?:(?:it|the order|order|the order in between) )?dont matter"
      r"(?: which(?: ones?)?| the order| what order| which goes where| about the order)?(?=\s*(?:[,;.!]|$))", ""),
     (r",?\s*any (?:one|two|three|four|five|six|\d|order)? ?(?:of them )?(?:will do|is fine|are fine|works|is ok)"
      r"(?=\s*(?:[,;.!]|$))", ""),
-    (r",?\s*if (?:that is|it is|that's|it's) (?:ok|okay|alright|all right|fine)(?=\s*(?:[,;.!?]|$))", ""),
-    (r",?\s*if you (?:dont|do not) mind(?=\s*(?:[,;.!?]|$))", ""),
+    (r",?\s*if (?:that is|it is) (?:ok|okay|alright|all right|fine)(?=\s*(?:[,;.!?]|$))", ""),
+    (r",?\s*if you dont mind(?=\s*(?:[,;.!?]|$))", ""),
     (r"\b(i|you|we|they)'ll\b", r"\1 will"), (r"'s\b", ""),
     (r"s'(\s|$)", r"s\1"),
     (r"(\d)\s*(cm|mm|m|centimeters?|centimetres?|millimeters?|millimetres?|inch(?:es)?)\b", r"\1 \2"),
