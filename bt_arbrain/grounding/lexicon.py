@@ -410,6 +410,26 @@ _SPELLING = (
     # the same contractions typed without the apostrophe ("thats", "isnt", "whatevers")
     (r"\b(that|there|what|whatever|where|here)s\b", r"\1 is"), (r"\b(is|are|was|were|has|have)nt\b", r"\1 not"),
     (r"\bcant\b", "can not"), (r"\bim\b", "i am"), (r"\byoure\b", "you are"), (r"\bya\b", "you"),
+    # spoken: "uh, so, like... put", "mmm move", "thank you very much in advance", "..., i guess"
+    (r"^(?:\s*(?:uh+|um+|so|well|right|okay|ok|alright)\s*[,.]+)+\s*", ""),
+    (r",?\s*\bi (?:guess|think|suppose)(?=\s*(?:[.!?]|$))", ""),
+    (r"(?:^|(?<=[\s,]))like\s*(?:\.\.\.|,)\s*", " "), (r"\b(?:mmm+|hmm+|erm+|umm+|uhh+)\b", ""),
+    (r"\bthank you(?: very much| so much)?(?: in advance)?\b", ""),
+    # short words one letter off, too short for the general correction: "blu", "stak", "u"
+    (r"\bblu\b", "blue"), (r"\bgren\b", "green"), (r"\bstak\b", "stack"), (r"\b(?:u|yu)\b", "you"),
+    # non-native forms: "the block of yellow", "please you put", "on top of him", "and after the"
+    (r"\bthe (block|cube|box|bowl|brick|one) of (" + _COLOR_WORDS + r")\b", r"the \2 \1"),
+    (r"\bplease you\b", "please"), (r"\b(?:him|her)\b", "it"), (r"\band after (?=the\b)", "and then "),
+    # "that little pile": a stack
+    (r"\b(?:little |small )?(?:pile|heap)\b", "stack"),
+    # "line the blocks up in a row ...", "put them in a straight line ...": a line
+    (r"\b(?:line up|arrange|put|place|set|lay out|lay) ((?:(?!\b(?:in|into|and|then|on|to)\b)[\w ,])+?) "
+     r"(?:in|into) (?:a|one) (?:straight |single )?(?:row|line)\b", r"line up \1"),
+    # "i want blue on the bottom, then green, then red on top": a tower in that order
+    (r"^(?:i want|i would like|i need|we want|we need) ((?:the )?\w+(?: block| one| cube)?) (?:on|at) the "
+     r"(bottom|base)\b", r"build a tower: \1 at the bottom"),
+    # "..., otherwise leave it": nothing to do otherwise
+    (r"[,;]?\s*\botherwise,? leave it(?: alone| be| where it is| as it is)?(?=\s*(?:[.!?]|$))", ""),
     # "i'd love it if the green block ended up on the blue one": a wish
     (r"\bi would (love|like|prefer) it if\b", r"i would \1"),
     (r"\bit would be (?:great|nice|good) if\b", "i would like"),
@@ -445,7 +465,14 @@ _SPELLING = (
     (r",?\s*\b(?:but )?(?:before (?:that|this|doing that|you do that|doing so)|first of all|first)\s*,?\s*"
      r"(?=(?:put|place|move|take|get|set|stack|grab|pick|lift|remove|drop|bring)\b)", ", "),
     # a label before the command: "Test: blue block -> middle", "Goal: ..."
-    (r"^\s*(?:test|goal|task|command|instruction|objective|request)\s*:\s*", ""),
+    # a goal stated after its label: "Goal: the red block is inside the bowl." (what should be)
+    (r"^\s*(?:goal|target|objective|(?:the )?(?:final|end|desired|goal|target) state(?: should be| is)?)\s*:\s*"
+     r"(the [\w ]+?) (?:is|are) (?=(?:in|inside|into|on|at|to|next|beside|left|right|in front|behind|between|under"
+     r"|stacked)\b)", r"\1 should be "),
+    (r"^\s*(?:test|goal|task|command|instruction|objective|request|target"
+     r"|(?:the )?(?:final|end|desired|goal|target) state(?: should be| is)?)\s*:\s*", ""),
+    # numbered steps: "1. place the blue block ... 2. place ...": one step after another
+    (r"^\s*(?:step )?1\s*[.):]\s+", ""), (r"[.;,]?\s+(?:step )?[2-9]\s*[.):]\s+(?=[a-z])", ", then "),
     # "switch where the red and blue blocks are": swap them
     (r"\b(swap|switch|exchange) where (the [\w ]+?) (?:are|sit|stand|lie)\b", r"\1 \2"),
     # "clear off the red block": everything off it; "clear the red bowl": empty it
@@ -454,7 +481,7 @@ _SPELLING = (
     # "get the blue one out of there": out of what holds it
     (r"\bout of there\b", "off"),
     # "put green on its left": on the left of it
-    (r"\b(on|to|at) its (left|right)\b", r"\1 the \2 of it"),
+    (r"\b(on|to|at) its (left|right)(?: hand)?(?: side)?\b", r"\1 the \2 of it"),
     # "a 3 2 1 pyramid"
     (r"\b3 2 1\b", "3-2-1"),
     # orders left open, said aloud: "in either order", "the order below it doesn't matter"
@@ -652,6 +679,9 @@ _SPELLING = (
     # the far / near end of the table, its back / front: the top / bottom side
     (r"\b(?:the )?(?:far|back) (?:end|edge|side) of the (table|workspace)\b", r"the top side of the \1"),
     (r"\b(?:the )?(?:near|front) (?:end|edge|side) of the (table|workspace)\b", r"the bottom side of the \1"),
+    # "along the front edge", "at the far side": of the table, said without it
+    (r"\b(along|at|on|to) the (?:far|back) (?:edge|side)\b(?! of\b)", r"\1 the top side"),
+    (r"\b(along|at|on|to) the (?:near|front) (?:edge|side)\b(?! of\b)", r"\1 the bottom side"),
     (r"\b(the )?(far|back) end\b", "the top side"), (r"\b(the )?(near|front) end\b", "the bottom side"),
     (r"\bthe back of the table\b", "the top side of the table"),
     (r"\bthe front of the table\b", "the bottom side of the table"),

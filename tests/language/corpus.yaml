@@ -1646,6 +1646,7 @@ groups:
   - line up the red, orange, yellow, green and blue blocks along the bottom side from left to right
   - Arrange all five cubes in a line along the bottom edge of the table, from left to right, red, orange, yellow, green, blue.
   - put the blocks in a row along the bottom side, from right to left, blue, green, yellow, orange, red
+  - line up the five blocks in a row along the front edge, red, orange, yellow, green, blue from left to right
 - scene: three
   refuse: "runs bottom to top"
   say:
@@ -1718,6 +1719,38 @@ groups:
   say:
   - if the red block is not in the red bowl, put the yellow block in the green bowl
   - if there is a purple block in a bowl, put it on the table
+- scene: three
+  expect: [[in, red_block, yellow_bowl]]
+  say:
+  - uh, so, like... put the red block in the bowl, i guess
+  - mmm put the red block in the bowl, thank you very much in advance
+  - "Goal: the red block is inside the yellow bowl. All other objects remain where they are."
+  - "the final state should be: red block in the yellow bowl"
+- scene: three
+  expect: [[at, blue_block, top left corner]]
+  say:
+  - move the blu block to the top left corner
+- scene: four
+  expect: [[in, green_block, yellow_bowl]]
+  say:
+  - if the green block is on the table, put it in the bowl; otherwise leave it
+- scene: stack
+  expect: [[on, green_block, blue_block], [on, red_block, green_block]]
+  say:
+  - I want blue on the bottom, then green, then red on top
+  - 1. Place the green block on the blue block. 2. Place the red block on the green block.
+- scene: sussman
+  expect: [[on, red_block, green_block]]
+  say:
+  - turn that little pile upside down so red sits on green
+- scene: no-bowls
+  expect: [[on, blue_block, yellow_block], [on, red_block, blue_block], [on, green_block, red_block]]
+  say:
+  - stak the blue on the yellow, then the red on the blue, then green on the red
+- scene: tower
+  expect: [[in, yellow_block, yellow_bowl], [on, red_block, yellow_block]]
+  say:
+  - please you put the block of yellow into the bowl of yellow, and after the red one on top of him
 - scene: in-bowls
   expect: [[in, {one_of: [green_block, yellow_block]}, red_bowl]]
   say:
