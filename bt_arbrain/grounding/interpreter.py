@@ -261,6 +261,18 @@ class Interpreter:
         if found.fixed and not condition.negated:
             self._set_antecedent(found, condition.np)
             self._mention(found)
+        elif condition.negated and not found.fixed:
+            # "if the yellow block is not in the bowl, put it in the bowl": "it" is the block
+            # the condition is about, named without what is said of it
+            subject = NP([replace(i, filters=[]) for i in condition.np.items])
+            try:
+                named = self._pick(subject, "condition")
+            except GroundingError:
+                named = Pick()
+            if len(named.fixed) == 1 and not named.open \
+                    and self.scene.objects[named.fixed[0]].concept not in NOT_GRASPABLE:  # not "if the bowl is empty"
+                self._set_antecedent(named, subject)
+                self._mention(named)
         return bool(found.fixed) != condition.negated
 
     def _seen_now_ids(self, ids: list[str]) -> list[str]:
@@ -470,6 +482,12 @@ class Interpreter:
             pick = self.current
         else:
             raise Incomplete(f"what does '{item.pronoun}' refer to? name the object")
+        if role in ("support", "container") and self.current is not None and pick.fixed == self.current.fixed:
+            # "put the block closest to the yellow block on top of it": not on itself, on the
+            # object its own phrase named
+            named = [r for r in reversed(self.referenced) if len(r.fixed) == 1 and not r.open and r.fixed != pick.fixed]
+            if named:
+                pick = named[0]
         if item.pronoun == "it" and pick.count != 1 and pick.var != "tower" \
                 and not (pick is self.antecedent and self.antecedent_each):  # "take the tower and put it ..."
             raise GroundingError(f"'it' should be one object, the last phrase names {pick.count}: say which")

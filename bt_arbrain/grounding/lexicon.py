@@ -415,8 +415,9 @@ _SPELLING = (
     (r",?\s*\bi (?:guess|think|suppose)(?=\s*(?:[.!?]|$))", ""),
     (r"(?:^|(?<=[\s,]))like\s*(?:\.\.\.|,)\s*", " "), (r"\b(?:mmm+|hmm+|erm+|umm+|uhh+)\b", ""),
     (r"\bthank you(?: very much| so much)?(?: in advance)?\b", ""),
-    # short words one letter off, too short for the general correction: "blu", "stak", "u"
-    (r"\bblu\b", "blue"), (r"\bgren\b", "green"), (r"\bstak\b", "stack"), (r"\b(?:u|yu)\b", "you"),
+    # short words one letter off, too short for the general correction, with one known word
+    # so near ("gren" is not here: green or grey)
+    (r"\bblu\b", "blue"), (r"\bstak\b", "stack"), (r"\b(?:u|yu)\b", "you"),
     # non-native forms: "the block of yellow", "please you put", "on top of him", "and after the"
     (r"\bthe (block|cube|box|bowl|brick|one) of (" + _COLOR_WORDS + r")\b", r"the \2 \1"),
     (r"\bplease you\b", "please"), (r"\b(?:him|her)\b", "it"), (r"\band after (?=the\b)", "and then "),
@@ -471,6 +472,35 @@ _SPELLING = (
      r"|stacked)\b)", r"\1 should be "),
     (r"^\s*(?:test|goal|task|command|instruction|objective|request|target"
      r"|(?:the )?(?:final|end|desired|goal|target) state(?: should be| is)?)\s*:\s*", ""),
+    # goals said as a state: "every bowl contains two blocks", "a single tower in which X is on Y"
+    (r"^(?:every|each) bowl (?:contains|holds|has|should contain|should hold|should have) (?:exactly )?"
+     r"(one|two|three|\d) (?:blocks?|cubes?)\b", r"put \1 blocks in each bowl"),
+    (r"^(?:a|one) (?:single )?(?:tower|stack) (?:in which|where|such that|so that)\b", "build a tower so that"),
+    # "three towers of two blocks each", "stack the blocks into two towers": towers of a size
+    (r"\b(towers|stacks) of (two|three|four|\d) (?:blocks|cubes)(?: each)?\b", r"\1 of \2"),
+    (r"\bstack (?:the |all the |all )?(?:blocks|cubes) into (two|three|\d) (?:towers|stacks)\b", r"build \1 towers"),
+    # "if X is already in Y, do nothing; otherwise, put it in Y": if X is not in Y, ...
+    (r"^if (the [\w ]+?) (is|are) (?:already )?(in|on|inside|at) ([^,;]+?)[,;] do nothing[,;.]?\s*"
+     r"(?:otherwise|else|if not)\s*,?\s*", r"if \1 \2 not \3 \4, "),
+    # restatements and constraints that add nothing: "..., so that it is between the bowl and
+    # the robot", "behind the bowl, on the side farther from the robot", "..., making the
+    # stack three blocks high"
+    (r",?\s*so that it is between (?:the \w+|it) and (?:the robot|you|me)(?=\s*(?:[,.;!?]|$))", ""),
+    (r"(\bbehind (?:the |that |this )?[\w ]+?),\s*on the side (?:of (?:the \w+|it) )?(?:farther|further) "
+     r"(?:away )?from (?:the robot|you|me)(?=\s*(?:[,.;!?]|$))", r"\1"),
+    (r",?\s*making (?:the|it a|a) (?:stack|tower) (?:two|three|four|five|six|\d) (?:blocks? |cubes? |levels? )?"
+     r"(?:high|tall)\b", ""),
+    # "into the red bowl, on top of the red block": on the block (which is in the bowl)
+    (r"\b(?:into|in|inside) the [\w ]*?bowl, on top of (the [\w ]+?)(?=\s*(?:[,.;!?]|$))", r"on top of \1"),
+    # what should stay: "; the yellow blocks should stay where they are", "no other block
+    # should be moved", "when you are done with those"
+    (r"[,;]\s*(the [\w ,]+?) (?:should|must|will|need to|are to|is to) (?:stay|remain) (?:where (?:they are|it is)"
+     r"|in place|put|untouched|unmoved|as (?:they are|it is))", r" and leave \1 alone"),
+    (r"[,;.]?\s*no other (block|object|cube|thing)s? (?:should|must|may|is to|are to) (?:be moved|move|be touched)",
+     r", leave the other \1s alone"),
+    (r",?\s*\bwhen you are done(?: with (?:those|that|them|it|this))?\s*,?", " "),
+    # a state listed: "..., and the green block stacked on the red block": on it
+    (r"\b((?:block|cube|one) )(?:stacked|sitting|resting|standing) (on top of|on|onto)\b", r"\1\2"),
     # numbered steps: "1. place the blue block ... 2. place ...": one step after another
     (r"^\s*(?:step )?1\s*[.):]\s+", ""), (r"[.;,]?\s+(?:step )?[2-9]\s*[.):]\s+(?=[a-z])", ", then "),
     # "switch where the red and blue blocks are": swap them

@@ -406,6 +406,12 @@ class Resolver:
     def _ranked_groups(self, order: Order, found: list[ObjectDescriptor]) -> list[list[str]]:
         """The objects in order, objects level within TIE grouped together; for "top" /
         "bottom" a group that is one stack is ordered by height (top first for "top")."""
+        if order.kind in ("near", "far") and order.ref is not None and order.ref.kind == "np" \
+                and order.ref.np is not None:
+            # "the block closest to the yellow block" is another block: the yellow one is
+            # at distance 0 from itself
+            ref_id = self.one(order.ref.np, "closest to what")
+            found = [o for o in found if o.id != ref_id]
         keys = self._keys(order, found)
         ranked = sorted(zip(keys, [o.id for o in found]))
         groups: list[list[str]] = []

@@ -1726,6 +1726,59 @@ groups:
   - mmm put the red block in the bowl, thank you very much in advance
   - "Goal: the red block is inside the yellow bowl. All other objects remain where they are."
   - "the final state should be: red block in the yellow bowl"
+- scene: no-bowls
+  expect: [[at, green_block, {one_of: [{of: red_block, direction: left, distance: a bit}, {of: red_block, direction: right, distance: a bit}, {of: red_block, direction: above, distance: a bit}, {of: red_block, direction: below, distance: a bit}]}]]
+  say:
+  - put the block closest to the yellow block next to the red block
+- scene: no-bowls
+  expect: [[on, green_block, yellow_block]]
+  say:
+  - put the block closest to the yellow block on top of it
+- scene: four
+  expect: [[in, yellow_block, yellow_bowl]]
+  say:
+  - If the yellow block is already in the bowl, do nothing; otherwise, put it in the bowl.
+  - if the yellow block is not in the bowl, put it in the bowl
+- scene: four
+  expect: [[at, red_block, {of: yellow_bowl, direction: below}]]
+  say:
+  - Place the red block directly in front of the yellow bowl, so that it is between the bowl and the robot.
+- scene: matching
+  expect: [[at, green_block, {of: green_bowl, direction: above}]]
+  say:
+  - Place the green block behind the green bowl, on the side of the bowl farther from the robot.
+- scene: six
+  expect: [[on, green_block, red_block], [on, blue_block, yellow_block], [on, purple_block, orange_block]]
+  say:
+  - "Build three towers of two blocks each: green on red, blue on yellow, purple on orange."
+- scene: six
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - Put the red, green and blue blocks in the bowls of matching colour; the yellow, orange and purple blocks should stay where they are.
+- scene: sussman
+  expect: [[on, red_block, green_block], [on, green_block, blue_block]]
+  say:
+  - "Goal: a single tower in which the red block is on the green block and the green block is on the blue block."
+- scene: sussman
+  expect: [[on, orange_block, green_block]]
+  say:
+  - Place the orange block on the green block, making the stack three blocks high.
+- scene: no-bowls
+  expect: [[on, red_block, green_block], [on, blue_block, yellow_block]]
+  say:
+  - "Stack the blocks into two towers of two: red on green and blue on yellow."
+- scene: no-bowls
+  expect: [[at, green_block, middle]]
+  say:
+  - Move the green block to the centre of the table; no other block should be moved.
+- scene: in-bowls
+  expect: [[on, green_block, red_block]]
+  say:
+  - Put the green block into the red bowl, on top of the red block.
+- scene: matching
+  expect: [[in, blue_block, red_bowl], [on, green_block, red_block]]
+  say:
+  - "The final state should be: the blue block in the red bowl, and the green block stacked on the red block on the table."
 - scene: three
   expect: [[at, blue_block, top left corner]]
   say:
