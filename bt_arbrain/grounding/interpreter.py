@@ -761,11 +761,22 @@ class Interpreter:
         group = f"containers{next(self._names)}" if distinct else ""
         var = f"c{next(self._names)}" if shared else ""
         fixed: Pick | None = None
+        # "put the blocks in the bowls of their colour" where some block has none: those stay
+        # (a block named by its colour, or every block without one, is still refused)
+        generic = step.np is not None and all(not i.colors and (i.plural or i.det == "all" or i.each)
+                                              for i in step.np.items)
+        unmatched: list[GroundingError] = []
         for term, mover in terms:
             if per_mover and not mover:
                 raise GroundingError("which bowl goes with which object depends on the object: name the objects")
-            pick = self._pick(np_, "container", mover=mover if per_mover else None) if per_mover or fixed is None \
-                else fixed
+            try:
+                pick = self._pick(np_, "container", mover=mover if per_mover else None) \
+                    if per_mover or fixed is None else fixed
+            except GroundingError as exc:
+                if not (per_mover and generic and len(terms) > 1):
+                    raise
+                unmatched.append(exc)
+                continue
             if not per_mover:
                 fixed = pick
             bowls = pick.ids()
@@ -788,6 +799,8 @@ class Interpreter:
                     if var:
                         container["var"] = var
             self._add({"relation": "in", "object": term, "container": container}, mover)
+        if unmatched and len(unmatched) == len(terms):
+            raise unmatched[0]
 
     def _onto(self, terms: list[tuple[Any, str]], np_: NP | None, step: Step) -> None:
         assert np_ is not None
@@ -1327,6 +1340,7 @@ class Interpreter:
     # ---- other patterns ------------------------------------------------------------------------------------
     def _sort(self, step: Step) -> None:
         movers = self._pick(step.np, "mover")
+        generic = step.np is not None and all(not i.colors for i in step.np.items)
         self._check_movable(movers)
         if movers.open:
             raise GroundingError("sort which objects? name them")
@@ -1339,6 +1353,9 @@ class Interpreter:
                 Pick(self.res.containers())
             color = color_of(self.scene.objects[obj])
             bowls = [b for b in containers.ids() if color_of(self.scene.objects[b]) == color]
+            if not bowls and generic and any(color_of(self.scene.objects[o]) == color_of(self.scene.objects[b])
+                                             for o in movers.fixed for b in containers.ids()):
+                continue  # "sort the blocks": a block with no bowl of its colour stays where it is
             if not bowls:
                 raise GroundingError(f"there is no bowl of {obj}'s colour ({color}) to sort it into")
             self._add({"relation": "in", "object": obj, "container": bowls[0] if len(bowls) == 1 else
@@ -1487,6 +1504,18 @@ class Interpreter:
             raise GroundingError(f"{count} towers{f' of {size}' if size else ''} were asked for; what goes on what "
                                  f"builds {len(bottoms)} of {', '.join(map(str, sorted(heights)))}")
 
+    def _check_nothing_left_alone_is_lifted(self) -> None:
+        """Refuse moving an object from under one that is to stay where it is ("put the
+        blue block on the red block without moving anything else", blue at the bottom of
+        the tower): it cannot come out without that one being moved first."""
+        moved = {g.mover for g in self.goals if g.mover}
+        for stack in self._towers():
+            for k, obj in enumerate(stack):
+                above = [o for o in stack[k + 1:] if o in self.excluded and o not in moved]
+                if obj in moved and above:
+                    raise GroundingError(f"{obj} is under {above[0]}, which is to stay where it is: it cannot be "
+                                         f"taken out without moving {above[0]}")
+
     def _finish(self) -> dict[str, Any]:
         """The goals as a task: one goal per object, open objects never an object that has
         a goal of its own, vars used once and groups of one dropped."""
@@ -1499,6 +1528,7 @@ class Interpreter:
             if self.skipped:
                 raise GroundingError(f"nothing to do: '{self.skipped[0]}' does not hold")
             raise GroundingError("nothing to do: the command asks for no change")
+        self._check_nothing_left_alone_is_lifted()
         for k, pair in enumerate(dict.fromkeys(self.other_of_two)):
             # "one of the red blocks in the bowl and the blue one on the other": one group
             for g in self.goals:

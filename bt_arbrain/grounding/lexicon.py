@@ -431,6 +431,35 @@ _SPELLING = (
      r"(bottom|base)\b", r"build a tower: \1 at the bottom"),
     # "..., otherwise leave it": nothing to do otherwise
     (r"[,;]?\s*\botherwise,? leave it(?: alone| be| where it is| as it is)?(?=\s*(?:[.!?]|$))", ""),
+    # benchmark verbs: "pack the red block into the bowl" (CLIPort); "rearrange to this: ...",
+    # "follow this order: ...": the list after it
+    (r"^pack\b", "put"), (r"^(?:rearrange|arrange) (?:them |the (?:blocks|objects|scene|table) )?(?:to|into|like) "
+                          r"(?:this|the following)\s*:\s*", ""),
+    (r"^(?:follow this order|in this order|do this|do the following|here is the plan)\s*:\s*", ""),
+    (r"^rearrange\b", "arrange"),
+    # spoken restatements: "since they match", "you know", "like right beside it", "so theres
+    # three in the stack", "i dont care about the order"
+    (r",?\s*\b(?:since|because|as) (?:they|it|the colou?rs?) (?:match|matches|are the same colou?r)"
+     r"(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\byou know\b,?", ""),
+    (r",?\s*(?:please )?(?:like )?right (?:beside|next to|by) it(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*so (?:that )?there (?:is|are) (?:two|three|four|five|six|\d) (?:blocks? )?"
+     r"(?:in the (?:stack|tower)|stacked)(?=\s*(?:[,.;!?]|$))", ""),
+    (r",?\s*\bi dont care (?:about|what|which) (?:the )?order\b", ""),
+    # "at the back of the table, far away from you", "near the front, close to you": the same place
+    (r"(\b(?:back|far end|far side)\b[\w ]*?),?\s*(?:far|farther|further)(?: away)? from (?:you|the robot|me)"
+     r"(?=\s*(?:[,.;!?]|$))", r"\1"),
+    (r"(\b(?:front|near end|near side)\b[\w ]*?),?\s*(?:close|closer|near|nearer) to (?:you|the robot|me)"
+     r"(?=\s*(?:[,.;!?]|$))", r"\1"),
+    # "a couple of the blocks": two of them
+    (r"\ba couple of (?=the\b|them\b)", "two of "), (r"\ba couple of\b", "two"),
+    # "take the red block off the top": off the tower
+    (r"\boff (?:the )?top\b(?! of\b)", "off the tower"),
+    # "without touching the red block", "without moving anything else": left alone
+    (r",?\s*\bwithout (?:moving|touching|disturbing) (?:anything|any other (?:block|object)s?) else\b",
+     ", leave the rest alone"),
+    (r",?\s*\bwithout (?:moving|touching|disturbing) (the (?!other\b|remaining\b|rest\b)[\w ]+?)(?=\s*(?:[,.;!?]|$))",
+     r", leave \1 alone"),
     # "i'd love it if the green block ended up on the blue one": a wish
     (r"\bi would (love|like|prefer) it if\b", r"i would \1"),
     (r"\bit would be (?:great|nice|good) if\b", "i would like"),
@@ -685,7 +714,7 @@ _SPELLING = (
     (r",?\s*(?:(?:it|the order|order|the order in between) )?dont matter"
      r"(?: which(?: ones?)?| the order| what order| which goes where| about the order)?(?=\s*(?:[,;.!]|$))", ""),
     (r",?\s*any (?:one|two|three|four|five|six|\d|order)? ?(?:of them )?(?:will do|is fine|are fine|works|is ok)"
-     r"(?=\s*(?:[,;.!]|$))", ""),
+     r"(?=\s*(?:[,;.!]|$|and\b))", ""),
     (r",?\s*if (?:that is|it is) (?:ok|okay|alright|all right|fine)(?=\s*(?:[,;.!?]|$))", ""),
     (r",?\s*if you dont mind(?=\s*(?:[,;.!?]|$))", ""),
     (r"\b(i|you|we|they)'ll\b", r"\1 will"), (r"'s\b", ""),
@@ -774,11 +803,52 @@ def number(text: str) -> float | None:
     return float(NUMBERS[text]) if text in NUMBERS else None
 
 
+#: A speaker correcting what they just said: "..., no wait, the green one", "... actually no
+#: put it on the green block", "... wait no in the red bowl sorry". A bare "no" counts only
+#: before what can replace a phrase (not "no block is ...").
+_CORRECTION = re.compile(
+    r"[,.;]?\s*\b(?:no,? wait|wait,? no|actually,? no|no,? sorry|sorry,? no|no no|i mean|i meant|or rather|"
+    r"wait|actually|sorry|no(?=,?\s+(?:the|in|into|on|onto|put|place|make)\b))\b[,.]?\s+")
+#: What a correction may replace, by how it starts (the last such phrase before it).
+_CORRECTED_PLACE = re.compile(r"\b(?:in|into|inside|on|onto|on top of|next to|beside|to the (?:left|right) of|"
+                              r"in front of|behind)\b")
+_CORRECTED_OBJECT = re.compile(r"\b(?:the|a) (?:\w+ )?(?:block|cube|box|one)\b")
+_CORRECTED_BOWL = re.compile(r"\b(?:the|a) (?:\w+ )?bowl\b")
+_VERB_START = re.compile(r"^(?:put|place|move|stack|set|drop|take)\b")
+
+
+def _self_corrected(text: str) -> str:
+    """The command as the speaker finally meant it: the part after a correction replaces
+    the last phrase of its kind before it (a place, a bowl, a block), or, when it starts
+    with a verb, the whole step ("it" in it being the step's object). Unchanged when no
+    phrase of its kind comes before."""
+    m = _CORRECTION.search(text)
+    if m is None or m.start() == 0:
+        return text
+    said, fix = text[:m.start()].rstrip(" ,."), re.sub(r"[,.]?\s*\b(?:sorry|i mean)\s*$", "", text[m.end():]).strip()
+    if not fix:
+        return text
+    if _VERB_START.match(fix):
+        mover = _CORRECTED_OBJECT.search(said)
+        return _self_corrected(re.sub(r"\bit\b", mover.group(0), fix, count=1) if mover else fix)
+    kind = _CORRECTED_PLACE if _CORRECTED_PLACE.match(fix) else _CORRECTED_BOWL if "bowl" in fix.split()[:4] \
+        else _CORRECTED_OBJECT if _CORRECTED_OBJECT.match(fix) else None
+    last = list(kind.finditer(said)) if kind is not None else []
+    if not last:
+        return text
+    start = last[-1].start()
+    if kind is not _CORRECTED_PLACE:  # "put the red block, i mean the green block, in the bowl"
+        fix = re.sub(r"^((?:the|a) (?:\w+ )?(?:block|cube|box|one|bowl)),\s*", r"\1 ", fix)
+    # a place replaces the rest of the clause; an object or a bowl only its own phrase
+    end = len(said) if kind is _CORRECTED_PLACE else last[-1].end()
+    return _self_corrected(said[:start] + fix + said[end:])
+
+
 def _spelled(command: str) -> str:
     text = command.lower().strip()
     for pattern, repl in _SPELLING:
         text = re.sub(pattern, repl, text)
-    return text.replace("'", " ")
+    return _self_corrected(text).replace("'", " ")
 
 
 def _raw_words(text: str) -> list[tuple[str, str]]:

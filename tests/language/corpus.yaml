@@ -1612,6 +1612,7 @@ groups:
   expect: [[on, {one_of: *rgby, var: a, distinct: t}, {one_of: *rgby, var: b, distinct: t}], [on, {one_of: *rgby, var: b, distinct: t}, {one_of: *rgby, var: c, distinct: t}], [on, {one_of: *rgby, var: c, distinct: t}, {one_of: *rgby, var: d, distinct: t}]]
   say:
   - stack all four blocks, doesnt matter the order
+  - can you stack all four blocks into one tower i dont care about the order
 - scene: mixed
   expect: [[in, brick_0, red_bowl], [in, brick_1, red_bowl], [in, red_block, red_bowl]]
   say:
@@ -1779,6 +1780,63 @@ groups:
   expect: [[in, blue_block, red_bowl], [on, green_block, red_block]]
   say:
   - "The final state should be: the blue block in the red bowl, and the green block stacked on the red block on the table."
+- scene: three
+  expect: [[in, green_block, yellow_bowl]]
+  say:
+  - um i need you to put the blue block in the bowl no wait the green one
+  - put the blue block, i mean the green block, in the bowl
+- scene: four
+  expect: [[on, blue_block, green_block]]
+  say:
+  - stack the blue block on the red block actually no put it on the green block
+- scene: matching
+  expect: [[in, blue_block, red_bowl]]
+  say:
+  - the blue one goes in the green bowl wait no in the red bowl sorry
+  - put the blue block in the green bowl, sorry, the red bowl
+- scene: four
+  expect: [[in, red_block, yellow_bowl]]
+  say:
+  - pack the red block into the yellow bowl
+- scene: four
+  expect: [[in, yellow_block, yellow_bowl]]
+  say:
+  - can you put the yellow block in the yellow bowl since they match
+  - put the yellow block in the yellow bowl without touching the red block
+- scene: six
+  expect: [[in, red_block, blue_bowl], [in, blue_block, red_bowl], [on, green_block, yellow_block]]
+  say:
+  - "rearrange to this: red block in the blue bowl, blue block in the red bowl, green block on the yellow block"
+- scene: six
+  expect: [[in, orange_block, green_bowl], [in, purple_block, blue_bowl], [in, yellow_block, red_bowl]]
+  say:
+  - "follow this order: orange block into the green bowl, purple block into the blue bowl, then yellow block into the red bowl"
+- scene: six
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - put every block into the bowl of its colour
+  - sort the blocks by colour
+- scene: sussman
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - put the blocks in the bowls with matching colors
+- scene: six
+  refuse: "no bowl of orange_block's colour"
+  say:
+  - put the red and orange blocks in the bowls of their colour
+- scene: tower
+  refuse: "which is to stay where it is"
+  say:
+  - put the blue block on the red block without moving anything else
+  - put the blue block in the bowl but leave the red block alone
+- scene: tower
+  expect: [[in, red_block, yellow_bowl]]
+  say:
+  - take the red block off the top and put it in the bowl
+- scene: three
+  expect: [[at, red_block, top side]]
+  say:
+  - so i want the red one moved to the back of the table you know far away from you
 - scene: three
   expect: [[at, blue_block, top left corner]]
   say:
