@@ -397,6 +397,11 @@ class Resolver:
         """"the middle block of the tower": of objects one above the other, an odd number of
         them, the one halfway up."""
         ids = [o.id for o in found]
+        if len(ids) >= 2 and not self._stack(ids):
+            # "move the middle block onto the yellow block" with one tower standing: its middle
+            stacks = [t for t in self.towers() if len(t) >= 3 and set(t) <= set(ids)]
+            if len(stacks) == 1:
+                ids = stacks[0]
         if len(ids) < 2 or not self._stack(ids):
             raise GroundingError(f"'{item.words}': the middle of what? say e.g. 'the middle block of the tower'")
         if len(ids) % 2 == 0:

@@ -1837,6 +1837,10 @@ groups:
   expect: [[at, red_block, top side]]
   say:
   - so i want the red one moved to the back of the table you know far away from you
+- scene: tower
+  expect: [[on, green_block, yellow_block]]
+  say:
+  - move the middle block onto the yellow block
 - scene: three
   expect: [[at, blue_block, top left corner]]
   say:
