@@ -67,6 +67,12 @@ class Discourse:
     before: tuple[tuple[str, str, Any], ...] = ()
 
 
+def _said_without_colours(np_: NP | None) -> bool:
+    """Whether a phrase names its objects without a colour ("the blocks", "every block"):
+    then a block the step cannot place by its colour is left out, not refused."""
+    return np_ is not None and all(not i.colors for i in np_.items)
+
+
 @dataclass
 class _Goal:
     """A goal in the goal language's JSON form, and the fixed object it moves ('' if open)."""
@@ -763,8 +769,7 @@ class Interpreter:
         fixed: Pick | None = None
         # "put the blocks in the bowls of their colour" where some block has none: those stay
         # (a block named by its colour, or every block without one, is still refused)
-        generic = step.np is not None and all(not i.colors and (i.plural or i.det == "all" or i.each)
-                                              for i in step.np.items)
+        generic = _said_without_colours(step.np)
         unmatched: list[GroundingError] = []
         for term, mover in terms:
             if per_mover and not mover:
@@ -1340,7 +1345,6 @@ class Interpreter:
     # ---- other patterns ------------------------------------------------------------------------------------
     def _sort(self, step: Step) -> None:
         movers = self._pick(step.np, "mover")
-        generic = step.np is not None and all(not i.colors for i in step.np.items)
         self._check_movable(movers)
         if movers.open:
             raise GroundingError("sort which objects? name them")
@@ -1348,13 +1352,14 @@ class Interpreter:
             raise GroundingError("there is no bowl to sort into")
         self._mention(movers)
         self.antecedent = movers
+        generic = _said_without_colours(step.np)
         for obj in movers.fixed:
             containers = self._pick(step.containers, "container", mover=obj) if step.containers is not None else \
                 Pick(self.res.containers())
             color = color_of(self.scene.objects[obj])
             bowls = [b for b in containers.ids() if color_of(self.scene.objects[b]) == color]
-            if not bowls and generic and any(color_of(self.scene.objects[o]) == color_of(self.scene.objects[b])
-                                             for o in movers.fixed for b in containers.ids()):
+            bowl_colors = {color_of(self.scene.objects[b]) for b in containers.ids()}
+            if not bowls and generic and any(color_of(self.scene.objects[o]) in bowl_colors for o in movers.fixed):
                 continue  # "sort the blocks": a block with no bowl of its colour stays where it is
             if not bowls:
                 raise GroundingError(f"there is no bowl of {obj}'s colour ({color}) to sort it into")

@@ -815,12 +815,14 @@ _CORRECTED_PLACE = re.compile(r"\b(?:in|into|inside|on|onto|on top of|next to|be
 _CORRECTED_OBJECT = re.compile(r"\b(?:the|a) (?:\w+ )?(?:block|cube|box|one)\b")
 _CORRECTED_BOWL = re.compile(r"\b(?:the|a) (?:\w+ )?bowl\b")
 _VERB_START = re.compile(r"^(?:put|place|move|stack|set|drop|take)\b")
+_STEP_VERB = re.compile(r"\b(?:put|place|move|stack|set|drop|take|grab|pick)\b")
 
 
 def _self_corrected(text: str) -> str:
     """The command as the speaker finally meant it: the part after a correction replaces
     the last phrase of its kind before it (a place, a bowl, a block), or, when it starts
-    with a verb, the whole step ("it" in it being the step's object). Unchanged when no
+    with a verb, the step it corrects (from that step's verb on; "it" in it being that
+    step's object). Unchanged when no
     phrase of its kind comes before."""
     m = _CORRECTION.search(text)
     if m is None or m.start() == 0:
@@ -828,9 +830,12 @@ def _self_corrected(text: str) -> str:
     said, fix = text[:m.start()].rstrip(" ,."), re.sub(r"[,.]?\s*\b(?:sorry|i mean)\s*$", "", text[m.end():]).strip()
     if not fix:
         return text
-    if _VERB_START.match(fix):
-        mover = _CORRECTED_OBJECT.search(said)
-        return _self_corrected(re.sub(r"\bit\b", mover.group(0), fix, count=1) if mover else fix)
+    if _VERB_START.match(fix):  # the step being corrected starts at the last verb before the correction
+        verbs = list(_STEP_VERB.finditer(said))
+        step_at = verbs[-1].start() if verbs else 0
+        mover = _CORRECTED_OBJECT.search(said, step_at)
+        fix = re.sub(r"\bit\b", mover.group(0), fix, count=1) if mover else fix
+        return _self_corrected(said[:step_at] + fix)
     kind = _CORRECTED_PLACE if _CORRECTED_PLACE.match(fix) else _CORRECTED_BOWL if "bowl" in fix.split()[:4] \
         else _CORRECTED_OBJECT if _CORRECTED_OBJECT.match(fix) else None
     last = list(kind.finditer(said)) if kind is not None else []

@@ -1789,6 +1789,10 @@ groups:
   expect: [[on, blue_block, green_block]]
   say:
   - stack the blue block on the red block actually no put it on the green block
+- scene: three
+  expect: [[in, red_block, yellow_bowl], [on, blue_block, red_block]]
+  say:
+  - put the red block in the bowl, then stack the blue block on the green block actually no put it on the red block
 - scene: matching
   expect: [[in, blue_block, red_bowl]]
   say:
