@@ -227,8 +227,6 @@ class SimRobot:
             self.world.step()
             if self.sticky_grasp and self._closing and self._attach is None:
                 self._try_attach()
-            if self.sticky_grasp and self._closing and self._attach is None:
-                self._try_attach()
 
     def last_command(self) -> np.ndarray:
         """The last joint target sent (rad), noise included."""
