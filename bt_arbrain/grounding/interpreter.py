@@ -43,6 +43,8 @@ from .meaning import Answer, Command, Condition, Dest, Incomplete, LineOrder, Pl
 from .phrases import NP, Item, Order, Pick, Resolver, color_of, listing
 from .reader import last_put
 
+#: How a shift's direction is said back (the refusal that asks which object).
+SHIFT_WORDS = {"left": "left", "right": "right", "near": "towards the robot", "far": "away from the robot"}
 #: Longest line the goal language allows (LinePlace count).
 MAX_LINE = 6
 #: The goal-language role that says where, per relation of a placement (Resolver.placement).
@@ -206,7 +208,12 @@ class Interpreter:
         return self._finish()
 
     def _leave(self, step: Step) -> None:
-        pick = self._pick(step.np, role="leave")
+        try:
+            pick = self._pick(step.np, role="leave")
+        except GroundingError:
+            if step.np is not None and all(i.kind == "rest" for i in step.np.items):
+                return  # "put every block in the bowl of its colour, leave the rest alone": no rest, nothing to keep
+            raise
         self.excluded |= set(pick.ids())
         self._mention(pick)
 
@@ -1083,13 +1090,16 @@ class Interpreter:
             self._add({"relation": "at", "object": term, "place": place}, mover)
 
     def _shift(self, terms: list[tuple[Any, str]], dest: Dest) -> None:
-        gap = WORKSPACE.gap(dest.direction, dest.distance)
-        dy = gap if dest.direction == "left" else -gap
+        """Each object moved by the distance said (or a bit) from where it stands: "left" /
+        "right" along +y / -y, "near" / "far" towards / away from the robot (-x / +x)."""
+        axis = {"left": "left", "right": "right", "near": "below", "far": "above"}[dest.direction]
+        gap = WORKSPACE.gap(axis, dest.distance)
+        dx, dy = {"left": (0.0, gap), "right": (0.0, -gap), "near": (-gap, 0.0), "far": (gap, 0.0)}[dest.direction]
         for term, mover in terms:
             if not mover:
-                raise GroundingError(f"move which object {dest.direction}? name it")
+                raise GroundingError(f"move which object {SHIFT_WORDS[dest.direction]}? name it")
             x, y = (float(v) for v in self.scene.objects[mover].position[:2])
-            self._add({"relation": "at", "object": term, "place": [round(x, 3), round(y + dy, 3)]}, mover)
+            self._add({"relation": "at", "object": term, "place": [round(x + dx, 3), round(y + dy, 3)]}, mover)
 
     def _line(self, terms: list[tuple[Any, str]], side: str, order: LineOrder | None = None,
               ends: list[tuple[NP, str]] = ()) -> None:

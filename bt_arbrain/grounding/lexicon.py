@@ -353,6 +353,15 @@ _phrases("HOWMANY", "how many", "how many", "how much")
 _phrases("ABIT", "a bit", "a bit", "a little", "a little bit", "a tiny bit", "a touch", "a few centimeters",
          "a few centimetres", "a few cm", "just a bit")
 _phrases("ALOT", "a lot", "a lot", "quite far", "a long way", "all the way", "a good distance")
+# a shift along the robot's line of sight: "a bit closer to you", "10 cm towards the robot",
+# "further away from me" (the speaker faces the robot across the table, so "me" and "you"
+# name the same side: the robot's)
+_phrases("TOWARD", "near", "towards you", "toward you", "towards the robot", "toward the robot",
+         "towards me", "toward me", "closer to you", "closer to the robot", "closer to me", "nearer to you",
+         "nearer to the robot", "nearer to me", "nearer you", "nearer the robot", "nearer me")
+_phrases("TOWARD", "far", "away from you", "away from the robot", "away from me", "farther away from you",
+         "further away from you", "farther away from the robot", "further away from the robot", "farther away",
+         "further away")
 _phrases("WHEREITIS", "in place", "where it is", "where they are", "where it stands", "where they stand",
          "where it was", "where they were", "as it is", "as they are", "in place", "in its place", "in their place",
          "in their places", "where it sits", "where they sit", "in its spot", "in its current place",
@@ -490,6 +499,11 @@ _SPELLING = (
     (r"\bi would rather (?:have|see)\b", "i would like"), (r"\bi would love it if you could\b", ""),
     # "the green block that's closer to the red one" (of two): the closest
     (r"\b(that|which) (is|are) (closer|nearer) to\b", r"\1 \2 closest to"),
+    # "put the green block closer to the robot on the red one" (of two): the closest; said
+    # with no place after it, "move the blue block closer to you" is a shift (TOWARD)
+    (r"\b(block|cube|box|one|bowl) (?:(closer|nearer)|(farther|further)(?: away)?) (?:to |from )?"
+     r"(the robot|you|me)(?=\s+(?:on|onto|in|into|to|next|beside|behind|in front|inside)\b)",
+     lambda m: f"{m[1]} {'closest to' if m[2] else 'farthest from'} {m[4]}"),
     # "..., but before that / but first, take the blue one out": one more step (the goals
     # are a state; the composer orders what must come first)
     (r",?\s*\b(?:but )?(?:before (?:that|this|doing that|you do that|doing so)|first of all|first)\s*,?\s*"
@@ -523,6 +537,9 @@ _SPELLING = (
     (r"\b(?:into|in|inside) the [\w ]*?bowl, on top of (the [\w ]+?)(?=\s*(?:[,.;!?]|$))", r"on top of \1"),
     # what should stay: "; the yellow blocks should stay where they are", "no other block
     # should be moved", "when you are done with those"
+    (r"[,;]\s*(?:the (?:rest|others|other ones|other blocks)|the ones (?:without|with no) (?:a |an )?\w+)"
+     r" (?:(?:should|must|will|can|may|need to|are to|is to) )?(?:stay|remain)s?(?: where (?:they are|it is)| put"
+     r"| in place| as (?:they are|it is))?(?=\s*(?:[,.;!?]|$))", ", leave the rest alone"),
     (r"[,;]\s*(the [\w ,]+?) (?:should|must|will|need to|are to|is to) (?:stay|remain) (?:where (?:they are|it is)"
      r"|in place|put|untouched|unmoved|as (?:they are|it is))", r" and leave \1 alone"),
     (r"[,;.]?\s*no other (block|object|cube|thing)s? (?:should|must|may|is to|are to) (?:be moved|move|be touched)",
@@ -541,6 +558,46 @@ _SPELLING = (
     (r"\bout of there\b", "off"),
     # "put green on its left": on the left of it
     (r"\b(on|to|at) its (left|right)(?: hand)?(?: side)?\b", r"\1 the \2 of it"),
+    # "on your left": the robot's left, which is the left of every place name here
+    (r"\byour (left|right)\b", r"the \1"),
+    # "the left half of the table": its left side (the side's region is that half)
+    (r"\b(left|right|top|bottom) half\b", r"\1 side"), (r"\b(?:far|back) half\b", "top side"),
+    (r"\b(?:near|front) half\b", "bottom side"),
+    # "about 10 cm", "roughly 5 cm": the distance said (every place has a tolerance anyway)
+    (r"\b(?:about|around|roughly|approximately|approx|some|maybe) (?=\d)", ""),
+    # "from front to back": from the robot's side to the far side, bottom to top
+    (r"\b(?:front|near side|near end|near) to (?:the )?(?:back|far side|far end|far)\b", "bottom to top"),
+    (r"\b(?:back|far side|far end|far) to (?:the )?(?:front|near side|near end|near)\b", "top to bottom"),
+    # "block red", "the bowl of colour blue" (a second-language order): the red block, the blue bowl
+    (r"\b(block|cube|box|bowl|dish)s? of (?:the )?colou?r (" + _COLOR_WORDS + r")\b", r"\2 \1"),
+    (r"\b(block|cube|box|bowl|dish) (" + _COLOR_WORDS + r")\b(?!\s*(?:,|and\b|or\b|block|cube|box|bowl|dish|ones?\b))",
+     r"\2 \1"),
+    # "tidy up: all blocks in the yellow bowl": the list of where things go
+    (r"^\s*(?:tidy up|clean up|tidy)\s*[:,.]\s*(?=(?:all|every|each)\b)", "put "),
+    # a reason before the request: "i need the green bowl empty, so take the blue one out"
+    (r"^(?:i|we) (?:need|want|would like) [^,;]+?[,;]?\s*\bso\s*,?\s*(?=(?:could|can|would|will|please|put|take|move"
+     r"|place|get|stack|remove|empty|clear|lift)\b)", ""),
+    # a remark about how the table got this way: "my kid mixed everything up", "..., my grandson did it"
+    (r"[,;.]?\s*\bmy (?:kid|kids|son|daughter|grandson|granddaughter|grandkids|child|children|little one|brother"
+     r"|sister|husband|wife|partner|friend|cat|dog) [^,.;!?]*?(?=\s*(?:[,.;!?]|$))", ""),
+    # "i dont care which goes on top": the order left open
+    (r",?\s*\bi dont care (?:which|what)(?: one| block| cube)? (?:goes|is|ends up|sits) "
+     r"(?:on top|at the bottom|first|where|underneath)\b", ""),
+    # "every block that has a bowl of the same colour goes in it": in the bowl of its colour
+    (r"\ba (bowl|dish|container) of the same colou?r\b", r"a matching \1"),
+    (r"^(?:put )?(every|each|all the|all) (blocks?|cubes?) (?:that|which) (?:has|have) (?:a|an|its) matching "
+     r"(?:bowls?|dish(?:es)?|containers?)(?: (?:goes|go|should go))? (?:in|into|inside) "
+     r"(?:it|them|that bowl|its bowl)\b",
+     r"put \1 \2 in the bowl of its colour"),
+    (r"\bon each other\b", "on top of each other"),
+    # "make it so nothing is stacked": no block on another
+    (r"\b(?:make it so|make sure|see to it) (?:that )?nothing is (?:stacked|on top of anything)(?: any ?more)?\b",
+     "unstack everything"),
+    # "i want a tower with blue at the bottom, ...": build it
+    (r"^(?:i want|i would like|i need|we want|we need|give me) (a|one) (?:single )?(tower|stack)\b", r"build \1 \2"),
+    # "make a little tower out of the red and blue blocks": stack them
+    (r"\b(?:make|build|form|create) (?:a|one) (?:little |small |tiny |short )?(?:tower|stack) (?:out of|using) "
+     r"(?=the\b)", "stack "),
     # "a 3 2 1 pyramid"
     (r"\b3 2 1\b", "3-2-1"),
     # orders left open, said aloud: "in either order", "the order below it doesn't matter"
@@ -670,7 +727,7 @@ _SPELLING = (
     # "at corner bottom left": the bottom left corner; "right in the middle": in the middle
     (r"\bcorner (top|bottom|upper|lower) (left|right)\b", r"\1 \2 corner"),
     (r"(?<!\bthe )(?<!\bfrom )(?<!\bon )(?<!\bto )(?<!\bat )(?<!\bfar )(?<!\btop )(?<!\bbottom )\bright "
-     r"(?=(?:in|behind|next|beside|on top|at|above|below|under|in front|inside|into)\b)", ""),
+     r"(?=(?:in|behind|next|beside|on top|at|above|below|under|in front|inside|into|between)\b)", ""),
     # behind, restated: "on the side farther from you", "on the far side from the robot", "past"
     (r",?\s*\bon the (?:side )?(?:farther|further|far side|away) (?:away )?from (?:you|the robot|me)"
      r"(?=\s*(?:[,.;!?]|$))", ""),

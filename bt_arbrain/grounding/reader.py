@@ -318,7 +318,7 @@ class Reader(Transformer):
 
     def d_shift(self, c: list) -> Dest:
         distance = next((x for x in c if isinstance(x, (float, _Distance))), None)
-        return Dest("shift", direction=_tokens(c, "LEFT", "RIGHT")[0].value, distance=_distance(distance))
+        return Dest("shift", direction=_tokens(c, "LEFT", "RIGHT", "TOWARD")[0].value, distance=_distance(distance))
 
     def d_line(self, c: list) -> Dest:
         """A line along a side, in an order or with ends named (the `line` step's too)."""

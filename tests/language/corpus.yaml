@@ -2212,3 +2212,79 @@ groups:
   expect: [[in, yellow_block, yellow_bowl], [in, red_block, yellow_bowl]]
   say:
   - put the yellow block in the bowl, then the red block off the tower into the bowl
+# held-out rounds I (spatial) and J (novice users): shifts towards / away from the robot,
+# "your left", halves of the table, hedged distances, second-language word order, a reason
+# or a remark around the request, what may stay said in passing
+- scene: three
+  expect: [[at, blue_block, [0.58, -0.05]]]
+  say:
+  - move the blue one a bit closer to you
+- scene: three
+  expect: [[at, red_block, [0.55, -0.12]]]
+  say:
+  - move the red block 10 cm away from the robot
+- scene: no-bowls
+  expect: [[at, blue_block, [0.55, -0.10]]]
+  say:
+  - slide the blue block a little towards the robot
+- scene: two-greens
+  expect: [[on, red_block, green_block_2]]
+  say:
+  - put the red one on the green block on your left
+- scene: two-greens
+  expect: [[on, green_block, red_block]]
+  say:
+  - put the green block closer to the robot on the red block
+- scene: four
+  expect: [[in, red_block, yellow_bowl], [in, blue_block, yellow_bowl]]
+  say:
+  - everything on the right half of the table goes in the bowl
+- scene: three
+  expect: [[at, blue_block, [0.63, 0.05]]]
+  say:
+  - slide the blue block about 10cm to the left
+- scene: three
+  expect: [[at, green_block, [0.54, -0.085]]]
+  say:
+  - move the green block so its right between the red and blue blocks
+- scene: matching
+  expect: [[in, red_block, blue_bowl]]
+  say:
+  - please you put block red inside bowl of colour blue
+- scene: three
+  expect: [[in, red_block, yellow_bowl], [in, green_block, yellow_bowl], [in, blue_block, yellow_bowl]]
+  say:
+  - "tidy up: all blocks in the yellow bowl"
+- scene: matching
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - sort the blocks into the bowls by colour pls, my kid mixed everything up
+- scene: no-bowls
+  expect: [[on, {one_of: *rb, var: x, distinct: t}, {one_of: *rb, var: y, distinct: t}]]
+  say:
+  - make a little tower out of the red and blue blocks, i dont care which goes on top
+- scene: sussman
+  expect: [[on, red_block, green_block], [on, green_block, blue_block]]
+  say:
+  - I want a tower with blue at the bottom, then green, then red at the top
+- scene: six
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - every block that has a bowl of the same colour goes in it, the rest stay where they are
+  - put every block in the bowl of its colour, leave the rest alone
+- scene: sussman
+  expect: [[in, red_block, red_bowl], [in, green_block, green_bowl], [in, blue_block, blue_bowl]]
+  say:
+  - i'd like every block in the bowl of its own colour, the ones without a bowl can stay
+- scene: no-bowls
+  expect: [[at, red_block, {along: right side, index: 0, count: 4}], [at, green_block, {along: right side, index: 1, count: 4}], [at, blue_block, {along: right side, index: 2, count: 4}], [at, yellow_block, {along: right side, index: 3, count: 4}]]
+  say:
+  - put all blocks in a line along the right edge, red green blue yellow from front to back
+- scene: no-bowls
+  expect: [[on, {one_of: [green_block, yellow_block], var: x, distinct: t}, {one_of: [green_block, yellow_block], var: y, distinct: t}]]
+  say:
+  - stack the two blocks on your left side on each other
+- scene: stack
+  expect: [[at, red_block, {one_of: *free_stack}]]
+  say:
+  - make it so nothing is stacked
