@@ -114,6 +114,7 @@ class Interpreter:
         self.other_of_two: list[frozenset[str]] = []  # those that "the other" then named: the two differ
         self.grown: dict[str, str] = {}  # a tower's top block -> what this command stacked on it last
         self.last_source: list[str] = []  # what the latest "out of / off" step took its objects from
+        self.last_taken_out: list[str] = []  # and the objects it took
         self.progress = 0
         self._names = itertools.count(1)
 
@@ -587,6 +588,11 @@ class Interpreter:
                 return
         step.dest = dest
         self._send(movers, dest, step)
+        taken = [i for i in movers.fixed if i in self.last_taken_out]
+        if dest.kind == "out" and not movers.open and len(taken) > 1:
+            # "take the blocks out of the bowls and stack them ...": "them" are the ones taken
+            # out (one taken out of "everything" is not what a later "it" means: that is refused)
+            movers = Pick(taken, var=movers.var)
         self._set_antecedent(movers, step.np)  # after the destination: "put the green block on it" is not itself
 
     def _from_source(self, np_: NP | None, dest: Dest | None) -> Pick:
@@ -867,7 +873,8 @@ class Interpreter:
         if np_ is None:  # "take the red block off": off whatever holds it
             if not holders or movers.open:
                 raise GroundingError("off what? it stands on the table")
-            return [(i, i) for i in movers.fixed if self.res.container(i) or self.res.support(i)]
+            self.last_taken_out = [i for i in movers.fixed if self.res.container(i) or self.res.support(i)]
+            return [(i, i) for i in self.last_taken_out]
         try:
             source = self._pick(np_, "source")
         except GroundingError:
@@ -892,6 +899,7 @@ class Interpreter:
         single = [i for i in (movers.fixed if len(movers.fixed) == 1 else [])]
         if single and single[0] not in keep:
             raise GroundingError(f"{single[0]} is not in or on {self._words(np_)}")
+        self.last_taken_out = keep
         return [(i, i) for i in keep]
 
     def _to_table(self, terms: list[tuple[Any, str]], weak: bool = False) -> None:
@@ -1560,7 +1568,7 @@ class Interpreter:
             if any(g.data == goal.data and not _has_group(goal.data) for g in unique):
                 continue
             unique.append(goal)
-        later = {g.mover for g in unique if g.mover and not g.weak}
+        later = {g.mover for g in unique if g.mover and not g.weak} | _surely_moved(unique)
         unique = [g for g in unique if not (g.weak and g.mover in later)]
         by_mover: dict[str, _Goal] = {}
         for goal in unique:
@@ -1620,6 +1628,23 @@ def _levels_upwards(steps: list[Step]) -> list[Step]:
             continue
         out.append(step)
     return out
+
+
+def _surely_moved(goals: list[_Goal]) -> set[str]:
+    """Objects that some open goal moves whichever way its choices fall: a group of
+    distinct choices with as many goals as options ("stack them on the yellow block" with
+    them two blocks) moves every option."""
+    groups: dict[str, list[frozenset]] = {}
+    for g in goals:
+        term = g.data.get("object")
+        if not g.weak and isinstance(term, dict) and term.get("distinct") and "one_of" in term:
+            groups.setdefault(term["distinct"], []).append(frozenset(term["one_of"]))
+    moved: set[str] = set()
+    for options in groups.values():
+        union = frozenset().union(*options)
+        if all(o == union for o in options) and len(options) == len(union):
+            moved |= {o for o in union if isinstance(o, str)}
+    return moved
 
 
 def _has_group(data: dict[str, Any]) -> bool:

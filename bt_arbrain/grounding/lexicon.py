@@ -424,6 +424,14 @@ _SPELLING = (
     (r",?\s*\bi (?:guess|think|suppose)(?=\s*(?:[.!?]|$))", ""),
     (r"(?:^|(?<=[\s,]))like\s*(?:\.\.\.|,)\s*", " "), (r"\b(?:mmm+|hmm+|erm+|umm+|uhh+)\b", ""),
     (r"\bthank you(?: very much| so much)?(?: in advance)?\b", ""),
+    # the object said first, the request after it: "whatever is sitting on the red block, put
+    # it in the green bowl", "whichever block is next to the bowl, put it in" (a topic)
+    (r"^(?:as for |about )?(?:whatever|anything that) (?:is|are) (?:sitting |lying |resting |standing )?(on|in|inside)"
+     r"\b(?=[^,]*,)", r"the thing \1"),
+    (r"^(?:as for |about )?whichever (block|cube|box|one|thing) (?=(?:is|are)\b[^,]*,)", r"the \1 that "),
+    (r"^((?:the|this|that)\b[^,]+?)\s*,\s*(?:(?:could|can|would|will) you |please |just |now |then )*"
+     r"(put|place|move|drop|set|stack|bring|pop) (?:it|them)\b(\s+in(?=\s*(?:[.!?]|$)))?",
+     lambda m: f"{m[2]} {m[1]}{' in it' if m[3] else ''}"),
     # short words one letter off, too short for the general correction, with one known word
     # so near ("gren" is not here: green or grey)
     (r"\bblu\b", "blue"), (r"\bstak\b", "stack"), (r"\b(?:u|yu)\b", "you"),

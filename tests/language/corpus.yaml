@@ -2288,3 +2288,25 @@ groups:
   expect: [[at, red_block, {one_of: *free_stack}]]
   say:
   - make it so nothing is stacked
+# the object said first and the request after it (a topic), and "them" after taking some
+# of "the blocks" out: the ones taken out
+- scene: sussman
+  expect: [[in, green_block, green_bowl]]
+  say:
+  - whatever is sitting on the red block, put it in the green bowl
+- scene: three
+  expect: [[in, green_block, yellow_bowl]]
+  say:
+  - whichever block is right next to the bowl, put it in
+- scene: four
+  expect: [[on, blue_block, red_block]]
+  say:
+  - the blue one, could you put it on the red one
+- scene: in-bowls
+  expect: [[on, {one_of: [red_block, blue_block], var: a, distinct: t}, {one_of: [red_block, blue_block], var: b, distinct: t}], [on, {one_of: [red_block, blue_block], var: b, distinct: t}, yellow_block]]
+  say:
+  - take the blocks out of the bowls and stack them on the yellow block
+- scene: in-bowls
+  expect: [[at, red_block, {one_of: [{along: left side, index: 0, count: 2}, {along: left side, index: 1, count: 2}], distinct: l}], [at, blue_block, {one_of: [{along: left side, index: 0, count: 2}, {along: left side, index: 1, count: 2}], distinct: l}]]
+  say:
+  - take the blocks out of the bowls and put them in a row along the left side
