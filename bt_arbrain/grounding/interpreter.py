@@ -604,12 +604,17 @@ class Interpreter:
                 raise LookupError
             item = np_.items[0]
             source = self._pick(dest.np, "container")
-            if item.kind not in ("noun", "elided") or item.plural or len(source.fixed) != 1 or source.open:
+            # one object out of one holder, or as many as said out of those named ("take
+            # both blocks out of the bowls": the two in them)
+            wanted = 2 if item.det == "both" else item.count if item.plural else 1
+            if item.kind not in ("noun", "elided") or source.open or wanted is None \
+                    or (not item.plural and len(source.fixed) != 1):
                 raise LookupError
             held = {o for o in self.scene.objects
-                    if source.fixed[0] in (self.res.container(o), self.res.support(o))}
-            found = [o.id for o in self.res.matches(item, None, self.mentioned) if o.id in held]
-            if len(found) != 1:
+                    if {self.res.container(o), self.res.support(o)} & set(source.fixed)}
+            found = [o.id for o in self.res.matches(replace(item, det="all", count=None), None, self.mentioned)
+                     if o.id in held]
+            if len(found) != wanted:
                 raise LookupError
             return Pick(found)
         except (LookupError, GroundingError):

@@ -2306,6 +2306,7 @@ groups:
   expect: [[on, {one_of: [red_block, blue_block], var: a, distinct: t}, {one_of: [red_block, blue_block], var: b, distinct: t}], [on, {one_of: [red_block, blue_block], var: b, distinct: t}, yellow_block]]
   say:
   - take the blocks out of the bowls and stack them on the yellow block
+  - take both blocks out of the bowls and stack them on the yellow block
 - scene: in-bowls
   expect: [[at, red_block, {one_of: [{along: left side, index: 0, count: 2}, {along: left side, index: 1, count: 2}], distinct: l}], [at, blue_block, {one_of: [{along: left side, index: 0, count: 2}, {along: left side, index: 1, count: 2}], distinct: l}]]
   say:
