@@ -43,8 +43,10 @@ from .meaning import Answer, Command, Condition, Dest, Incomplete, LineOrder, Pl
 from .phrases import NP, Item, Order, Pick, Resolver, color_of, listing
 from .reader import last_put
 
-#: How a shift's direction is said back (the refusal that asks which object).
-SHIFT_WORDS = {"left": "left", "right": "right", "near": "towards the robot", "far": "away from the robot"}
+#: A shift's direction -> (the workspace axis its "a lot" is a share of, its unit step
+#: (x, y) in the base frame, how the refusal that asks which object says it).
+SHIFTS = {"left": ("left", (0.0, 1.0), "left"), "right": ("right", (0.0, -1.0), "right"),
+          "near": ("below", (-1.0, 0.0), "towards the robot"), "far": ("above", (1.0, 0.0), "away from the robot")}
 #: Longest line the goal language allows (LinePlace count).
 MAX_LINE = 6
 #: The goal-language role that says where, per relation of a placement (Resolver.placement).
@@ -588,11 +590,10 @@ class Interpreter:
                 return
         step.dest = dest
         self._send(movers, dest, step)
-        taken = [i for i in movers.fixed if i in self.last_taken_out]
-        if dest.kind == "out" and not movers.open and len(taken) > 1:
+        if dest.kind == "out" and not movers.open and len(self.last_taken_out) > 1:
             # "take the blocks out of the bowls and stack them ...": "them" are the ones taken
             # out (one taken out of "everything" is not what a later "it" means: that is refused)
-            movers = Pick(taken, var=movers.var)
+            movers = Pick(list(self.last_taken_out), var=movers.var)
         self._set_antecedent(movers, step.np)  # after the destination: "put the green block on it" is not itself
 
     def _from_source(self, np_: NP | None, dest: Dest | None) -> Pick:
@@ -1105,14 +1106,14 @@ class Interpreter:
     def _shift(self, terms: list[tuple[Any, str]], dest: Dest) -> None:
         """Each object moved by the distance said (or a bit) from where it stands: "left" /
         "right" along +y / -y, "near" / "far" towards / away from the robot (-x / +x)."""
-        axis = {"left": "left", "right": "right", "near": "below", "far": "above"}[dest.direction]
+        axis, (ux, uy), words = SHIFTS[dest.direction]
         gap = WORKSPACE.gap(axis, dest.distance)
-        dx, dy = {"left": (0.0, gap), "right": (0.0, -gap), "near": (-gap, 0.0), "far": (gap, 0.0)}[dest.direction]
         for term, mover in terms:
             if not mover:
-                raise GroundingError(f"move which object {SHIFT_WORDS[dest.direction]}? name it")
+                raise GroundingError(f"move which object {words}? name it")
             x, y = (float(v) for v in self.scene.objects[mover].position[:2])
-            self._add({"relation": "at", "object": term, "place": [round(x + dx, 3), round(y + dy, 3)]}, mover)
+            self._add({"relation": "at", "object": term, "place": [round(x + ux * gap, 3), round(y + uy * gap, 3)]},
+                      mover)
 
     def _line(self, terms: list[tuple[Any, str]], side: str, order: LineOrder | None = None,
               ends: list[tuple[NP, str]] = ()) -> None:
